@@ -7,15 +7,20 @@ For every scored agent with future positions Y (T, 2), M predicted modes Y_hat_m
 
 Best-of-M MSE plus lambda times an average MSE A (lambda = 1) plus beta times the cross-entropy of the mode
 probabilities against the index of the best mode (the winner-takes-all classification term: our choice for
-teaching p_m, which the paper does not specify). Two averages are available:
+teaching p_m, which the paper does not specify). Three averages are available:
 
-* ``Average.UNIFORM``: A = (1 / M) sum_m e_m, the plain mean over modes; it pulls every mode toward the
-  truth and so shrinks the spread of the modes.
-* ``Average.PROBABILITY`` (default): A = sum_m p_m e_m, the MSE averaged under the predicted mode
-  distribution (the expected MSE of a trajectory drawn from the prediction). It pulls the probable modes
-  toward the truth, leaves unlikely ones free to cover rarer futures, and moves probability toward the modes
-  with the smallest expected error, so the most probable mode approaches the conditional mean while the
-  cross-entropy keeps the probabilities tied to how often each mode is the best.
+* ``Average.UNIFORM``: A = (1 / M) sum_m e_m, the paper's equation. It pulls every mode toward the truth;
+  at the optimum each mode sits about halfway between its own cell and the conditional mean, which shrinks
+  the spread of the modes (best-of-M suffers).
+* ``Average.PROBABILITY``: A = sum_m p_m e_m, the MSE averaged under the predicted mode distribution. It
+  shrinks the probable modes in the same way (measured on NGSIM: most probable 3.01 m, best-of-6 2.10 m).
+* ``Average.MIXTURE`` (default, our choice): A = MSE of the probability-weighted mean path
+  sum_m p_m Y_hat_m, the "average" prediction of the mixture. It constrains where the mixture is centred,
+  not how far its modes spread, so the winner-takes-all term is free to spread them. With the model's
+  ``central_mode`` (mode 0 is the probability-weighted mean of modes 1..M-1, which makes the mixture mean
+  exactly mode 0) it trains mode 0 as the conditional mean; the cross-entropy then makes mode 0 the most
+  probable whenever it is the best guess (measured on NGSIM: most probable 3.02 m, best-of-6 1.16 m,
+  brier-minFDE 1.44 m; with the uniform or probability average the targets on best-of-M are missed).
 
 The best index is taken without gradient. Terms are averaged over scored agents.
 """
@@ -33,10 +38,11 @@ class Average(str, enum.Enum):
 
     UNIFORM = "uniform"
     PROBABILITY = "probability"
+    MIXTURE = "mixture"
 
 
 def hgt_loss(traj, logits, fut_xy, fut_valid, scored, lam: float = 1.0, beta: float = 1.0,
-             average: Average = Average.PROBABILITY):
+             average: Average = Average.MIXTURE):
     """traj (S, N, M, T, 2) [m], logits (S, N, M), fut_xy (S, N, T, 2) [m], fut_valid (S, N, T), scored (S, N).
 
     Returns (total loss, dict of the three detached terms as floats).
@@ -51,10 +57,16 @@ def hgt_loss(traj, logits, fut_xy, fut_valid, scored, lam: float = 1.0, beta: fl
         return zero, {"best": 0.0, "average": 0.0, "ce": 0.0}
     best, idx = mse.min(-1)
     best = best.mean()
-    if Average(average) is Average.UNIFORM:
+    prob = torch.softmax(logits, dim=-1)  # (K, M)
+    kind = Average(average)
+    if kind is Average.UNIFORM:
         avg = mse.mean()
+    elif kind is Average.PROBABILITY:
+        avg = (prob * mse).sum(-1).mean()
     else:
-        avg = (torch.softmax(logits, dim=-1) * mse).sum(-1).mean()
+        mean_traj = (prob[..., None, None] * traj[sel]).sum(1)  # (K, T, 2) probability-weighted mean path
+        wk = w[sel]
+        avg = ((((mean_traj - fut_xy[sel]) ** 2).sum(-1) * wk).sum(-1) / wk.sum(-1).clamp(min=1.0)).mean()
     ce = F.cross_entropy(logits, idx.detach())
     total = best + lam * avg + beta * ce
     return total, {"best": float(best.detach()), "average": float(avg.detach()), "ce": float(ce.detach())}

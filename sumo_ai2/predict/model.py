@@ -2,8 +2,10 @@
 
 Pipeline for S scenes of N agents (padded; ``agent_mask`` marks real ones), history T_h, future T_p:
 
-1. ``HistoryEncoder`` (F_NI, Eq. hist_embed): per-step features -> Linear + sinusoidal time code -> flatten
-   -> node features n^(0) (S, N, d).
+1. ``GRUEncoder`` (F_NI, Eq. hist_embed; default) runs a GRU over the per-step features and keeps its last
+   state; ``HistoryEncoder`` (``encoder = "mlp"``) is MART's Linear + sinusoidal time code -> flatten ->
+   Linear. Either gives node features n^(0) (S, N, d). The GRU generalises better on the small NGSIM set
+   (121 training vehicles): most probable RMSE@50 3.01 m against 3.41 m, with the changes below.
 2. ``infer_incidence`` (HTI): A_ij = cos(n_i^(0), n_j^(0)), G_ij = 1[A_ij >= tau] (diagonal forced to 1), row i
    is hyperedge "agents similar to i"; incidence H[v, e] = G[e, v], restricted to real agents.
 3. ``HGTLayer`` x L: q_i = n_i W^Q_n + mean_{e ni i} h_e W^Q_h (same for k, v); multi-head attention over all
@@ -13,10 +15,18 @@ Pipeline for S scenes of N agents (padded; ``agent_mask`` marks real ones), hist
 4. ``PlanEmbedding`` (F_emb): the host's future (true in training, an RK4 plan per behaviour in evaluation),
    taken relative to each agent's current position, flattened through an MLP -> Z (S, B, N, d); a learned
    "no host" vector replaces it where the host is absent (host dropout in training, self-prediction).
-5. ``DecoderHeads``: M independent MLP heads on [n^(L); n^(0); Z] -> a (T_p, 2) residual and one logit each.
-   Mode m's trajectory is a constant-acceleration prior (acceleration a_m along the current heading, a fixed
-   anchor per head, so the heads start out diverse) plus its residual; softmax over the M logits gives the
-   mode probabilities.
+5. ``DecoderHeads``: M independent MLP heads on [n^(L); n^(0); Z] -> a residual path and one logit each.
+   The residual is a combination of K = ``decoder_basis`` smooth functions of time per axis (orthonormal
+   polynomials tau .. tau^K, tau = t / T_p, zero at t0), so a head outputs 2K numbers instead of 2 T_p:
+   a smoothness prior that curbs over-fitting. Mode m's path is a constant-acceleration prior
+   (acceleration a_m along the current heading, a fixed anchor per head, so the heads start out diverse)
+   plus its residual; softmax over the M logits gives the mode probabilities. With ``central_mode`` mode 0's
+   path is replaced by the probability-weighted mean of modes 1..M-1 (weights softmax of their logits):
+   with the mixture average of :mod:`sumo_ai2.predict.loss` it is trained as the conditional mean while the
+   other modes spread by winner-takes-all, so the most probable mode is a good single guess without
+   shrinking the others.
+6. With ``pair_history`` the pair terms of the relative attention also see the displacement of agent j
+   minus that of agent i over the last 1 s and 2 s (how a gap has been closing), not only the state at t0.
 
 Everything before step 4 does not depend on the host plan, so ``encode`` runs once per scene and ``decode``
 once per behaviour hypothesis B.
@@ -85,6 +95,10 @@ class HGTConfig:
     anchor_accel_mps2: float = 1.5  # mode m's prior accelerates at linspace(-A, A, M)[m] along the heading
     dropout: float = 0.0  # dropout on node features and decoder hidden units (training only)
     relative_attention: bool = True  # add pair (relative position / velocity) terms to keys and values
+    encoder: str = "gru"  # history encoder: "gru" or "mlp" (the flattened steps of MART)
+    pair_history: bool = True  # pair terms also see the relative displacement over the last 1 s and 2 s
+    decoder_basis: int = 6  # K smooth basis functions per axis for the residuals; 0: free (T_p, 2) residuals
+    central_mode: bool = True  # mode 0 is the probability-weighted mean of modes 1..M-1
 
     def __post_init__(self):
         for name in ("hist_steps", "fut_steps", "d_model", "d_ffn", "n_heads", "n_layers", "n_modes",
@@ -93,6 +107,10 @@ class HGTConfig:
                 raise ValueError(f"{name} must be >= 1, got {getattr(self, name)}")
         if self.d_model % self.n_heads:
             raise ValueError(f"d_model ({self.d_model}) must be a multiple of n_heads ({self.n_heads})")
+        if self.encoder not in ("mlp", "gru"):
+            raise ValueError(f"encoder must be 'mlp' or 'gru', got {self.encoder!r}")
+        if not 0 <= self.decoder_basis <= self.fut_steps:
+            raise ValueError(f"decoder_basis must be in [0, fut_steps], got {self.decoder_basis}")
         if not 0.0 <= self.dropout < 1.0:
             raise ValueError(f"dropout must be in [0, 1), got {self.dropout}")
 
@@ -121,6 +139,29 @@ def sinusoid(n_steps: int, dim: int) -> torch.Tensor:
     return code
 
 
+class GRUEncoder(nn.Module):
+    """F_NI as a GRU: features (S, N, T_h, N_FEATURES) -> last hidden state n^(0) (S, N, d)."""
+
+    def __init__(self, cfg: HGTConfig):
+        super().__init__()
+        self.step_in = nn.Linear(N_FEATURES, cfg.d_model)
+        self.gru = nn.GRU(cfg.d_model, cfg.d_model, batch_first=True)
+
+    def forward(self, feats: torch.Tensor) -> torch.Tensor:
+        lead = feats.shape[:-2]
+        x = F.relu(self.step_in(feats.flatten(0, -3)))  # (S*N, T, d)
+        _, h = self.gru(x)
+        return h[-1].view(*lead, -1)
+
+
+def smooth_basis(n_steps: int, k: int) -> torch.Tensor:
+    """(n_steps, k) orthonormal columns spanning tau, tau^2, .., tau^k with tau = t / n_steps (zero at t = 0)."""
+    tau = torch.arange(1, n_steps + 1, dtype=torch.float64) / n_steps
+    mono = torch.stack([tau ** (i + 1) for i in range(k)], dim=-1)
+    q, _ = torch.linalg.qr(mono)
+    return (q * math.sqrt(n_steps)).to(torch.float32)  # columns of RMS 1, so coefficients are in metres
+
+
 class HistoryEncoder(nn.Module):
     """F_NI: features (S, N, T_h, N_FEATURES) -> n^(0) (S, N, d)."""
 
@@ -147,6 +188,19 @@ def infer_incidence(n0: torch.Tensor, agent_mask: torch.Tensor, tau: float) -> t
     g = g | torch.eye(n0.shape[-2], dtype=torch.bool, device=n0.device)
     g = g & agent_mask[:, :, None] & agent_mask[:, None, :]
     return g.transpose(-1, -2)  # H[v, e] = G[e, v]
+
+
+def _pair_history(hist_xy: torch.Tensor, valid: torch.Tensor) -> torch.Tensor:
+    """(S, N, N, 4): displacement of key j minus that of query i over the last 1 s and 2 s (m / 10); 0 where
+    either agent misses one of the steps."""
+    out = []
+    for lag in (10, 20):
+        lag = min(lag, hist_xy.shape[2] - 1)
+        ok = valid[:, :, -1] & valid[:, :, -1 - lag]  # (S, N)
+        d = torch.where(ok[..., None], hist_xy[:, :, -1] - hist_xy[:, :, -1 - lag], torch.zeros(()))
+        both = (ok[:, None] & ok[:, :, None])[..., None]
+        out.append(torch.where(both, d[:, None] - d[:, :, None], torch.zeros(())) / _REL_SCALE_M)
+    return torch.cat(out, dim=-1)
 
 
 def _mean_over(member: torch.Tensor, x: torch.Tensor) -> torch.Tensor:
@@ -233,8 +287,13 @@ class DecoderHeads(nn.Module):
 
     def __init__(self, cfg: HGTConfig):
         super().__init__()
-        d_in, hid, out = 3 * cfg.d_model, cfg.d_head_hidden, 2 * cfg.fut_steps + 1
+        k = cfg.decoder_basis or cfg.fut_steps
+        d_in, hid, out = 3 * cfg.d_model, cfg.d_head_hidden, 2 * k + 1
         self.fut_steps = cfg.fut_steps
+        if cfg.decoder_basis:
+            self.register_buffer("basis", smooth_basis(cfg.fut_steps, k), persistent=False)
+        else:
+            self.basis = None
         self.drop = nn.Dropout(cfg.dropout)
         self.w1 = nn.Parameter(torch.randn(cfg.n_modes, d_in, hid) / math.sqrt(d_in))
         self.b1 = nn.Parameter(torch.zeros(cfg.n_modes, hid))
@@ -245,7 +304,10 @@ class DecoderHeads(nn.Module):
         pre = torch.einsum("...i,mih->...mh", self.drop(x), self.w1) + self.b1
         hidden = self.drop(F.relu(pre))  # (..., M, hid)
         out = torch.einsum("...mh,mho->...mo", hidden, self.w2) + self.b2  # (..., M, 2*T_p + 1)
-        return out[..., :-1].unflatten(-1, (self.fut_steps, 2)), out[..., -1]
+        coef = out[..., :-1].unflatten(-1, (-1, 2))  # (..., M, K, 2)
+        if self.basis is not None:
+            coef = torch.einsum("tk,...kc->...tc", self.basis, coef)
+        return coef, out[..., -1]
 
 
 @dataclass
@@ -265,12 +327,12 @@ class HGT(nn.Module):
     def __init__(self, cfg: HGTConfig):
         super().__init__()
         self.cfg = cfg
-        self.encoder = HistoryEncoder(cfg)
+        self.encoder = GRUEncoder(cfg) if cfg.encoder == "gru" else HistoryEncoder(cfg)
         self.edge_init = nn.Sequential(nn.Linear(cfg.d_model, cfg.d_model), nn.ReLU(),
                                        nn.Linear(cfg.d_model, cfg.d_model))
         self.layers = nn.ModuleList(HGTLayer(cfg) for _ in range(cfg.n_layers))
         if cfg.relative_attention:
-            self.pair = nn.Sequential(nn.Linear(4, cfg.d_model), nn.ReLU(), nn.Linear(cfg.d_model, cfg.d_model))
+            self.pair = nn.Sequential(nn.Linear(8 if cfg.pair_history else 4, cfg.d_model), nn.ReLU(), nn.Linear(cfg.d_model, cfg.d_model))
         self.plan = PlanEmbedding(cfg)
         self.heads = DecoderHeads(cfg)
         self.register_buffer("t_s", cfg.dt_s * torch.arange(1, cfg.fut_steps + 1, dtype=torch.float32),
@@ -306,7 +368,8 @@ class HGT(nn.Module):
         pair = None
         if self.cfg.relative_attention:
             rel = torch.cat([(cur_xy[:, None] - cur_xy[:, :, None]) / _POS_SCALE_M,
-                             (cur_vel[:, None] - cur_vel[:, :, None]) / _VEL_SCALE_MPS], dim=-1)  # (S, N, N, 4)
+                             (cur_vel[:, None] - cur_vel[:, :, None]) / _VEL_SCALE_MPS]
+                            + ([_pair_history(hist_xy, valid)] if self.cfg.pair_history else []), dim=-1)
             pair = self.pair(rel)  # (S, N, N, d): row i = query agent, column j = key agent
         for layer in self.layers:
             n, h = layer(n, h, incidence, allowed, pair)
@@ -319,7 +382,12 @@ class HGT(nn.Module):
         nodes = torch.cat([enc.n_final, enc.n0], dim=-1)[:, None].expand(-1, b, -1, -1)  # (S, B, N, 2d)
         residual, logits = self.heads(torch.cat([nodes, z], dim=-1))
         prior = self.anchors(enc.cur_xy, enc.cur_vel)  # (S, N, M, T_p, 2)
-        return prior[:, None] + residual, logits
+        traj = prior[:, None] + residual
+        if self.cfg.central_mode and self.cfg.n_modes > 1:
+            w = torch.softmax(logits[..., 1:], dim=-1)[..., None, None]  # (S, B, N, M-1, 1, 1)
+            centre = (w * traj[..., 1:, :, :]).sum(-3, keepdim=True)
+            traj = torch.cat([centre, traj[..., 1:, :, :]], dim=-3)
+        return traj, logits
 
     def forward(self, hist_xy, hist_valid, agent_mask, cur_vel, plan_xy, plan_valid):
         enc = self.encode(hist_xy, hist_valid, agent_mask, cur_vel)

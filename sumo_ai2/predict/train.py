@@ -24,7 +24,7 @@ from sumo_ai2.errors import UserError
 from sumo_ai2.predict import checkpoint
 from sumo_ai2.predict.checkpoint import HostPlan
 from sumo_ai2.predict.dataset import SceneSet, frame_slice, load_table, scene_set
-from sumo_ai2.predict.features import host_plans
+from sumo_ai2.predict.features import SceneTensors, host_plans
 from sumo_ai2.predict.loss import hgt_loss
 from sumo_ai2.predict.model import HGT
 from sumo_ai2.predict.train_config import TrainConfig
@@ -75,6 +75,13 @@ def _dropout(x, rng: torch.Generator, p_agent: float, p_host: float):
     return x.agent_mask & keep, host
 
 
+def _mirror(x, plans, fut_xy):
+    """Mirror scenes across the host's heading: y -> -y in positions, velocities, plans and futures."""
+    flip = torch.tensor([1.0, -1.0])
+    return (SceneTensors(x.hist_xy * flip, x.hist_valid, x.agent_mask, x.cur_vel * flip), plans * flip,
+            fut_xy * flip)
+
+
 def _resume(path: Path, cfg: TrainConfig, model: HGT, opt) -> tuple[int, list, float]:
     """Load ``last.pt`` into model and optimiser -> (next epoch, history, best validation)."""
     _m, config, blob = checkpoint.load(path)
@@ -94,6 +101,11 @@ def train(cfg: TrainConfig, resume: bool = True, progress: bool = True) -> Path:
     torch.set_num_threads(cfg.num_threads)
     torch.manual_seed(cfg.seed)
     rng = torch.Generator().manual_seed(cfg.seed)
+    if cfg.record_sumocfg and cfg.data_kind == "sumo":
+        from sumo_ai2.sim.record import record_if_missing  # libsumo only when a recording is asked for
+
+        record_if_missing(Path(cfg.data_path), Path(cfg.record_sumocfg), cfg.record_duration_s, cfg.record_seed,
+                          progress=progress)
     table = load_table(cfg.data_kind, cfg.data_path)
     train_set = scene_set(frame_slice(table, cfg.train_frames), cfg.scenes, "training slice")
     val_set = scene_set(frame_slice(table, cfg.val_frames), cfg.scenes, "validation slice")
@@ -128,8 +140,11 @@ def train(cfg: TrainConfig, resume: bool = True, progress: bool = True) -> Path:
             mask, plan_valid = _dropout(x, rng, cfg.neighbour_dropout, cfg.host_dropout)
             use_true = torch.rand(len(idx), generator=rng) < cfg.true_plan_fraction
             plans = torch.where(use_true[:, None, None], true_plans[idx], rk4_plans[idx])
+            fut_xy = train_set.fut_xy[idx]
+            if cfg.flip_lateral and float(torch.rand((), generator=rng)) < cfg.flip_lateral:
+                x, plans, fut_xy = _mirror(x, plans, fut_xy)
             traj, logits, _ = model(x.hist_xy, x.hist_valid, mask, x.cur_vel, plans[:, None], plan_valid)
-            loss, parts = hgt_loss(traj[:, 0], logits[:, 0], train_set.fut_xy[idx], train_set.fut_valid[idx],
+            loss, parts = hgt_loss(traj[:, 0], logits[:, 0], fut_xy, train_set.fut_valid[idx],
                                    train_set.scored[idx] & mask, lam=cfg.lam, beta=cfg.beta,
                                    average=cfg.average)
             opt.zero_grad(set_to_none=True)

@@ -24,6 +24,11 @@ class TrainConfig:
         data_kind: trajectory loader (ngsim, highd, sumo).
         data_path: file or folder of trajectories; ``shipped:ngsim-dev`` for the packaged NGSIM dev data.
             A relative path is taken relative to the TOML file's folder.
+        record_sumocfg: with ``data_kind = "sumo"``, a SUMO scenario to record ``data_path`` from when that
+            file is missing (``[data] record_sumocfg``; relative to the TOML file's folder), so one
+            ``sumo-ai2 train`` command records and trains; empty: never record.
+        record_duration_s: simulated seconds to record.
+        record_seed: SUMO random seed of the recording.
         train_frames: [first, end) frame range used for training (10 Hz frames).
         val_frames: [first, end) frame range used to pick the best epoch (held out from training).
         scenes: keyword overrides of ``sumo_ai2.data.scenes.SceneConfig``.
@@ -41,6 +46,8 @@ class TrainConfig:
         beta: weight of the mode-probability cross-entropy term.
         neighbour_dropout: probability of removing each non-host agent from a training scene.
         host_dropout: probability of removing the host (and its plan) from a training scene.
+        flip_lateral: probability of mirroring a training mini-batch across the host's heading (y -> -y for
+            every position, velocity and plan), a left/right symmetry augmentation.
         max_train_scenes: random subset of training scenes per epoch (0 = all).
         seed: random seed.
         num_threads: torch CPU threads.
@@ -50,6 +57,9 @@ class TrainConfig:
 
     data_kind: str = "ngsim"
     data_path: str = SHIPPED_NGSIM
+    record_sumocfg: str = ""
+    record_duration_s: float = 600.0
+    record_seed: int = 7
     train_frames: tuple[int, int] = (0, 3000)
     val_frames: tuple[int, int] = (3000, 3300)
     scenes: dict = field(default_factory=dict)
@@ -61,22 +71,25 @@ class TrainConfig:
     lr: float = 1e-3
     weight_decay: float = 0.0
     lam: float = 1.0
-    average: Average = Average.PROBABILITY
+    average: Average = Average.MIXTURE
     beta: float = 1.0
     neighbour_dropout: float = 0.3
     host_dropout: float = 0.1
+    flip_lateral: float = 0.5
     max_train_scenes: int = 0
     seed: int = 0
     num_threads: int = 1
     out_dir: str = "runs/hgt"
 
     def __post_init__(self):
-        for name in ("true_plan_fraction", "neighbour_dropout", "host_dropout"):
+        for name in ("true_plan_fraction", "neighbour_dropout", "host_dropout", "flip_lateral"):
             if not 0.0 <= getattr(self, name) <= 1.0:
                 raise ValueError(f"{name} must be in [0, 1], got {getattr(self, name)}")
         for name in ("epochs", "batch_size", "num_threads"):
             if getattr(self, name) < 1:
                 raise ValueError(f"{name} must be >= 1, got {getattr(self, name)}")
+        if self.record_sumocfg and not self.record_duration_s > 0:
+            raise ValueError(f"record_duration_s must be > 0, got {self.record_duration_s}")
         if not self.lr > 0:
             raise ValueError(f"lr must be > 0, got {self.lr}")
 
@@ -90,7 +103,9 @@ class TrainConfig:
 
 
 _TRAIN_KEYS = {f.name for f in dataclasses.fields(TrainConfig)} - {"model", "scenes"}
-_DATA_KEYS = {"kind": "data_kind", "path": "data_path", "train_frames": "train_frames", "val_frames": "val_frames"}
+_DATA_KEYS = {"kind": "data_kind", "path": "data_path", "train_frames": "train_frames", "val_frames": "val_frames",
+              "record_sumocfg": "record_sumocfg", "record_duration_s": "record_duration_s",
+              "record_seed": "record_seed"}
 
 
 def apply_overrides(doc: dict, overrides: list[str]) -> dict:
@@ -131,7 +146,9 @@ def config_from_dict(doc: dict, base_dir: str = ".", where: str = "config") -> T
         defaults = TrainConfig()
         for key, value in kw.items():
             want = type(getattr(defaults, key))
-            if want in (int, float) and not isinstance(value, (int, float)) or isinstance(value, bool):
+            if want is bool and not isinstance(value, bool):
+                raise ValueError(f"{key} = {value!r} is not true/false")
+            if want in (int, float) and (isinstance(value, bool) or not isinstance(value, (int, float))):
                 raise ValueError(f"{key} = {value!r} is not a number")
             if want in (int, float):
                 kw[key] = want(value)
@@ -140,6 +157,8 @@ def config_from_dict(doc: dict, base_dir: str = ".", where: str = "config") -> T
     path = str(kw.get("data_path", SHIPPED_NGSIM))
     if path != SHIPPED_NGSIM and not os.path.isabs(path):
         kw["data_path"] = os.path.normpath(os.path.join(base_dir, path))
+    if kw.get("record_sumocfg") and not os.path.isabs(str(kw["record_sumocfg"])):
+        kw["record_sumocfg"] = os.path.normpath(os.path.join(base_dir, str(kw["record_sumocfg"])))
     out_dir = str(kw.get("out_dir", TrainConfig.out_dir))
     kw["out_dir"] = out_dir if os.path.isabs(out_dir) else os.path.normpath(os.path.join(base_dir, out_dir))
     try:

@@ -6,12 +6,9 @@ import argparse
 import sys
 from pathlib import Path
 
-from tqdm import tqdm
-
 from sumo_ai2.errors import UserError
-from sumo_ai2.sim.recorder import FRAME_DT_S, TrajectoryRecorder
-from sumo_ai2.sim.session import SumoSession
-from sumo_ai2.sim.state import FramePuller
+from sumo_ai2.sim.record import record_scenario
+from sumo_ai2.sim.recorder import FRAME_DT_S
 
 HELP = "run a SUMO scenario and record 10 Hz trajectories (trajectories/1 Parquet) for training"
 
@@ -38,17 +35,6 @@ def _check(args: argparse.Namespace) -> None:
 
 def run(args: argparse.Namespace) -> int:
     _check(args)
-    session = SumoSession(sumocfg=args.sumocfg, seed=args.seed, step_length_s=args.step_length)
-    source = f"sumo:{args.sumocfg.resolve()} seed={args.seed}"
-    steps = int(round(args.duration / args.step_length))
-    puller = FramePuller()
-    with session, TrajectoryRecorder(args.out, source) as recorder:
-        with tqdm(total=steps, unit="step", file=sys.stderr, desc="record") as bar:
-            for _ in range(steps):
-                session.step()
-                recorder.append(puller())
-                bar.update()
-                if session.min_expected_vehicles == 0:
-                    break
-    print(f"wrote {recorder.rows} rows to {args.out}", file=sys.stderr)
+    rows = record_scenario(args.sumocfg, args.duration, args.seed, args.out, args.step_length)
+    print(f"wrote {rows} rows to {args.out}", file=sys.stderr)
     return 0

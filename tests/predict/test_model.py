@@ -103,3 +103,44 @@ def test_anchor_priors_closed_form():
     expected = torch.tensor([[1.5, 2.0, 2.0], [2.0, 4.0, 10.0], [2.5, 6.0, 22.5]])
     assert torch.allclose(prior[0, 0, :, [9, 19, 49], 1], expected, atol=1e-5)
     assert torch.allclose(prior[..., 0], torch.zeros(()))
+
+
+def test_smooth_basis_is_orthonormal_and_starts_at_zero():
+    from sumo_ai2.predict.model import smooth_basis
+
+    b = smooth_basis(50, 6).double()
+    assert torch.allclose(b.T @ b / 50.0, torch.eye(6, dtype=torch.float64), atol=1e-5)
+    # the span is the polynomials tau .. tau^6 (no constant): t^2 on the grid is reproduced exactly
+    tau = torch.arange(1, 51, dtype=torch.float64) / 50.0
+    coef = torch.linalg.lstsq(b, tau**2).solution
+    assert torch.allclose(b @ coef, tau**2, atol=1e-6)
+    assert not torch.allclose(b @ torch.linalg.lstsq(b, torch.ones(50, dtype=torch.float64)).solution,
+                              torch.ones(50, dtype=torch.float64), atol=1e-2)  # a constant is not in the span
+
+
+def test_central_mode_is_the_weighted_mean_of_the_others():
+    torch.manual_seed(0)
+    model = HGT(HGTConfig(**{**TINY, "n_modes": 4}, central_mode=True)).eval()
+    hist, fut, vel = _scenes(s=2, n=3)
+    traj, logits, _ = _run(model, hist, torch.ones(2, 3, dtype=torch.bool), vel, fut[:, :1])
+    w = torch.softmax(logits[..., 1:], dim=-1)  # (S, B, N, 3)
+    ref = (w[..., None, None] * traj[..., 1:, :, :]).sum(-3)
+    assert torch.allclose(traj[..., 0, :, :], ref, atol=1e-5)
+
+
+def test_mixture_average_is_the_error_of_the_mean_path():
+    from sumo_ai2.predict.loss import Average
+
+    traj = torch.zeros(1, 2, 2, 50, 2)
+    traj[0, 1, 0, :, 0] = 2.0  # agent 1: modes at x = 2 and x = -2 for every step
+    traj[0, 1, 1, :, 0] = -2.0
+    logits = torch.zeros(1, 2, 2)
+    logits[0, 1] = torch.tensor([np.log(3.0), 0.0])  # p = (0.75, 0.25): mean path at x = 1
+    fut = torch.zeros(1, 2, 50, 2)
+    valid = torch.ones(1, 2, 50, dtype=torch.bool)
+    scored = torch.tensor([[False, True]])
+    _, parts = hgt_loss(traj, logits, fut, valid, scored, beta=0.0, average=Average.MIXTURE)
+    assert parts["average"] == pytest.approx(1.0)  # (0.75 * 2 - 0.25 * 2)^2
+    assert parts["best"] == pytest.approx(4.0)
+    _, parts = hgt_loss(traj, logits, fut, valid, scored, beta=0.0, average=Average.UNIFORM)
+    assert parts["average"] == pytest.approx(4.0)

@@ -112,3 +112,15 @@ def test_cli_record(scenario, tmp_path, capsys):
     assert b"seed=3" in pq.read_metadata(out).metadata[b"source"]
     assert main(["record", "--sumocfg", str(scenario["sumocfg"]), "--duration", "0", "--out", str(out)]) == 2
     assert "--duration" in capsys.readouterr().err
+
+
+def test_record_if_missing_records_once(scenario, tmp_path):
+    from sumo_ai2.sim.record import record_if_missing
+
+    out = tmp_path / "train.parquet"
+    record_if_missing(out, scenario["sumocfg"], 20.0, 3, progress=False)
+    assert load_simulated(out)["frame"].max() == 199
+    assert not (tmp_path / "train.parquet.partial").exists()
+    stamp = out.stat().st_mtime_ns
+    record_if_missing(out, scenario["sumocfg"], 20.0, 3, progress=False)  # present: not recorded again
+    assert out.stat().st_mtime_ns == stamp

@@ -1,0 +1,52 @@
+"""Run a SUMO scenario and record its 10 Hz trajectories: the loop behind ``sumo-ai2 record`` and the
+``[data] record`` option of ``sumo-ai2 train`` (which records the training table when it is missing)."""
+
+from __future__ import annotations
+
+import os
+import sys
+from pathlib import Path
+
+from tqdm import tqdm
+
+from sumo_ai2.sim.recorder import FRAME_DT_S, TrajectoryRecorder
+from sumo_ai2.sim.session import SumoSession
+from sumo_ai2.sim.state import FramePuller
+
+
+def record_scenario(sumocfg: Path, duration_s: float, seed: int, out: Path, step_length_s: float = FRAME_DT_S,
+                    progress: bool = True) -> int:
+    """Simulate ``duration_s`` seconds of ``sumocfg`` (stopping early when no vehicle remains) into ``out``.
+
+    Returns the number of rows written. Ctrl-C publishes the frames recorded so far (see
+    :class:`TrajectoryRecorder`).
+    """
+    session = SumoSession(sumocfg=sumocfg, seed=seed, step_length_s=step_length_s)
+    source = f"sumo:{Path(sumocfg).resolve()} seed={seed}"
+    steps = int(round(duration_s / step_length_s))
+    puller = FramePuller()
+    with session, TrajectoryRecorder(out, source) as recorder:
+        with tqdm(total=steps, unit="step", file=sys.stderr, desc="record", disable=not progress) as bar:
+            for _ in range(steps):
+                session.step()
+                recorder.append(puller())
+                bar.update()
+                if session.min_expected_vehicles == 0:
+                    break
+    return recorder.rows
+
+
+def record_if_missing(out: Path, sumocfg: Path, duration_s: float, seed: int, progress: bool = True) -> None:
+    """Record ``out`` unless it exists; an interrupted recording leaves no file at ``out`` (it is recorded to
+    a sibling ``.partial`` file and moved into place only when complete)."""
+    out = Path(out)
+    if out.exists():
+        return
+    partial = out.with_name(out.name + ".partial")
+    print(f"recording {out} from {sumocfg} ({duration_s:g} s, seed {seed})", file=sys.stderr)
+    try:
+        record_scenario(Path(sumocfg), duration_s, seed, partial, progress=progress)
+    except KeyboardInterrupt:
+        partial.unlink(missing_ok=True)
+        raise
+    os.replace(partial, out)
