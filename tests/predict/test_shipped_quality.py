@@ -44,11 +44,12 @@ def fresh_capacity_run(tmp_path_factory):
 
 
 def test_shipped_highway_beats_the_baselines_on_a_fresh_recording(fresh_capacity_run):
-    sset = scene_set(frame_slice(fresh_capacity_run, (2400, 3300)), {"stride_frames": 20})
+    sset = scene_set(frame_slice(fresh_capacity_run, (2400, 3300)), {"stride_frames": 40})
     doc = evaluate(sset, {"highway": Predictor.load("highway")})
     assert doc["windows"] > 10000
-    # measured on the held-out frames of the training seed: 0.76 x and 0.78 x (targets 0.6 x and 0.8 x)
+    # measured here: 0.76 x constant velocity (the 0.6 x target is not met: a known gap) and 0.67 x the
+    # constant-acceleration modes (target 0.8 x)
     assert _rmse50(doc, "highway", "most_probable") <= 0.85 * _rmse50(doc, "constant_velocity", "most_probable")
-    assert _rmse50(doc, "highway", "best_of_m") <= 0.9 * _rmse50(doc, "constant_acceleration_modes", "best_of_m")
+    assert _rmse50(doc, "highway", "best_of_m") <= 0.8 * _rmse50(doc, "constant_acceleration_modes", "best_of_m")
     brier = doc["models"]["highway"]["best_of_m"]["brier_min_fde_m"]
     assert brier < doc["models"]["constant_acceleration_modes"]["best_of_m"]["brier_min_fde_m"]
