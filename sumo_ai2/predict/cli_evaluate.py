@@ -21,6 +21,10 @@ def add_data_arguments(parser) -> None:
                         "(e.g. 3300:3900, the held-out slice of the NGSIM dev data)")
     parser.add_argument("--stride", type=int, default=5, metavar="FRAMES",
                         help="one scene per host every FRAMES frames (default 5)")
+    parser.add_argument("--radius", type=float, default=40.0, metavar="M",
+                        help="scene radius: neighbours within M metres of the host (default 40)")
+    parser.add_argument("--max-agents", type=int, default=9, metavar="N",
+                        help="agents per scene including the host, nearest first (default 9)")
     parser.add_argument("--num-threads", type=int, default=1, help="torch CPU threads (default 1)")
 
 
@@ -45,7 +49,8 @@ def load_scene_set(args):
     table = frame_slice(load_table(kind, path), parse_frames(args.frames))
     if args.stride < 1:
         raise UserError(f"--stride {args.stride}: must be >= 1")
-    return scene_set(table, {"stride_frames": args.stride}, where=args.data)
+    scenes = {"stride_frames": args.stride, "radius_m": args.radius, "max_agents": args.max_agents}
+    return scene_set(table, scenes, where=args.data)
 
 
 def add_arguments(parser) -> None:

@@ -135,10 +135,11 @@ def config_from_dict(doc: dict, base_dir: str = ".", where: str = "config") -> T
             raise UserError(f"{where}: unknown key train.{key}")
         kw[key] = value
     try:
-        if "host_plan" in kw:
-            kw["host_plan"] = HostPlan(kw["host_plan"])
-        if "average" in kw:
-            kw["average"] = Average(kw["average"])
+        for key, kind in (("host_plan", HostPlan), ("average", Average)):
+            if key in kw:
+                if kw[key] not in [k.value for k in kind]:
+                    raise ValueError(f"train.{key} = {kw[key]!r}: one of {', '.join(k.value for k in kind)}")
+                kw[key] = kind(kw[key])
         for key in ("train_frames", "val_frames"):
             if key in kw:
                 lo, hi = (int(v) for v in kw[key])

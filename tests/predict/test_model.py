@@ -29,10 +29,14 @@ def _run(model, hist, mask, vel, plan):
                  torch.ones(hist.shape[0], dtype=torch.bool))
 
 
+MART_LIKE = dict(encoder="mlp", pair_history=False, decoder_basis=0, central_mode=False)
+
+
+@pytest.mark.parametrize("variant", [{}, MART_LIKE])
 @pytest.mark.parametrize("interaction", list(Interaction))
-def test_padded_agent_does_not_change_real_outputs(interaction):
+def test_padded_agent_does_not_change_real_outputs(interaction, variant):
     torch.manual_seed(0)
-    model = HGT(HGTConfig(**TINY, interaction=interaction)).eval()
+    model = HGT(HGTConfig(**TINY, **variant, interaction=interaction)).eval()
     hist, fut, vel = _scenes()
     mask = torch.ones(4, 5, dtype=torch.bool)
     mask[:, 3:] = False

@@ -44,6 +44,10 @@ def test_config_and_overrides(tmp_path):
     assert cfg.model.interaction is Interaction.GRAPH and cfg.epochs == 3 and cfg.lr == 0.01
     assert cfg.model.n_modes == 2 and cfg.train_frames == (1000, 1300) and cfg.scenes == {"stride_frames": 10}
     assert cfg.host_plan.value == "kinematic"
+    cfg = load_config(_write(tmp_path), ["model.pair_history=false", "train.flip_lateral=0.25",
+                                         "data.record_sumocfg=\"s.sumocfg\"", "train.average=uniform"])
+    assert cfg.model.pair_history is False and cfg.flip_lateral == 0.25 and cfg.average.value == "uniform"
+    assert cfg.record_sumocfg == str(tmp_path / "s.sumocfg")  # relative to the TOML file's folder
 
 
 @pytest.mark.parametrize("override, match", [
@@ -98,6 +102,11 @@ def test_train_resume_evaluate_tables(tmp_path, capsys):
     (["model.n_heads=3"], "multiple of n_heads"),
     (["train.neighbour_dropout=1.5"], "neighbour_dropout"),
     (["train.epochs=0"], "epochs"),
+    (["train.flip_lateral=2"], "flip_lateral"),
+    (["train.ce=yes"], "train.ce"),
+    (["model.encoder=lstm"], "encoder"),
+    (["model.decoder_basis=60"], "decoder_basis"),
+    (["train.average=median"], "average"),
 ])
 def test_bad_model_values_raise_user_error(tmp_path, override, match):
     with pytest.raises(UserError, match=match):
