@@ -25,6 +25,7 @@ from sumo_ai2.analysis.selection import HostSelector
 from sumo_ai2.analysis.step import DT_S, analyse
 from sumo_ai2.analysis.sumo_ssm import compare_following, ssm_device_args
 from sumo_ai2.dynamics.grade import GradeProfile
+from sumo_ai2.interrupt import StopRequest
 from sumo_ai2.sim.grade import GradeMap, grade_ahead_of
 from sumo_ai2.sim.history import HistoryBuffer, HistoryField
 from sumo_ai2.sim.session import SumoSession
@@ -101,13 +102,15 @@ def _analysis_step(frame, history, selector, predictor, grade_map, cfg, tracker,
                              [frame.lane_id[h] for h in hosts], ttc, p_exp)
 
 
-def _loop(session, scenario, cfg, grade_map, predictor, selector, tracker, outputs, critical, state, progress):
+def _loop(session, scenario, cfg, grade_map, predictor, selector, tracker, outputs, critical, state, progress,
+          stop: StopRequest):
     history = HistoryBuffer(1024, HISTORY_STEPS)
     puller = FramePuller()
     every = max(1, int(round(cfg.interval_s / DT_S)))
     n_steps = int(round((cfg.warmup_s + scenario.duration_s) / DT_S))
     previous: set[str] = set()
     for _ in range(n_steps):
+        stop.check()  # a Ctrl-C stops here, between steps, never inside SUMO, torch or a file write
         t = session.step()
         frame = puller()
         history.update(frame)
@@ -135,7 +138,8 @@ def run_scenario(scenario: Scenario, out_dir: Path, predictor, progress=None,
     and summary.json gets the agreement of our traditional TTC with SUMO's on following conflicts.
 
     ``progress`` is called with the simulated time after every SUMO step (e.g. a tqdm update).
-    KeyboardInterrupt stops the run cleanly: files are closed and summary.json says ``complete: false``.
+    Ctrl-C stops the run cleanly after the current step (:class:`~sumo_ai2.interrupt.StopRequest`; a second
+    Ctrl-C aborts at once): files are closed and summary.json says ``complete: false``.
     """
     cfg = scenario.analysis
     state = RunState()
@@ -147,13 +151,13 @@ def run_scenario(scenario: Scenario, out_dir: Path, predictor, progress=None,
     critical = _Critical(cfg.critical_pairs)
     selector = HostSelector(cfg.hosts, scenario.seed)
     error: BaseException | None = None
-    with session:  # a SUMO input error raises here, before any output file exists
+    with StopRequest() as stop, session:  # a SUMO input error raises here, before any output file exists
         grade_map = GradeMap(session.net_file)
         outputs.set_network(session.net_file)
         outputs.open(state)
         try:
             _loop(session, scenario, cfg, grade_map, predictor, selector, tracker, outputs, critical, state,
-                  progress)
+                  progress, stop)
         except KeyboardInterrupt:
             state.interrupted = "interrupted by the user"
         except BaseException as exc:  # still close every file below, then re-raise

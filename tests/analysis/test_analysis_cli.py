@@ -1,12 +1,14 @@
 """`sumo-ai2 run` as a user meets it: a user's own flat network, and Ctrl-C in the middle of a run."""
 
 import json
+import os
 import signal
 import subprocess
 import sys
 import time
 
 import pandas as pd
+import pytest
 from lxml import etree
 
 from sumo_ai2.paths import repo_root
@@ -49,3 +51,19 @@ def test_ctrl_c_leaves_valid_files_marked_incomplete(tmp_path):
     pd.read_parquet(out / "conflicts.parquet")
     assert (out / "report.html").stat().st_size > 0
     assert not list(out.glob(".*.tmp"))
+
+
+def test_stop_request_defers_the_first_ctrl_c_only():
+    from sumo_ai2.interrupt import StopRequest
+
+    before = signal.getsignal(signal.SIGINT)
+    with StopRequest() as stop:
+        os.kill(os.getpid(), signal.SIGINT)
+        time.sleep(0.05)  # the handler runs in the main thread between bytecodes
+        assert stop.requested
+        with pytest.raises(KeyboardInterrupt):
+            stop.check()
+        with pytest.raises(KeyboardInterrupt):  # the second Ctrl-C interrupts at once
+            os.kill(os.getpid(), signal.SIGINT)
+            time.sleep(0.05)
+    assert signal.getsignal(signal.SIGINT) is before
