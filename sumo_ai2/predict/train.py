@@ -35,10 +35,15 @@ def eval_behaviour(host_plan: HostPlan) -> Behaviour:
     return Behaviour.TRADITIONAL if host_plan is HostPlan.KINEMATIC else Behaviour.AVERAGE
 
 
+def eval_plans(cfg: TrainConfig, sset: SceneSet) -> torch.Tensor:
+    """The RK4 host plans (S, T_p, 2) of the behaviour the checkpoint is validated and evaluated with."""
+    rk4 = host_plans(sset.batch, [eval_behaviour(cfg.host_plan)], cfg.model.fut_steps)[:, 0]
+    return torch.as_tensor(rk4, dtype=torch.float32)
+
+
 def training_plans(cfg: TrainConfig, sset: SceneSet) -> tuple[torch.Tensor, torch.Tensor]:
     """Host plans the model may be conditioned on in training: (true future, RK4 plan), each (S, T_p, 2)."""
-    rk4 = host_plans(sset.batch, [eval_behaviour(cfg.host_plan)], cfg.model.fut_steps)[:, 0]
-    rk4 = torch.as_tensor(rk4, dtype=torch.float32)
+    rk4 = eval_plans(cfg, sset)
     if cfg.host_plan is HostPlan.KINEMATIC:
         return rk4, rk4
     return sset.host_fut_xy, rk4
@@ -110,8 +115,7 @@ def train(cfg: TrainConfig, resume: bool = True, progress: bool = True) -> Path:
     train_set = scene_set(frame_slice(table, cfg.train_frames), cfg.scenes, "training slice")
     val_set = scene_set(frame_slice(table, cfg.val_frames), cfg.scenes, "validation slice")
     true_plans, rk4_plans = training_plans(cfg, train_set)
-    val_plans = torch.as_tensor(host_plans(val_set.batch, [eval_behaviour(cfg.host_plan)],
-                                           cfg.model.fut_steps)[:, 0], dtype=torch.float32)
+    val_plans = eval_plans(cfg, val_set)
     print(f"train: {len(train_set)} scenes ({int(train_set.scored.sum())} scored agents), "
           f"validation: {len(val_set)} scenes", file=sys.stderr)
 

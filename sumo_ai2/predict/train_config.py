@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import dataclasses
 import os
+from functools import partial
 from dataclasses import dataclass, field
 
 from sumo_ai2.errors import UserError
@@ -120,6 +121,11 @@ def apply_overrides(doc: dict, overrides: list[str]) -> dict:
     return doc
 
 
+def _beside(base_dir: str, value: str) -> str:
+    """A path from the TOML file: absolute as given, relative to the file's folder otherwise."""
+    return value if os.path.isabs(value) else os.path.normpath(os.path.join(base_dir, value))
+
+
 def config_from_dict(doc: dict, base_dir: str = ".", where: str = "config") -> TrainConfig:
     """A parsed TOML document -> :class:`TrainConfig`; unknown sections or keys raise UserError."""
     unknown = set(doc) - {"data", "scenes", "model", "train"}
@@ -155,13 +161,13 @@ def config_from_dict(doc: dict, base_dir: str = ".", where: str = "config") -> T
                 kw[key] = want(value)
     except (ValueError, TypeError) as exc:
         raise UserError(f"{where}: bad value ({exc})") from None
+    beside_toml = partial(_beside, base_dir)
     path = str(kw.get("data_path", SHIPPED_NGSIM))
-    if path != SHIPPED_NGSIM and not os.path.isabs(path):
-        kw["data_path"] = os.path.normpath(os.path.join(base_dir, path))
-    if kw.get("record_sumocfg") and not os.path.isabs(str(kw["record_sumocfg"])):
-        kw["record_sumocfg"] = os.path.normpath(os.path.join(base_dir, str(kw["record_sumocfg"])))
-    out_dir = str(kw.get("out_dir", TrainConfig.out_dir))
-    kw["out_dir"] = out_dir if os.path.isabs(out_dir) else os.path.normpath(os.path.join(base_dir, out_dir))
+    if path != SHIPPED_NGSIM:
+        kw["data_path"] = beside_toml(path)
+    if kw.get("record_sumocfg"):
+        kw["record_sumocfg"] = beside_toml(str(kw["record_sumocfg"]))
+    kw["out_dir"] = beside_toml(str(kw.get("out_dir", TrainConfig.out_dir)))
     try:
         model = model_config_from_dict(doc.get("model", {}), f"{where} [model]")
     except TypeError as exc:

@@ -56,6 +56,17 @@ def test_config_and_overrides(tmp_path):
     (["train.epochs=many"], "epochs"),
     (["model.interaction=star"], "interaction"),
     (["epochs=3"], "section.key=value"),
+    (["model.d_model=wide"], "d_model"),
+    (["model.n_modes=2.5"], "whole number"),
+    (["model.relative_attention=3"], "true/false"),
+    (["model.n_heads=3"], "multiple of n_heads"),
+    (["train.neighbour_dropout=1.5"], "neighbour_dropout"),
+    (["train.epochs=0"], "epochs"),
+    (["train.flip_lateral=2"], "flip_lateral"),
+    (["train.ce=yes"], "train.ce"),
+    (["model.encoder=lstm"], "encoder"),
+    (["model.decoder_basis=60"], "decoder_basis"),
+    (["train.average=median"], "average"),
 ])
 def test_bad_config_values_raise_user_error(tmp_path, override, match):
     with pytest.raises(UserError, match=match):
@@ -93,21 +104,3 @@ def test_train_resume_evaluate_tables(tmp_path, capsys):
                  "--checkpoint", str(tmp_path / "tiny.pt"), "--deterministic", str(tmp_path / "tiny.pt")]) == 0
     text = capsys.readouterr().out
     assert "| Self-Prediction |" in text and "HGT-Deterministic" in text
-
-
-@pytest.mark.parametrize("override, match", [
-    (["model.d_model=wide"], "d_model"),
-    (["model.n_modes=2.5"], "whole number"),
-    (["model.relative_attention=3"], "true/false"),
-    (["model.n_heads=3"], "multiple of n_heads"),
-    (["train.neighbour_dropout=1.5"], "neighbour_dropout"),
-    (["train.epochs=0"], "epochs"),
-    (["train.flip_lateral=2"], "flip_lateral"),
-    (["train.ce=yes"], "train.ce"),
-    (["model.encoder=lstm"], "encoder"),
-    (["model.decoder_basis=60"], "decoder_basis"),
-    (["train.average=median"], "average"),
-])
-def test_bad_model_values_raise_user_error(tmp_path, override, match):
-    with pytest.raises(UserError, match=match):
-        load_config(_write(tmp_path), override)
