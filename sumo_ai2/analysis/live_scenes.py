@@ -15,6 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from sumo_ai2.arrays import wrap_angle
+from sumo_ai2.data.leaders import leader_features
 from sumo_ai2.data.scene_batch import SceneBatch
 from sumo_ai2.sim.neighbours import neighbours_within
 
@@ -52,9 +53,20 @@ def nearest_on_level(xyz_m: np.ndarray, hosts: np.ndarray, radius_m: float, dz_m
     return agents
 
 
+def frame_leaders(history: np.ndarray, valid: np.ndarray, length_m: np.ndarray, x_i: int, y_i: int, z_i: int,
+                  heading_i: int, speed_i: int) -> np.ndarray:
+    """Leader-chain features (V, LEAD_WIDTH) of every vehicle of the frame, from its history buffers (the same
+    definition as for the training tables, :mod:`sumo_ai2.data.leaders`)."""
+    now = history[:, -1]
+    lag = min(10, history.shape[1] - 1)
+    before = np.where(valid[:, -1 - lag], history[:, -1 - lag, speed_i], np.nan)
+    return leader_features(np.zeros(len(now), np.int64), now[:, x_i], now[:, y_i], now[:, z_i], now[:, heading_i],
+                           now[:, speed_i], before, np.asarray(length_m, float))
+
+
 def build_live_scenes(history: np.ndarray, valid: np.ndarray, size_m: np.ndarray, ids: tuple[str, ...],
                       agents: np.ndarray, x_i: int, y_i: int, heading_i: int, speed_i: int,
-                      frame_index: int, fut_steps: int = 50) -> LiveScenes:
+                      frame_index: int, fut_steps: int = 50, lead_feat: np.ndarray | None = None) -> LiveScenes:
     """Gather and transform histories into scenes.
 
     Args:
@@ -62,6 +74,7 @@ def build_live_scenes(history: np.ndarray, valid: np.ndarray, size_m: np.ndarray
         size_m: (V, 2) [length, width]. ids: (V,) vehicle ids. agents: (S, N) from :func:`nearest_on_level`.
         x_i, y_i, heading_i, speed_i: indices of those fields along F.
         frame_index: 10 Hz frame number of t0 (for ``SceneBatch.t0_frame``).
+        lead_feat: (V, LEAD_WIDTH) leader-chain features of every vehicle (:func:`frame_leaders`), or None.
     """
     s, n = agents.shape
     mask = agents >= 0
@@ -87,5 +100,6 @@ def build_live_scenes(history: np.ndarray, valid: np.ndarray, size_m: np.ndarray
         size_m=np.where(mask[..., None], size_m[safe], 0.0).astype(np.float32),
         origin_xy=origin.astype(np.float64), origin_heading_rad=h0.astype(np.float64),
         track_ids=np.where(mask, id_arr[safe], ""), t0_frame=np.full(s, frame_index, np.int64),
+        lead_feat=None if lead_feat is None else np.where(mask[..., None], lead_feat[safe], 0.0).astype(np.float32),
     )
     return LiveScenes(batch, agents, hist)

@@ -18,7 +18,7 @@ import numpy as np
 
 from sumo_ai2.analysis import observe
 from sumo_ai2.analysis.events import EventTracker
-from sumo_ai2.analysis.live_scenes import build_live_scenes, nearest_on_level
+from sumo_ai2.analysis.live_scenes import build_live_scenes, frame_leaders, nearest_on_level
 from sumo_ai2.analysis.outputs import RunOutputs
 from sumo_ai2.analysis.scenario import Scenario
 from sumo_ai2.analysis.selection import HostSelector
@@ -80,9 +80,11 @@ def _analysis_step(frame, history, selector, predictor, grade_map, cfg, tracker,
         return
     agents = nearest_on_level(frame.xyz_m, hosts, cfg.radius_m, cfg.dz_max_m, cfg.max_ambient)
     size = np.column_stack([frame.length_m, frame.width_m])
+    lead = frame_leaders(states, valid, frame.length_m, HistoryField.X_M, HistoryField.Y_M, HistoryField.Z_M,
+                         HistoryField.HEADING_RAD, HistoryField.SPEED_MPS)
     scenes = build_live_scenes(states, valid, size, frame.ids, agents, HistoryField.X_M, HistoryField.Y_M,
                                HistoryField.HEADING_RAD, HistoryField.SPEED_MPS,
-                               int(round(frame.time_s / DT_S)))
+                               int(round(frame.time_s / DT_S)), lead_feat=lead)
     host_ids = [frame.ids[h] for h in hosts]
     grade = GradeProfile(1.0, grade_ahead_of(grade_map, host_ids, horizon_m=400.0, step_m=1.0))
     res = analyse(scenes, scenes.history[:, 0, :, HistoryField.SLOPE_RAD], predictor, cfg, grade=grade)

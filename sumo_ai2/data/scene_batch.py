@@ -15,9 +15,11 @@ from pathlib import Path
 
 import numpy as np
 
+from sumo_ai2.data.leaders import LEAD_WIDTH
 from sumo_ai2.errors import UserError
 
 _FORMAT = "scenes/1"
+_OPTIONAL = ("lead_feat",)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -37,6 +39,8 @@ class SceneBatch:
         origin_heading_rad: (S,) float64 world heading of the host at t0 [rad].
         track_ids: (S, N) object (str) track ids, ``""`` for empty slots.
         t0_frame: (S,) int64 frame index of t0.
+        lead_feat: (S, N, LEAD_WIDTH) float32 leader-chain features of each agent at t0
+            (:mod:`sumo_ai2.data.leaders`), or None (then the predictor sees "no leader").
     """
 
     hist_xy: np.ndarray
@@ -51,6 +55,7 @@ class SceneBatch:
     origin_heading_rad: np.ndarray
     track_ids: np.ndarray
     t0_frame: np.ndarray
+    lead_feat: np.ndarray | None = None
 
     def __post_init__(self) -> None:
         s, n, h, _ = self.hist_xy.shape
@@ -60,6 +65,8 @@ class SceneBatch:
             "agent_speed_mps": (s, n, h), "agent_heading_rad": (s, n, h), "size_m": (s, n, 2),
             "origin_xy": (s, 2), "origin_heading_rad": (s,), "track_ids": (s, n), "t0_frame": (s,),
         }
+        if self.lead_feat is not None:
+            expected["lead_feat"] = (s, n, LEAD_WIDTH)
         for name, shape in expected.items():
             if getattr(self, name).shape != shape:
                 raise ValueError(f"SceneBatch.{name} has shape {getattr(self, name).shape}, expected {shape}")
@@ -85,22 +92,22 @@ class SceneBatch:
         if isinstance(idx, slice):
             idx = np.arange(len(self))[idx]
         idx = np.asarray(idx)
-        return SceneBatch(**{f.name: getattr(self, f.name)[idx] for f in dataclasses.fields(self)})
+        return SceneBatch(**{f.name: None if getattr(self, f.name) is None else getattr(self, f.name)[idx]
+                             for f in dataclasses.fields(self)})
 
     @staticmethod
     def concat(batches: list[SceneBatch]) -> SceneBatch:
         """One batch holding the scenes of ``batches`` in order (same N, H, F)."""
         if not batches:
             raise ValueError("SceneBatch.concat needs at least one batch")
-        return SceneBatch(**{
-            f.name: np.concatenate([getattr(b, f.name) for b in batches], axis=0)
-            for f in dataclasses.fields(SceneBatch)
-        })
+        parts = {f.name: [getattr(b, f.name) for b in batches] for f in dataclasses.fields(SceneBatch)}
+        return SceneBatch(**{name: None if any(v is None for v in values) else np.concatenate(values, axis=0)
+                             for name, values in parts.items()})
 
     def save_npz(self, path: str | os.PathLike) -> Path:
         """Write the batch to a compressed ``.npz`` (no pickles; ids as str arrays), atomically."""
         path = Path(path)
-        arrays = {f.name: getattr(self, f.name) for f in dataclasses.fields(self)}
+        arrays = {f.name: getattr(self, f.name) for f in dataclasses.fields(self) if getattr(self, f.name) is not None}
         arrays["track_ids"] = self.track_ids.astype(str)
         arrays["format"] = np.array(_FORMAT)
         fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp.npz", dir=path.parent)
@@ -120,10 +127,11 @@ class SceneBatch:
             with np.load(path, allow_pickle=False) as data:
                 if "format" not in data.files or str(data["format"]) != _FORMAT:
                     raise UserError(f"{path}: not a sumo-ai2 scene file (no format {_FORMAT!r})")
-                missing = [f.name for f in dataclasses.fields(SceneBatch) if f.name not in data.files]
+                missing = [f.name for f in dataclasses.fields(SceneBatch)
+                           if f.name not in data.files and f.name not in _OPTIONAL]
                 if missing:
                     raise UserError(f"{path}: scene file lacks array {missing[0]!r}")
-                arrays = {f.name: data[f.name] for f in dataclasses.fields(SceneBatch)}
+                arrays = {f.name: data[f.name] for f in dataclasses.fields(SceneBatch) if f.name in data.files}
         except FileNotFoundError:
             raise UserError(f"{path}: file not found") from None
         except (OSError, ValueError) as exc:

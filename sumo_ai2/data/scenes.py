@@ -21,6 +21,7 @@ import pandas as pd
 
 from sumo_ai2.arrays import wrap_angle
 from sumo_ai2.data.kinematics import segment_bounds
+from sumo_ai2.data.leaders import LEAD_WIDTH, leader_features
 from sumo_ai2.data.scene_batch import SceneBatch
 
 __all__ = ["SceneBatch", "SceneConfig", "build_scenes", "scored_mask"]
@@ -166,6 +167,7 @@ def build_scenes(
 
     ids = np.full((s_count, n), "", object)
     ids[pair_s, pair_n] = tracks[code[t0_rows]]
+    lead = _table_leaders(table, code, frame, np.unique(frame[hosts]), t0_rows)
     return SceneBatch(
         hist_xy=scatter(xy[:, :h], np.float32),
         hist_valid=scatter(hist_found, bool),
@@ -179,7 +181,21 @@ def build_scenes(
         origin_heading_rad=oh,
         track_ids=ids,
         t0_frame=frame[hosts].astype(np.int64),
+        lead_feat=scatter(lead, np.float32),
     )
+
+
+def _table_leaders(table: pd.DataFrame, code, frame, t0_frames, t0_rows) -> np.ndarray:
+    """Leader-chain features (P, LEAD_WIDTH) of rows ``t0_rows``, computed over every row of their frames."""
+    rows = np.nonzero(np.isin(frame, t0_frames))[0]
+    prev, had = _window_rows(code, frame, rows, np.array([-10]))
+    col = {c: table[c].to_numpy(np.float64) for c in ("x_m", "y_m", "z_m", "heading_rad", "speed_mps", "length_m")}
+    feats = leader_features(frame[rows], col["x_m"][rows], col["y_m"][rows], col["z_m"][rows],
+                            col["heading_rad"][rows], col["speed_mps"][rows],
+                            np.where(had[:, 0], col["speed_mps"][prev[:, 0]], np.nan), col["length_m"][rows])
+    where = np.full(len(frame), -1, np.int64)
+    where[rows] = np.arange(len(rows))
+    return feats[where[t0_rows]]
 
 
 def _window_rows(code, frame, t0_rows, offsets) -> tuple[np.ndarray, np.ndarray]:
@@ -215,6 +231,7 @@ def _empty(config: SceneConfig) -> SceneBatch:
         fut_valid=z((0, n, f), bool), agent_mask=z((0, n), bool), agent_speed_mps=z((0, n, h), np.float32),
         agent_heading_rad=z((0, n, h), np.float32), size_m=z((0, n, 2), np.float32),
         origin_xy=z((0, 2)), origin_heading_rad=z(0), track_ids=z((0, n), object), t0_frame=z(0, np.int64),
+        lead_feat=z((0, n, LEAD_WIDTH), np.float32),
     )
 
 

@@ -66,7 +66,7 @@ class Predictor:
             for lo in range(0, s, chunk):
                 sl = slice(lo, min(s, lo + chunk))
                 part = x.take(sl)
-                enc = self.model.encode(part.hist_xy, part.hist_valid, part.agent_mask, part.cur_vel)
+                enc = self.model.encode(part.hist_xy, part.hist_valid, part.agent_mask, part.cur_vel, lead=part.lead)
                 traj, logits = self.model.decode(enc, plans[sl], valid[sl])
                 trajs.append(traj.numpy())
                 probs.append(torch.softmax(logits, dim=-1).numpy())
@@ -78,11 +78,14 @@ class Predictor:
         traj, prob, inc = self.predict_tensors(scene_tensors(batch), host_plans_xy)
         return PredictionResult(traj.astype(np.float64), prob.astype(np.float64), inc)
 
-    def self_predictor(self):
+    def self_predictor(self, host_lead=None):
         """A ``plan_host`` self-predictor: host history (..., T_h, 4) -> positions (..., T_p, 2).
 
         The host is put alone in a scene as an ordinary agent with no host plan (the "no host" embedding the
-        model learns through host dropout) and its most probable mode is returned.
+        model learns through host dropout) and its most probable mode is returned. ``host_lead``
+        (..., LEAD_WIDTH), the hosts' leader-chain features in the order of the histories (e.g.
+        ``batch.lead_feat[:, 0]``), lets a model trained with leader features see the host's leaders; without
+        it the host has none.
         """
 
         def predict(history: np.ndarray) -> np.ndarray:
@@ -91,9 +94,11 @@ class Predictor:
             flat = hist.reshape(-1, *hist.shape[-2:])  # (K, T_h, 4)
             k = flat.shape[0]
             vel = np.stack([flat[:, -1, 3] * np.cos(flat[:, -1, 2]), flat[:, -1, 3] * np.sin(flat[:, -1, 2])], -1)
+            leaders = None if host_lead is None else torch.as_tensor(
+                np.asarray(host_lead, dtype=np.float32).reshape(k, 1, -1))
             x = SceneTensors(torch.as_tensor(flat[:, None, :, :2], dtype=torch.float32),
                              torch.ones(k, 1, flat.shape[1], dtype=torch.bool), torch.ones(k, 1, dtype=torch.bool),
-                             torch.as_tensor(vel[:, None], dtype=torch.float32))
+                             torch.as_tensor(vel[:, None], dtype=torch.float32), leaders)
             plans = np.zeros((k, 1, self.model.cfg.fut_steps, 2))
             traj, prob, _ = self.predict_tensors(x, plans, plan_valid=np.zeros(k, dtype=bool))
             best = prob[:, 0, 0].argmax(-1)

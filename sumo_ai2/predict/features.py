@@ -1,8 +1,8 @@
 """SceneBatch (numpy, from ``sumo_ai2.data.scenes``) -> the tensors the HGT consumes, and host plans.
 
-The model reads positions only (history x/y relative to the host at t0, host heading = +x); the current
-velocity of each agent, speed * (cos psi, sin psi) at t0, anchors the constant-velocity prior its decoder adds
-residuals to.
+The model reads positions (history x/y relative to the host at t0, host heading = +x) and, where its config
+asks for them, each agent's leader-chain features (:mod:`sumo_ai2.data.leaders`); the current velocity of each
+agent, speed * (cos psi, sin psi) at t0, anchors the constant-velocity prior its decoder adds residuals to.
 """
 
 from __future__ import annotations
@@ -25,9 +25,11 @@ class SceneTensors:
     hist_valid: torch.Tensor  # (S, N, T_h) bool
     agent_mask: torch.Tensor  # (S, N) bool
     cur_vel: torch.Tensor  # (S, N, 2) [m/s]
+    lead: torch.Tensor | None = None  # (S, N, LEAD_WIDTH) leader-chain features; None = no leader known
 
     def take(self, idx) -> "SceneTensors":
-        return SceneTensors(self.hist_xy[idx], self.hist_valid[idx], self.agent_mask[idx], self.cur_vel[idx])
+        return SceneTensors(self.hist_xy[idx], self.hist_valid[idx], self.agent_mask[idx], self.cur_vel[idx],
+                            None if self.lead is None else self.lead[idx])
 
 
 def current_velocity(speed_mps: np.ndarray, heading_rad: np.ndarray) -> np.ndarray:
@@ -47,6 +49,7 @@ def scene_tensors(batch) -> SceneTensors:
         hist_valid=torch.as_tensor(hist_valid),
         agent_mask=torch.as_tensor(np.asarray(batch.agent_mask, dtype=bool)),
         cur_vel=torch.as_tensor(vel, dtype=torch.float32),
+        lead=None if batch.lead_feat is None else torch.as_tensor(np.asarray(batch.lead_feat), dtype=torch.float32),
     )
 
 

@@ -23,6 +23,14 @@ teaching p_m, which the paper does not specify). Three averages are available:
   brier-minFDE 1.44 m; with the uniform or probability average the targets on best-of-M are missed).
 
 The best index is taken without gradient. Terms are averaged over scored agents.
+
+``centre_margin`` (delta, default 0; our choice, for models with a central mode 0): the cross-entropy target is
+argmin_m e_m (1 + delta [m >= 1]), so a spread mode is the target only when it beats the central mode by more
+than the factor 1 + delta; winner-takes-all still uses the plain argmin. Why: with delta = 0 a spread mode got
+the highest probability in 7.4 % of the held-out highway windows, where it scored 6.45 m against 5.55 m for
+mode 0 (most probable 2.83 m overall, mode 0 alone 2.69 m). The plain target asks "which mode will be
+closest", the most-probable-mode metric asks "which single guess is best in squared error", and that is the
+conditional mean, mode 0, unless another mode is clearly closer.
 """
 
 from __future__ import annotations
@@ -42,7 +50,7 @@ class Average(str, enum.Enum):
 
 
 def hgt_loss(traj, logits, fut_xy, fut_valid, scored, lam: float = 1.0, beta: float = 1.0,
-             average: Average = Average.MIXTURE):
+             average: Average = Average.MIXTURE, centre_margin: float = 0.0):
     """traj (S, N, M, T, 2) [m], logits (S, N, M), fut_xy (S, N, T, 2) [m], fut_valid (S, N, T), scored (S, N).
 
     Returns (total loss, dict of the three detached terms as floats).
@@ -67,6 +75,11 @@ def hgt_loss(traj, logits, fut_xy, fut_valid, scored, lam: float = 1.0, beta: fl
         mean_traj = (prob[..., None, None] * traj[sel]).sum(1)  # (K, T, 2) probability-weighted mean path
         wk = w[sel]
         avg = ((((mean_traj - fut_xy[sel]) ** 2).sum(-1) * wk).sum(-1) / wk.sum(-1).clamp(min=1.0)).mean()
-    ce = F.cross_entropy(logits, idx.detach())
+    target = idx
+    if centre_margin:
+        scale = torch.ones(mse.shape[-1], dtype=mse.dtype)
+        scale[1:] += centre_margin
+        target = (mse.detach() * scale).argmin(-1)
+    ce = F.cross_entropy(logits, target.detach())
     total = best + lam * avg + beta * ce
     return total, {"best": float(best.detach()), "average": float(avg.detach()), "ce": float(ce.detach())}

@@ -27,6 +27,10 @@ Pipeline for S scenes of N agents (padded; ``agent_mask`` marks real ones), hist
    shrinking the others.
 6. With ``pair_history`` the pair terms of the relative attention also see the displacement of agent j
    minus that of agent i over the last 1 s and 2 s (how a gap has been closing), not only the state at t0.
+7. With ``leader_features`` each agent's leader-chain features (:mod:`sumo_ai2.data.leaders`: gap, relative
+   speed and recent speed change of the first three vehicles ahead in its lane band, found among all vehicles
+   of the frame, not only the scene's) pass through an MLP and are added to n^(0). On the simulated highway the
+   leaders that matter are mostly outside the 40 m scene (only 35 % of scored agents have their leader in it).
 
 Everything before step 4 does not depend on the host plan, so ``encode`` runs once per scene and ``decode``
 once per behaviour hypothesis B.
@@ -41,6 +45,8 @@ from dataclasses import dataclass
 import torch
 import torch.nn.functional as F
 from torch import nn
+
+from sumo_ai2.data.leaders import LEAD_WIDTH
 
 #: per-step input features: position relative to the agent's current position (2, m / 10), finite-difference
 #: velocity (2, m/s / 10), position in the scene frame (2, m / 50), valid flag (1).
@@ -79,6 +85,9 @@ class HGTConfig:
         dropout: dropout probability on the node features entering the decoder and on its hidden units.
         relative_attention: add a projection of each agent pair's relative position and velocity at t0 to
             the keys and values (an extension of the paper's attention; False gives the paper's equations).
+        leader_features: add an embedding of each agent's leader-chain features to n^(0) (step 7 of the module
+            docstring). False by default so that checkpoints saved before it existed load unchanged; the
+            shipped training configs set it.
     """
 
     hist_steps: int = 30  # T_h, history frames
@@ -99,6 +108,7 @@ class HGTConfig:
     pair_history: bool = True  # pair terms also see the relative displacement over the last 1 s and 2 s
     decoder_basis: int = 6  # K smooth basis functions per axis for the residuals; 0: free (T_p, 2) residuals
     central_mode: bool = True  # mode 0 is the probability-weighted mean of modes 1..M-1
+    leader_features: bool = False  # add an embedding of each agent's leader chain to n^(0)
 
     def __post_init__(self):
         for name in ("hist_steps", "fut_steps", "d_model", "d_ffn", "n_heads", "n_layers", "n_modes",
@@ -333,6 +343,8 @@ class HGT(nn.Module):
         self.layers = nn.ModuleList(HGTLayer(cfg) for _ in range(cfg.n_layers))
         if cfg.relative_attention:
             self.pair = nn.Sequential(nn.Linear(8 if cfg.pair_history else 4, cfg.d_model), nn.ReLU(), nn.Linear(cfg.d_model, cfg.d_model))
+        if cfg.leader_features:
+            self.lead_in = nn.Sequential(nn.Linear(LEAD_WIDTH, cfg.d_model), nn.ReLU(), nn.Linear(cfg.d_model, cfg.d_model))
         self.plan = PlanEmbedding(cfg)
         self.heads = DecoderHeads(cfg)
         self.register_buffer("t_s", cfg.dt_s * torch.arange(1, cfg.fut_steps + 1, dtype=torch.float32),
@@ -349,12 +361,20 @@ class HGT(nn.Module):
         s_m = torch.where(t < t_stop, v0 * t + 0.5 * a * t**2, v0**2 / (2 * (-a).clamp(min=1e-6)))  # (S,N,M,T)
         return cur_xy[:, :, None, None, :] + s_m[..., None] * u[:, :, None, None, :]
 
-    def encode(self, hist_xy, hist_valid, agent_mask, cur_vel) -> Encoded:
-        """hist_xy (S, N, T_h, 2) [m], hist_valid (S, N, T_h), agent_mask (S, N), cur_vel (S, N, 2) [m/s]."""
+    def encode(self, hist_xy, hist_valid, agent_mask, cur_vel, lead=None) -> Encoded:
+        """hist_xy (S, N, T_h, 2) [m], hist_valid (S, N, T_h), agent_mask (S, N), cur_vel (S, N, 2) [m/s],
+        lead (S, N, LEAD_WIDTH) leader-chain features or None (= no leader known; used with
+        ``leader_features``)."""
         real = agent_mask[:, :, None]
         valid = hist_valid & real
         feats = agent_features(hist_xy, valid, self.cfg.dt_s)
-        n0 = torch.where(real, self.encoder(feats), torch.zeros(()))  # (S, N, d)
+        n0 = self.encoder(feats)
+        if self.cfg.leader_features:
+            if lead is None:
+                lead = torch.zeros(*agent_mask.shape, LEAD_WIDTH)
+                lead[..., 0] = 0.46  # a car's length / 10 m
+            n0 = n0 + self.lead_in(lead)
+        n0 = torch.where(real, n0, torch.zeros(()))  # (S, N, d)
         incidence = infer_incidence(n0, agent_mask, self.cfg.tau)
         eye = torch.eye(n0.shape[1], dtype=torch.bool)
         if self.cfg.interaction is Interaction.HYPERGRAPH:
@@ -389,7 +409,7 @@ class HGT(nn.Module):
             traj = torch.cat([centre, traj[..., 1:, :, :]], dim=-3)
         return traj, logits
 
-    def forward(self, hist_xy, hist_valid, agent_mask, cur_vel, plan_xy, plan_valid):
-        enc = self.encode(hist_xy, hist_valid, agent_mask, cur_vel)
+    def forward(self, hist_xy, hist_valid, agent_mask, cur_vel, plan_xy, plan_valid, lead=None):
+        enc = self.encode(hist_xy, hist_valid, agent_mask, cur_vel, lead)
         traj, logits = self.decode(enc, plan_xy, plan_valid)
         return traj, logits, enc.incidence

@@ -59,7 +59,7 @@ def validate(model: HGT, sset: SceneSet, plans: torch.Tensor, chunk: int = 256) 
             sl = slice(lo, lo + chunk)
             x = sset.x.take(sl)
             traj, logits, _ = model(x.hist_xy, x.hist_valid, x.agent_mask, x.cur_vel, plans[sl][:, None],
-                                    torch.ones(x.hist_xy.shape[0], dtype=torch.bool))
+                                    torch.ones(x.hist_xy.shape[0], dtype=torch.bool), lead=x.lead)
             sel = sset.scored[sl]
             end = traj[:, 0, :, :, -1][sel]  # (K, M, 2)
             truth = sset.fut_xy[sl][:, :, -1][sel]  # (K, 2)
@@ -81,9 +81,10 @@ def _dropout(x, rng: torch.Generator, p_agent: float, p_host: float):
 
 
 def _mirror(x, plans, fut_xy):
-    """Mirror scenes across the host's heading: y -> -y in positions, velocities, plans and futures."""
+    """Mirror scenes across the host's heading: y -> -y in positions, velocities, plans and futures (the
+    leader-chain features hold no signed lateral quantity and stay)."""
     flip = torch.tensor([1.0, -1.0])
-    return (SceneTensors(x.hist_xy * flip, x.hist_valid, x.agent_mask, x.cur_vel * flip), plans * flip,
+    return (SceneTensors(x.hist_xy * flip, x.hist_valid, x.agent_mask, x.cur_vel * flip, x.lead), plans * flip,
             fut_xy * flip)
 
 
@@ -147,10 +148,10 @@ def train(cfg: TrainConfig, resume: bool = True, progress: bool = True) -> Path:
             fut_xy = train_set.fut_xy[idx]
             if cfg.flip_lateral and float(torch.rand((), generator=rng)) < cfg.flip_lateral:
                 x, plans, fut_xy = _mirror(x, plans, fut_xy)
-            traj, logits, _ = model(x.hist_xy, x.hist_valid, mask, x.cur_vel, plans[:, None], plan_valid)
+            traj, logits, _ = model(x.hist_xy, x.hist_valid, mask, x.cur_vel, plans[:, None], plan_valid, lead=x.lead)
             loss, parts = hgt_loss(traj[:, 0], logits[:, 0], fut_xy, train_set.fut_valid[idx],
                                    train_set.scored[idx] & mask, lam=cfg.lam, beta=cfg.beta,
-                                   average=cfg.average)
+                                   average=cfg.average, centre_margin=cfg.centre_margin)
             opt.zero_grad(set_to_none=True)
             loss.backward()
             torch.nn.utils.clip_grad_norm_(model.parameters(), 5.0)

@@ -43,8 +43,11 @@ class TrainConfig:
         lr: Adam learning rate.
         weight_decay: Adam weight decay.
         lam: weight of the average-MSE term.
-        average: how that term weighs the modes (uniform or probability, see ``sumo_ai2.predict.loss``).
+        average: how that term weighs the modes (uniform, probability or mixture, see
+            ``sumo_ai2.predict.loss``).
         beta: weight of the mode-probability cross-entropy term.
+        centre_margin: a spread mode is the cross-entropy target only when its error is below that of the
+            central mode 0 divided by 1 + centre_margin (see ``sumo_ai2.predict.loss``; 0 = plain best mode).
         neighbour_dropout: probability of removing each non-host agent from a training scene.
         host_dropout: probability of removing the host (and its plan) from a training scene.
         flip_lateral: probability of mirroring a training mini-batch across the host's heading (y -> -y for
@@ -74,6 +77,7 @@ class TrainConfig:
     lam: float = 1.0
     average: Average = Average.MIXTURE
     beta: float = 1.0
+    centre_margin: float = 0.0
     neighbour_dropout: float = 0.3
     host_dropout: float = 0.1
     flip_lateral: float = 0.5
@@ -93,6 +97,8 @@ class TrainConfig:
             raise ValueError(f"record_duration_s must be > 0, got {self.record_duration_s}")
         if not self.lr > 0:
             raise ValueError(f"lr must be > 0, got {self.lr}")
+        if not self.centre_margin >= 0:
+            raise ValueError(f"centre_margin must be >= 0, got {self.centre_margin}")
 
     def to_dict(self) -> dict:
         d = {f.name: getattr(self, f.name) for f in dataclasses.fields(self)}

@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 import torch
 
+from sumo_ai2.data.leaders import LEAD_WIDTH
 from sumo_ai2.predict.loss import hgt_loss
 from sumo_ai2.predict.model import HGT, HGTConfig, Interaction, infer_incidence
 
@@ -24,15 +25,16 @@ def _scenes(s=4, n=5, seed=0, accel=None):
     return xy[:, :, :30], xy[:, :, 30:], vel
 
 
-def _run(model, hist, mask, vel, plan):
+def _run(model, hist, mask, vel, plan, lead=None):
     return model(hist, torch.ones(hist.shape[:3], dtype=torch.bool), mask, vel, plan,
-                 torch.ones(hist.shape[0], dtype=torch.bool))
+                 torch.ones(hist.shape[0], dtype=torch.bool), lead=lead)
 
 
 MART_LIKE = dict(encoder="mlp", pair_history=False, decoder_basis=0, central_mode=False)
+LEADERS = dict(leader_features=True)
 
 
-@pytest.mark.parametrize("variant", [{}, MART_LIKE])
+@pytest.mark.parametrize("variant", [{}, MART_LIKE, LEADERS])
 @pytest.mark.parametrize("interaction", list(Interaction))
 def test_padded_agent_does_not_change_real_outputs(interaction, variant):
     torch.manual_seed(0)
@@ -41,16 +43,36 @@ def test_padded_agent_does_not_change_real_outputs(interaction, variant):
     mask = torch.ones(4, 5, dtype=torch.bool)
     mask[:, 3:] = False
     plan = fut[:, :1, None, :, :].squeeze(2)  # (S, 1, T, 2): agent 0 is the host
-    traj1, logit1, inc1 = _run(model, hist, mask, vel, plan)
-    hist2, vel2 = hist.clone(), vel.clone()
+    lead = torch.rand(4, 5, LEAD_WIDTH)
+    traj1, logit1, inc1 = _run(model, hist, mask, vel, plan, lead)
+    hist2, vel2, lead2 = hist.clone(), vel.clone(), lead.clone()
     hist2[:, 3:] = 1e4 * torch.randn_like(hist2[:, 3:])
     hist2[:, 4, 5] = float("nan")
     vel2[:, 3:] = -50.0
-    traj2, logit2, inc2 = _run(model, hist2, mask, vel2, plan)
+    lead2[:, 3:] = 1e3
+    traj2, logit2, inc2 = _run(model, hist2, mask, vel2, plan, lead2)
     assert torch.allclose(traj1[:, :, :3], traj2[:, :, :3], atol=1e-5)
     assert torch.allclose(logit1[:, :, :3], logit2[:, :, :3], atol=1e-5)
     assert torch.equal(inc1, inc2)
     assert not inc1[:, 3:].any() and not inc1[:, :, 3:].any()
+
+
+def test_leader_features_reach_the_agent_they_belong_to_only_with_the_option():
+    torch.manual_seed(0)
+    hist, fut, vel = _scenes(s=2, n=3)
+    mask = torch.ones(2, 3, dtype=torch.bool)
+    plan = fut[:, :1]
+    lead = torch.rand(2, 3, LEAD_WIDTH)
+    lead2 = lead.clone()
+    lead2[:, 2] += 1.0
+    with_leaders = HGT(HGTConfig(**TINY, leader_features=True)).eval()
+    a, _, _ = _run(with_leaders, hist, mask, vel, plan, lead)
+    b, _, _ = _run(with_leaders, hist, mask, vel, plan, lead2)
+    assert not torch.allclose(a[:, :, 2], b[:, :, 2])  # agent 2's own prediction moves
+    without = HGT(HGTConfig(**TINY)).eval()
+    a, _, _ = _run(without, hist, mask, vel, plan, lead)
+    b, _, _ = _run(without, hist, mask, vel, plan, lead2)
+    assert torch.equal(a, b)
 
 
 def test_shapes_and_probabilities_sum_to_one():
@@ -148,3 +170,22 @@ def test_mixture_average_is_the_error_of_the_mean_path():
     assert parts["best"] == pytest.approx(4.0)
     _, parts = hgt_loss(traj, logits, fut, valid, scored, beta=0.0, average=Average.UNIFORM)
     assert parts["average"] == pytest.approx(4.0)
+
+
+
+def test_centre_margin_makes_mode_zero_the_target_unless_clearly_beaten():
+    traj = torch.zeros(1, 2, 2, 50, 2)
+    traj[0, 1, 0, :, 0] = 1.2 ** 0.5  # mode 0: squared error 1.2; mode 1: 1.0 (the truth is x = 0)
+    traj[0, 1, 1, :, 0] = 1.0
+    logits = torch.zeros(1, 2, 2)
+    logits[0, 1] = torch.tensor([2.0, 0.0])
+    args = (traj, logits, torch.zeros(1, 2, 50, 2), torch.ones(1, 2, 50, dtype=torch.bool),
+            torch.tensor([[False, True]]))
+    _, plain = hgt_loss(*args, centre_margin=0.0)
+    _, margin = hgt_loss(*args, centre_margin=0.5)  # 1.0 * 1.5 > 1.2: mode 0 becomes the target
+    soft = np.log1p(np.exp(-2.0))
+    assert plain["ce"] == pytest.approx(2.0 + soft, rel=1e-5)  # target mode 1
+    assert margin["ce"] == pytest.approx(soft, rel=1e-5)  # target mode 0
+    assert plain["best"] == margin["best"] == pytest.approx(1.0)  # winner-takes-all keeps the plain argmin
+    _, beaten = hgt_loss(*args, centre_margin=0.1)  # 1.0 * 1.1 < 1.2: mode 1 still clearly better
+    assert beaten["ce"] == pytest.approx(2.0 + soft, rel=1e-5)
