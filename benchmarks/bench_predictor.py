@@ -33,7 +33,7 @@ def main() -> int:
     batch = build_scenes(table, SceneConfig(stride_frames=1, max_agents=9, radius_m=80.0))
     fullest = np.argsort(-batch.agent_mask.sum(1), kind="stable")[: args.scenes]  # the most crowded scenes
     batch = batch.take(np.sort(fullest))
-    helper = p.self_predictor(batch.lead_feat[:, 0])
+    helper = p.self_predictor(batch.host_lead_feat)
     out = {"scenes": len(batch), "mean_agents": float(batch.agent_mask.sum(1).mean()),
            "num_threads": args.num_threads, "checkpoint": args.checkpoint, "scenes_per_s": {}}
     p.predict(batch.take(np.arange(8)), host_plans(batch.take(np.arange(8)), [Behaviour.AVERAGE]))  # warm-up

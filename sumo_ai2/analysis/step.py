@@ -70,11 +70,6 @@ def host_plans(host_hist: np.ndarray, host_valid: np.ndarray, slope_hist: np.nda
                       history_grade_rad=np.nan_to_num(slope_hist), valid=host_valid)
 
 
-def _host_lead(batch):
-    """(S, LEAD_WIDTH) the hosts' leader-chain features, or None."""
-    return None if batch.lead_feat is None else batch.lead_feat[:, 0]
-
-
 def classic_measures(batch, lat_band_m: np.ndarray):
     """Constant-velocity TTC, DRAC and PET of host vs. each slot at t0 (scene frame). Returns 5 (S, N) arrays."""
     pos = batch.hist_xy[:, :, -1].astype(float)  # (S, N, 2)
@@ -116,7 +111,7 @@ def analyse(scenes, slope_hist: np.ndarray, predictor, config, grade=None) -> St
     batch = scenes.batch
     behaviours = tuple(config.behaviours)
     plans = host_plans(batch.host_hist_state, batch.hist_valid[:, 0], slope_hist, behaviours, grade,
-                       predictor.self_predictor(_host_lead(batch))
+                       predictor.self_predictor(batch.host_lead_feat)
                        if Behaviour.SELF_PREDICTION.value in behaviours else None)
     pred = predictor.predict(batch, plans[:, :, 1:, :2])
     prob = pred.prob / pred.prob.sum(axis=-1, keepdims=True)  # float32 softmax sums to 1 +- 1e-7

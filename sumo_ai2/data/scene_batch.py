@@ -77,6 +77,11 @@ class SceneBatch:
         return self.fut_xy[:, 0]
 
     @property
+    def host_lead_feat(self) -> np.ndarray | None:
+        """(S, LEAD_WIDTH) the hosts' leader-chain features (= ``lead_feat[:, 0]``), or None."""
+        return None if self.lead_feat is None else self.lead_feat[:, 0]
+
+    @property
     def host_hist_state(self) -> np.ndarray:
         """(S, H, 4) the host's history ``[x_m, y_m, heading_rad, speed_mps]`` in the scene frame."""
         return np.concatenate(

@@ -167,7 +167,7 @@ def build_scenes(
 
     ids = np.full((s_count, n), "", object)
     ids[pair_s, pair_n] = tracks[code[t0_rows]]
-    lead = _table_leaders(table, code, frame, np.unique(frame[hosts]), t0_rows)
+    lead = _table_leaders(table, code, frame, x, y, np.unique(frame[hosts]), t0_rows)
     return SceneBatch(
         hist_xy=scatter(xy[:, :h], np.float32),
         hist_valid=scatter(hist_found, bool),
@@ -185,12 +185,12 @@ def build_scenes(
     )
 
 
-def _table_leaders(table: pd.DataFrame, code, frame, t0_frames, t0_rows) -> np.ndarray:
+def _table_leaders(table: pd.DataFrame, code, frame, x, y, t0_frames, t0_rows) -> np.ndarray:
     """Leader-chain features (P, LEAD_WIDTH) of rows ``t0_rows``, computed over every row of their frames."""
     rows = np.nonzero(np.isin(frame, t0_frames))[0]
     prev, had = _window_rows(code, frame, rows, np.array([-10]))
-    col = {c: table[c].to_numpy(np.float64) for c in ("x_m", "y_m", "z_m", "heading_rad", "speed_mps", "length_m")}
-    feats = leader_features(frame[rows], col["x_m"][rows], col["y_m"][rows], col["z_m"][rows],
+    col = {c: table[c].to_numpy(np.float64) for c in ("z_m", "heading_rad", "speed_mps", "length_m")}
+    feats = leader_features(frame[rows], x[rows], y[rows], col["z_m"][rows],
                             col["heading_rad"][rows], col["speed_mps"][rows],
                             np.where(had[:, 0], col["speed_mps"][prev[:, 0]], np.nan), col["length_m"][rows])
     where = np.full(len(frame), -1, np.int64)

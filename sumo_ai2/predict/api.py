@@ -84,7 +84,7 @@ class Predictor:
         The host is put alone in a scene as an ordinary agent with no host plan (the "no host" embedding the
         model learns through host dropout) and its most probable mode is returned. ``host_lead``
         (..., LEAD_WIDTH), the hosts' leader-chain features in the order of the histories (e.g.
-        ``batch.lead_feat[:, 0]``), lets a model trained with leader features see the host's leaders; without
+        ``batch.host_lead_feat``), lets a model trained with leader features see the host's leaders; without
         it the host has none.
         """
 

@@ -28,8 +28,7 @@ def default_behaviour(predictor: Predictor) -> Behaviour:
 def model_forecasts(predictor: Predictor, sset: SceneSet, behaviour: Behaviour | None = None):
     """-> traj (K, M, T, 2), prob (K, M) of the scored agents under one host behaviour."""
     behaviour = Behaviour(behaviour) if behaviour is not None else default_behaviour(predictor)
-    lead = None if sset.batch.lead_feat is None else sset.batch.lead_feat[:, 0]
-    helper = predictor.self_predictor(lead) if behaviour is Behaviour.SELF_PREDICTION else None
+    helper = predictor.self_predictor(sset.batch.host_lead_feat) if behaviour is Behaviour.SELF_PREDICTION else None
     plans = host_plans(sset.batch, [behaviour], predictor.model.cfg.fut_steps, self_predictor=helper)
     traj, prob, _ = predictor.predict_tensors(sset.x, plans)
     sel = sset.scored.numpy()

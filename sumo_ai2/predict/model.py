@@ -1,4 +1,6 @@
-"""Hypergraph transformer (HGT) trajectory predictor (paper Section 3.2), in one file.
+"""Hypergraph transformer (HGT) trajectory predictor (paper Section 3.2): topology, layers and the whole model.
+
+The pieces live beside it: ``hgt_config`` (HGTConfig), ``encoders`` (F_NI), ``decoder`` (F_emb and the heads).
 
 Pipeline for S scenes of N agents (padded; ``agent_mask`` marks real ones), history T_h, future T_p:
 
@@ -38,7 +40,6 @@ once per behaviour hypothesis B.
 
 from __future__ import annotations
 
-import enum
 import math
 from dataclasses import dataclass
 
@@ -47,144 +48,11 @@ import torch.nn.functional as F
 from torch import nn
 
 from sumo_ai2.data.leaders import LEAD_WIDTH
+from sumo_ai2.predict.decoder import DecoderHeads, PlanEmbedding, smooth_basis
+from sumo_ai2.predict.encoders import _POS_SCALE_M, _REL_SCALE_M, _VEL_SCALE_MPS, GRUEncoder, HistoryEncoder, agent_features
+from sumo_ai2.predict.hgt_config import HGTConfig, Interaction
 
-#: per-step input features: position relative to the agent's current position (2, m / 10), finite-difference
-#: velocity (2, m/s / 10), position in the scene frame (2, m / 50), valid flag (1).
-N_FEATURES = 7
-_REL_SCALE_M = 10.0
-_VEL_SCALE_MPS = 10.0
-_POS_SCALE_M = 50.0
-
-
-class Interaction(str, enum.Enum):
-    """How agents exchange information."""
-
-    HYPERGRAPH = "hypergraph"  # the paper's hypergraph transformer
-    GRAPH = "graph"  # HGT-GNN ablation: attention along pairwise edges only
-
-
-@dataclass(frozen=True)
-class HGTConfig:
-    """Hyper-parameters of :class:`HGT`.
-
-    Attributes:
-        hist_steps: T_h, history frames (10 Hz).
-        fut_steps: T_p, predicted frames (10 Hz).
-        dt_s: frame period [s].
-        d_model: node and hyperedge feature size (d_n = d_e).
-        d_ffn: hidden size of the feed-forward blocks.
-        n_heads: attention heads.
-        n_layers: L, hypergraph-transformer layers.
-        n_modes: M, decoder heads (1 = HGT-Deterministic).
-        d_head_hidden: hidden size of each decoder head.
-        tau: cosine-similarity threshold of the topology inference.
-        interaction: hypergraph (HGT) or pairwise graph (HGT-GNN).
-        anchor_accel_mps2: A [m/s^2]; mode m starts from a constant-acceleration prior with acceleration
-            linspace(-A, A, M)[m] along the agent's current heading (stopping, not reversing); M = 1 gives the
-            constant-velocity prior.
-        dropout: dropout probability on the node features entering the decoder and on its hidden units.
-        relative_attention: add a projection of each agent pair's relative position and velocity at t0 to
-            the keys and values (an extension of the paper's attention; False gives the paper's equations).
-        leader_features: add an embedding of each agent's leader-chain features to n^(0) (step 7 of the module
-            docstring). False by default so that checkpoints saved before it existed load unchanged; the
-            shipped training configs set it.
-    """
-
-    hist_steps: int = 30  # T_h, history frames
-    fut_steps: int = 50  # T_p, predicted frames
-    dt_s: float = 0.1  # frame period [s]
-    d_model: int = 64  # node / hyperedge feature size
-    d_ffn: int = 128  # feed-forward hidden size
-    n_heads: int = 4  # attention heads
-    n_layers: int = 2  # hypergraph-transformer layers L
-    n_modes: int = 6  # decoder heads M
-    d_head_hidden: int = 128  # hidden size of each decoder head
-    tau: float = 0.5  # topology threshold on cosine similarity
-    interaction: Interaction = Interaction.HYPERGRAPH  # HGT or HGT-GNN
-    anchor_accel_mps2: float = 1.5  # mode m's prior accelerates at linspace(-A, A, M)[m] along the heading
-    dropout: float = 0.0  # dropout on node features and decoder hidden units (training only)
-    relative_attention: bool = True  # add pair (relative position / velocity) terms to keys and values
-    encoder: str = "gru"  # history encoder: "gru" or "mlp" (the flattened steps of MART)
-    pair_history: bool = True  # pair terms also see the relative displacement over the last 1 s and 2 s
-    decoder_basis: int = 6  # K smooth basis functions per axis for the residuals; 0: free (T_p, 2) residuals
-    central_mode: bool = True  # mode 0 is the probability-weighted mean of modes 1..M-1
-    leader_features: bool = False  # add an embedding of each agent's leader chain to n^(0)
-
-    def __post_init__(self):
-        for name in ("hist_steps", "fut_steps", "d_model", "d_ffn", "n_heads", "n_layers", "n_modes",
-                     "d_head_hidden"):
-            if getattr(self, name) < 1:
-                raise ValueError(f"{name} must be >= 1, got {getattr(self, name)}")
-        if self.d_model % self.n_heads:
-            raise ValueError(f"d_model ({self.d_model}) must be a multiple of n_heads ({self.n_heads})")
-        if self.encoder not in ("mlp", "gru"):
-            raise ValueError(f"encoder must be 'mlp' or 'gru', got {self.encoder!r}")
-        if not 0 <= self.decoder_basis <= self.fut_steps:
-            raise ValueError(f"decoder_basis must be in [0, fut_steps], got {self.decoder_basis}")
-        if not 0.0 <= self.dropout < 1.0:
-            raise ValueError(f"dropout must be in [0, 1), got {self.dropout}")
-
-
-def agent_features(hist_xy: torch.Tensor, hist_valid: torch.Tensor, dt_s: float) -> torch.Tensor:
-    """Per-step encoder input (S, N, T_h, N_FEATURES) from positions (S, N, T_h, 2) [m] and validity (S, N, T_h).
-
-    Invalid steps are zeroed (``torch.where``, so NaN or garbage in them cannot leak through).
-    """
-    valid = hist_valid[..., None]  # (S, N, T, 1)
-    xy = torch.where(valid, hist_xy, torch.zeros_like(hist_xy))
-    rel = torch.where(valid, xy - xy[..., -1:, :], torch.zeros_like(xy))
-    vel = torch.zeros_like(xy)
-    both = valid[..., 1:, :] & valid[..., :-1, :]
-    vel[..., 1:, :] = torch.where(both, (xy[..., 1:, :] - xy[..., :-1, :]) / dt_s, torch.zeros_like(rel[..., 1:, :]))
-    return torch.cat([rel / _REL_SCALE_M, vel / _VEL_SCALE_MPS, xy / _POS_SCALE_M, valid.to(xy.dtype)], dim=-1)
-
-
-def sinusoid(n_steps: int, dim: int) -> torch.Tensor:
-    """Sinusoidal time code (n_steps, dim) as in Vaswani et al. (2017)."""
-    pos = torch.arange(n_steps, dtype=torch.float32)[:, None]
-    freq = torch.exp(torch.arange(0, dim, 2, dtype=torch.float32) * (-math.log(10000.0) / dim))
-    code = torch.zeros(n_steps, dim)
-    code[:, 0::2] = torch.sin(pos * freq)
-    code[:, 1::2] = torch.cos(pos * freq)
-    return code
-
-
-class GRUEncoder(nn.Module):
-    """F_NI as a GRU: features (S, N, T_h, N_FEATURES) -> last hidden state n^(0) (S, N, d)."""
-
-    def __init__(self, cfg: HGTConfig):
-        super().__init__()
-        self.step_in = nn.Linear(N_FEATURES, cfg.d_model)
-        self.gru = nn.GRU(cfg.d_model, cfg.d_model, batch_first=True)
-
-    def forward(self, feats: torch.Tensor) -> torch.Tensor:
-        lead = feats.shape[:-2]
-        x = F.relu(self.step_in(feats.flatten(0, -3)))  # (S*N, T, d)
-        _, h = self.gru(x)
-        return h[-1].view(*lead, -1)
-
-
-def smooth_basis(n_steps: int, k: int) -> torch.Tensor:
-    """(n_steps, k) orthonormal columns spanning tau, tau^2, .., tau^k with tau = t / n_steps (zero at t = 0)."""
-    tau = torch.arange(1, n_steps + 1, dtype=torch.float64) / n_steps
-    mono = torch.stack([tau ** (i + 1) for i in range(k)], dim=-1)
-    q, _ = torch.linalg.qr(mono)
-    return (q * math.sqrt(n_steps)).to(torch.float32)  # columns of RMS 1, so coefficients are in metres
-
-
-class HistoryEncoder(nn.Module):
-    """F_NI: features (S, N, T_h, N_FEATURES) -> n^(0) (S, N, d)."""
-
-    def __init__(self, cfg: HGTConfig):
-        super().__init__()
-        self.step_in = nn.Linear(N_FEATURES, cfg.d_model)
-        self.step_mix = nn.Linear(cfg.d_model, cfg.d_model)
-        self.register_buffer("time_code", sinusoid(cfg.hist_steps, cfg.d_model), persistent=False)
-        self.out = nn.Linear(cfg.hist_steps * cfg.d_model, cfg.d_model)
-
-    def forward(self, feats: torch.Tensor) -> torch.Tensor:
-        h = F.relu(self.step_mix(F.relu(self.step_in(feats) + self.time_code)))  # (S, N, T, d)
-        return self.out(h.flatten(-2))  # (S, N, T*d) -> (S, N, d)
+__all__ = ["HGT", "HGTConfig", "Interaction", "Encoded", "infer_incidence", "smooth_basis"]
 
 
 def infer_incidence(n0: torch.Tensor, agent_mask: torch.Tensor, tau: float) -> torch.Tensor:
@@ -276,48 +144,6 @@ class HGTLayer(nn.Module):
             m = F.relu(self.msg(torch.cat([h, members], dim=-1)))
             h = self.ln_edge(h + self.edge_ffn(m))
         return n, h
-
-
-class PlanEmbedding(nn.Module):
-    """F_emb: host plan (S, B, T_p, 2) relative to agent positions (S, N, 2) -> Z (S, B, N, d)."""
-
-    def __init__(self, cfg: HGTConfig):
-        super().__init__()
-        self.mlp = nn.Sequential(nn.Linear(2 * cfg.fut_steps, cfg.d_ffn), nn.ReLU(), nn.Linear(cfg.d_ffn, cfg.d_model))
-        self.no_host = nn.Parameter(torch.zeros(cfg.d_model))
-
-    def forward(self, plan_xy, cur_xy, plan_valid):
-        rel = plan_xy[:, :, None] - cur_xy[:, None, :, None, :]  # (S, B, N, T, 2)
-        z = self.mlp(rel.flatten(-2) / _POS_SCALE_M)  # (S, B, N, d)
-        return torch.where(plan_valid[:, None, None, None], z, self.no_host)
-
-
-class DecoderHeads(nn.Module):
-    """M independent MLP heads: (..., 3d) -> residual trajectories (..., M, T_p, 2) and logits (..., M)."""
-
-    def __init__(self, cfg: HGTConfig):
-        super().__init__()
-        k = cfg.decoder_basis or cfg.fut_steps
-        d_in, hid, out = 3 * cfg.d_model, cfg.d_head_hidden, 2 * k + 1
-        self.fut_steps = cfg.fut_steps
-        if cfg.decoder_basis:
-            self.register_buffer("basis", smooth_basis(cfg.fut_steps, k), persistent=False)
-        else:
-            self.basis = None
-        self.drop = nn.Dropout(cfg.dropout)
-        self.w1 = nn.Parameter(torch.randn(cfg.n_modes, d_in, hid) / math.sqrt(d_in))
-        self.b1 = nn.Parameter(torch.zeros(cfg.n_modes, hid))
-        self.w2 = nn.Parameter(torch.randn(cfg.n_modes, hid, out) * 0.1 / math.sqrt(hid))
-        self.b2 = nn.Parameter(torch.zeros(cfg.n_modes, out))
-
-    def forward(self, x):
-        pre = torch.einsum("...i,mih->...mh", self.drop(x), self.w1) + self.b1
-        hidden = self.drop(F.relu(pre))  # (..., M, hid)
-        out = torch.einsum("...mh,mho->...mo", hidden, self.w2) + self.b2  # (..., M, 2*T_p + 1)
-        coef = out[..., :-1].unflatten(-1, (-1, 2))  # (..., M, K, 2)
-        if self.basis is not None:
-            coef = torch.einsum("tk,...kc->...tc", self.basis, coef)
-        return coef, out[..., -1]
 
 
 @dataclass
