@@ -7,6 +7,16 @@ the most probable mode.
 
 Ablation table (paper Table "abalation_test"): RMSE at 10..50 frames of HGT and of the HGT-GNN,
 HGT-Deterministic and HGT-Kinematic checkpoints, each with its default host plan, best-of-M and most probable.
+
+Host-plan response (:mod:`sumo_ai2.predict.plan_response`): how far each model moves the host's followers when
+its host plan brakes instead of keeping speed, i.e. whether the conditioning on the host plan is used.
+
+Seeds: every model option may be repeated (``--checkpoint A --checkpoint B --kinematic C --kinematic D``, e.g. the
+same recipe trained with ``--set train.seed=0,1,2``). A column is then the mean over its checkpoints of each
+RMSE, a "seed spread" table lists every checkpoint's RMSE at 50 frames, and the JSON keeps each checkpoint's
+metrics under ``"checkpoints"``. Training noise on our data is about 0.02 m at 50 frames, as large as some
+ablation gaps, so comparisons between single checkpoints can mislead. The host-behaviour table uses the first
+``--checkpoint``.
 """
 
 from __future__ import annotations
@@ -15,7 +25,6 @@ import sys
 
 import numpy as np
 
-from sumo_ai2.errors import UserError
 from sumo_ai2.predict.cli_evaluate import add_data_arguments, load_scene_set, write_json
 
 HELP = "print the host-behaviour and ablation tables (Markdown) for trained checkpoints"
@@ -27,9 +36,11 @@ ABLATIONS = (("HGT-GNN", "gnn"), ("HGT-Deterministic", "deterministic"), ("HGT-K
 
 def add_arguments(parser) -> None:
     add_data_arguments(parser)
-    parser.add_argument("--checkpoint", default="ngsim", help="full HGT: shipped name or file (default ngsim)")
+    parser.add_argument("--checkpoint", action="append",
+                        help="full HGT: shipped name or file (default ngsim); repeat for several seeds")
     for label, key in ABLATIONS:
-        parser.add_argument(f"--{key}", metavar="FILE", help=f"{label} checkpoint (omit to skip its column)")
+        parser.add_argument(f"--{key}", metavar="FILE", action="append",
+                            help=f"{label} checkpoint (omit to skip its column); repeat for several seeds")
     parser.add_argument("--out", help="also write the numbers as JSON to this file")
 
 
@@ -49,18 +60,19 @@ def _md(header: list[str], rows: list[list]) -> str:
     return "\n".join(lines)
 
 
-def run(args) -> int:
-    from sumo_ai2.predict.api import Predictor
-    from sumo_ai2.predict.evaluate import model_forecasts, truth
-    from sumo_ai2.predict.metrics import HORIZONS, forecast_metrics
+def mean_metrics(docs: list[dict]) -> dict:
+    """Element-wise mean of metric documents of the same shape (nested dicts of floats)."""
+    first = docs[0]
+    if isinstance(first, dict):
+        return {k: mean_metrics([d[k] for d in docs]) for k in first}
+    return float(np.mean(docs))
 
-    hgt = Predictor.load(args.checkpoint, args.num_threads)
-    ablations = {label: Predictor.load(getattr(args, key), args.num_threads)
-                 for label, key in ABLATIONS if getattr(args, key)}
-    sset = load_scene_set(args)
-    fut = truth(sset)
-    doc = {"windows": int(fut.shape[0]), "behaviours": {}, "ablations": {}}
-    out = [f"Scored windows: {fut.shape[0]} ({args.data}, frames {args.frames or 'all'})", ""]
+
+def _behaviour_tables(hgt, sset, fut, doc: dict) -> list[str]:
+    """The host-behaviour table of one checkpoint, both selections; fills ``doc["behaviours"]``."""
+    from sumo_ai2.predict.evaluate import model_forecasts
+
+    out = []
     for choose in ("best_of_m", "most_probable"):
         rows = []
         for label, value in BEHAVIOURS:
@@ -69,16 +81,60 @@ def run(args) -> int:
             rows.append([label, res["ade_m"], res["fde_m"], res["mae_m"], res["rmse_m"]])
         out += [f"Host behaviour ({choose.replace('_', '-')} mode, metres)", "",
                 _md(["Behaviour", "ADE", "FDE", "MAE", "RMSE"], rows), ""]
-    models = {**ablations, "HGT": hgt}
-    scores = {label: forecast_metrics(*model_forecasts(p, sset), fut) for label, p in models.items()}
+    return out
+
+
+def _ablation_tables(models: dict, names: dict, sset, fut, doc: dict) -> list[str]:
+    """RMSE by horizon per column (mean over its checkpoints) and, with several, the seed spread."""
+    from sumo_ai2.predict.evaluate import model_forecasts
+    from sumo_ai2.predict.metrics import HORIZONS, forecast_metrics
+
+    per = {label: [forecast_metrics(*model_forecasts(p, sset), fut) for p in ps] for label, ps in models.items()}
+    scores = {label: mean_metrics(docs) for label, docs in per.items()}
+    doc["ablations"] = scores
+    seeds = " (mean over checkpoints)" if any(len(ps) > 1 for ps in models.values()) else ""
+    out = []
     for choose in ("best_of_m", "most_probable"):
         rows = [[h] + [scores[label][choose]["rmse_m"][str(h)] for label in models] for h in HORIZONS]
-        out += [f"Ablation: RMSE (m) by horizon ({choose.replace('_', '-')} mode)", "",
+        out += [f"Ablation: RMSE (m) by horizon ({choose.replace('_', '-')} mode){seeds}", "",
                 _md(["Horizon (frame)"] + list(models), rows), ""]
-    doc["ablations"] = scores
+    if seeds:
+        rows = [[label, str(n), m["most_probable"]["rmse_m"]["50"], m["best_of_m"]["rmse_m"]["50"]]
+                for label in models for n, m in zip(names[label], per[label])]
+        out += ["Seed spread: RMSE (m) at 50 frames of every checkpoint", "",
+                _md(["Model", "Checkpoint", "Most probable", "Best-of-M"], rows), ""]
+        doc["checkpoints"] = {label: dict(zip(map(str, names[label]), per[label])) for label in models}
+    return out
+
+
+def _response_table(models: dict, sset, doc: dict) -> list[str]:
+    """The host-plan response of every column (mean over its checkpoints)."""
+    from sumo_ai2.predict.plan_response import plan_response
+
+    response = {label: mean_metrics([plan_response(p, sset) for p in ps]) for label, ps in models.items()}
+    doc["plan_response"] = response
+    rows = [[label, r["host_change_m"], int(r["followers"]), r["follower_change_m"], r["other_change_m"]]
+            for label, r in response.items()]
+    return ["Host-plan response: the host brakes at 3 m/s^2 instead of keeping its speed; mean change of the "
+            "most probable 5 s position along the host heading (m)", "",
+            _md(["Model", "Host plan", "Followers", "Followers' change", "Others' change"], rows), ""]
+
+
+def run(args) -> int:
+    from sumo_ai2.predict.api import Predictor
+    from sumo_ai2.predict.evaluate import truth
+
+    names = {label: getattr(args, key) for label, key in ABLATIONS if getattr(args, key)}
+    names["HGT"] = args.checkpoint or ["ngsim"]  # ablation columns first, the full model last
+    models = {label: [Predictor.load(n, args.num_threads) for n in files] for label, files in names.items()}
+    sset = load_scene_set(args)
+    fut = truth(sset)
+    doc = {"windows": int(fut.shape[0]), "behaviours": {}, "ablations": {}}
+    out = [f"Scored windows: {fut.shape[0]} ({args.data}, frames {args.frames or 'all'})", ""]
+    out += _behaviour_tables(models["HGT"][0], sset, fut, doc)
+    out += _ablation_tables(models, names, sset, fut, doc)
+    out += _response_table(models, sset, doc)
     if args.out:
         write_json(args.out, doc)
-    if not models:
-        raise UserError("no checkpoint")
     sys.stdout.write("\n".join(out) + "\n")
     return 0

@@ -30,7 +30,9 @@ than the factor 1 + delta; winner-takes-all still uses the plain argmin. Why: wi
 the highest probability in 7.4 % of the held-out highway windows, where it scored 6.45 m against 5.55 m for
 mode 0 (most probable 2.83 m overall, mode 0 alone 2.69 m). The plain target asks "which mode will be
 closest", the most-probable-mode metric asks "which single guess is best in squared error", and that is the
-conditional mean, mode 0, unless another mode is clearly closer.
+conditional mean, mode 0, unless another mode is clearly closer. Measured on the held-out highway frames
+(most probable / share of windows where a spread mode is the most probable): delta 1: 2.75 m / 1.7 %;
+delta 2: 2.72 m / 0.4 %; delta 3 (the highway config): 2.70 m / 0.3 %; delta 5: 2.71 m.
 """
 
 from __future__ import annotations

@@ -3,6 +3,7 @@
 import json
 
 import pytest
+import torch
 
 from sumo_ai2.cli import main
 from sumo_ai2.errors import UserError
@@ -103,4 +104,29 @@ def test_train_resume_evaluate_tables(tmp_path, capsys):
     assert main(["tables", "--data", "ngsim:shipped:ngsim-dev", "--frames", "3300:3500",
                  "--checkpoint", str(tmp_path / "tiny.pt"), "--deterministic", str(tmp_path / "tiny.pt")]) == 0
     text = capsys.readouterr().out
-    assert "| Self-Prediction |" in text and "HGT-Deterministic" in text
+    assert "| Self-Prediction |" in text and "HGT-Deterministic" in text and "Host-plan response" in text
+    # several checkpoints per column: the column is the mean of what each checkpoint scores alone
+    epoch1 = tmp_path / "epoch1.pt"
+    model, config, _blob = checkpoint.load(tmp_path / "tiny.pt")
+    with torch.no_grad():
+        for param in model.parameters():  # another "seed": the same architecture with other weights
+            param.add_(0.05 * torch.randn_like(param))
+    checkpoint.save(epoch1, model, config)
+    alone = {}
+    for name in (epoch1, tmp_path / "tiny.pt"):
+        js = tmp_path / f"{name.stem}.json"
+        assert main(["tables", "--data", "ngsim:shipped:ngsim-dev", "--frames", "3300:3500",
+                     "--checkpoint", str(name), "--out", str(js)]) == 0
+        alone[name.stem] = json.loads(js.read_text())["ablations"]["HGT"]
+    js = tmp_path / "both.json"
+    capsys.readouterr()
+    assert main(["tables", "--data", "ngsim:shipped:ngsim-dev", "--frames", "3300:3500", "--checkpoint", str(epoch1),
+                 "--checkpoint", str(tmp_path / "tiny.pt"), "--out", str(js)]) == 0
+    assert "Seed spread" in capsys.readouterr().out
+    both = json.loads(js.read_text())
+    for choose in ("best_of_m", "most_probable"):
+        for h in ("10", "50"):
+            want = (alone["epoch1"][choose]["rmse_m"][h] + alone["tiny"][choose]["rmse_m"][h]) / 2
+            assert both["ablations"]["HGT"][choose]["rmse_m"][h] == pytest.approx(want, rel=1e-9)
+    assert set(both["checkpoints"]["HGT"]) == {str(epoch1), str(tmp_path / "tiny.pt")}
+    assert alone["epoch1"]["most_probable"]["rmse_m"]["50"] != alone["tiny"]["most_probable"]["rmse_m"]["50"]
