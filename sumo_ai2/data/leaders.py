@@ -36,6 +36,7 @@ from scipy.spatial import cKDTree
 N_LEADERS = 3
 LEAD_BLOCK = 5
 LEAD_WIDTH = 1 + LEAD_BLOCK * N_LEADERS
+LANE_HALF_WIDTH_M = 1.6  # "in the same lane": within this distance of a vehicle's heading line
 
 _LEN_SCALE_M = 10.0
 _GAP_SCALE_M = 50.0
@@ -44,8 +45,8 @@ _SPEED_SCALE_MPS = 10.0
 
 def leader_features(group: np.ndarray, x_m: np.ndarray, y_m: np.ndarray, z_m: np.ndarray,
                     heading_rad: np.ndarray, speed_mps: np.ndarray, speed_1s_ago_mps: np.ndarray,
-                    length_m: np.ndarray, band_m: float = 1.6, dz_max_m: float = 3.0, reach_m: float = 150.0,
-                    k_query: int = 48) -> np.ndarray:
+                    length_m: np.ndarray, band_m: float = LANE_HALF_WIDTH_M, dz_max_m: float = 3.0,
+                    reach_m: float = 150.0, k_query: int = 48) -> np.ndarray:
     """Leader-chain features (R, LEAD_WIDTH) float32 of R vehicle rows; see the module docstring.
 
     Args:

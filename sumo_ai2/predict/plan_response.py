@@ -15,21 +15,21 @@ from __future__ import annotations
 
 import numpy as np
 
+from sumo_ai2.data.leaders import LANE_HALF_WIDTH_M
+from sumo_ai2.predict.baselines import constant_acceleration
 from sumo_ai2.predict.features import DT_S
 
 
 def keep_and_brake_plans(v0_mps: np.ndarray, n_steps: int, brake_mps2: float, dt_s: float = DT_S) -> np.ndarray:
-    """v0 (S,) [m/s] -> plans (S, 2, n_steps, 2) [m] at t = dt .. n_steps dt: [keep speed, brake to a stop]."""
-    v0 = np.maximum(np.asarray(v0_mps, dtype=float), 0.0)[:, None]
-    t = np.arange(1, n_steps + 1) * dt_s
-    keep = v0 * t
-    t_stop = v0 / brake_mps2
-    brake = np.where(t < t_stop, v0 * t - 0.5 * brake_mps2 * t**2, v0**2 / (2.0 * brake_mps2))
-    x = np.stack([keep, brake], axis=1)  # (S, 2, T)
-    return np.stack([x, np.zeros_like(x)], axis=-1)
+    """v0 (S,) [m/s] -> plans (S, 2, n_steps, 2) [m] at t = dt .. n_steps dt: [keep speed, brake to a stop]
+    (the constant-acceleration baseline's paths with accelerations 0 and -brake, from the origin along +x)."""
+    v0 = np.asarray(v0_mps, dtype=float)
+    zeros = np.zeros(v0.shape)
+    plans, _ = constant_acceleration(np.zeros((*v0.shape, 2)), v0, zeros, (0.0, -brake_mps2), n_steps, dt_s)
+    return plans
 
 
-def followers(sset, reach_m: float = 40.0, half_lane_m: float = 1.6) -> np.ndarray:
+def followers(sset, reach_m: float = 40.0, half_lane_m: float = LANE_HALF_WIDTH_M) -> np.ndarray:
     """(S, N) bool: scored agents behind the host in its lane at t0."""
     cur = np.asarray(sset.batch.hist_xy, dtype=float)[:, :, -1]  # (S, N, 2)
     behind = (cur[..., 0] < 0.0) & (cur[..., 0] >= -reach_m) & (np.abs(cur[..., 1]) < half_lane_m)
