@@ -12,7 +12,8 @@ prints JSON: per start time and horizon (1..5 s) the floor and the constant-velo
 Predictors see far less than the whole state (a 40 m scene, 3 s of history), so this is a lower bound only.
 
 SUMO cannot reload a state whose vehicles come from ``from``/``to`` flows (it fails with "no valid route"), so
-the demand is first expanded into explicit routes with ``duarouter`` (same flows, same seed).
+the demand is first expanded into explicit routes with ``duarouter`` (same flows, same seed;
+``sumo_ai2.sim.branches.expand_routes``).
 """
 
 from __future__ import annotations
@@ -20,8 +21,6 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import re
-import subprocess
 import sys
 import tempfile
 from pathlib import Path
@@ -30,10 +29,12 @@ os.environ.setdefault("LIBSUMO_AS_TRACI", "quiet")
 import libsumo  # noqa: E402
 import numpy as np  # noqa: E402
 
+from sumo_ai2.sim.branches import expand_routes  # noqa: E402
+
 ROOT = Path(__file__).resolve().parents[2]
 NET = ROOT / "networks" / "highway" / "highway.net.xml"
 VTYPES = ROOT / "routes" / "vtypes.add.xml"
-ROUTES = ROOT / "routes" / "capacity.rou.xml"
+CFG = ROOT / "routes" / "capacity.sumocfg"
 BRANCHES = 3
 
 
@@ -41,18 +42,6 @@ def _sumo_bin(name: str) -> str:
     import sumo
 
     return str(Path(sumo.SUMO_HOME) / "bin" / name)
-
-
-def expand_routes(out_dir: Path, seed: int) -> Path:
-    """Flows with from/to -> vehicles with explicit routes (vehicle types stay in vtypes.add.xml)."""
-    out = out_dir / "capacity.routed.xml"
-    subprocess.run([_sumo_bin("duarouter"), "-n", str(NET), "--additional-files", str(VTYPES), "-r", str(ROUTES),
-                    "-o", str(out), "--seed", str(seed), "--no-step-log", "true", "--no-warnings", "true"],
-                   check=True, capture_output=True)
-    text = re.sub(r"<vType .*?</vType>|<vType [^>]*/>|<vTypeDistribution.*?</vTypeDistribution>", "",
-                  out.read_text(), flags=re.S)
-    out.write_text(text)
-    return out
 
 
 def _positions(ids) -> dict:
@@ -74,7 +63,7 @@ def branch(state: Path, ids, steps: int, every: int) -> dict:
 
 def measure(seed: int, starts: list[float], horizon_s: int = 5) -> list[dict]:
     tmp = Path(tempfile.mkdtemp(prefix="noise_floor_"))
-    routes = expand_routes(tmp, seed)
+    _net, routes, _additional = expand_routes(CFG, tmp, seed)
     libsumo.start([_sumo_bin("sumo"), "-n", str(NET), "-a", str(VTYPES), "-r", str(routes), "--step-length", "0.1",
                    "--seed", str(seed), "--lanechange.duration", "3", "--collision.action", "warn",
                    "--time-to-teleport", "300", "--max-depart-delay", "300", "--no-warnings", "true", "--no-step-log", "true"])

@@ -40,17 +40,16 @@ def parse_frames(text: str | None):
 
 def load_scene_set(args):
     from sumo_ai2.data.trajectories import parse_data_spec
-    from sumo_ai2.predict.dataset import SHIPPED_NGSIM, frame_slice, load_table, scene_set
+    from sumo_ai2.predict.dataset import SHIPPED_NGSIM, load_scenes
 
     if args.data.endswith(SHIPPED_NGSIM):
         kind, path = "ngsim", SHIPPED_NGSIM
     else:
         kind, path = parse_data_spec(args.data)
-    table = frame_slice(load_table(kind, path), parse_frames(args.frames))
     if args.stride < 1:
         raise UserError(f"--stride {args.stride}: must be >= 1")
     scenes = {"stride_frames": args.stride, "radius_m": args.radius, "max_agents": args.max_agents}
-    return scene_set(table, scenes, where=args.data)
+    return load_scenes(kind, path, parse_frames(args.frames), scenes, where=args.data)
 
 
 def add_arguments(parser) -> None:

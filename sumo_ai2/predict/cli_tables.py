@@ -9,7 +9,9 @@ Ablation table (paper Table "abalation_test"): RMSE at 10..50 frames of HGT and 
 HGT-Deterministic and HGT-Kinematic checkpoints, each with its default host plan, best-of-M and most probable.
 
 Host-plan response (:mod:`sumo_ai2.predict.plan_response`): how far each model moves the host's followers when
-its host plan brakes instead of keeping speed, i.e. whether the conditioning on the host plan is used.
+its host plan brakes instead of keeping speed, i.e. whether the conditioning on the host plan is used. On a
+counterfactual-branch table (``sumo-ai2 record --branches``) also the branch response: the followers' true
+reaction to the host's braking against the predicted one.
 
 Seeds: every model option may be repeated (``--checkpoint A --checkpoint B --kinematic C --kinematic D``, e.g. the
 same recipe trained with ``--set train.seed=0,1,2``). A column is then the mean over its checkpoints of each
@@ -120,6 +122,26 @@ def _response_table(models: dict, sset, doc: dict) -> list[str]:
             _md(["Model", "Host plan", "Followers", "Followers' change", "Others' change"], rows), ""]
 
 
+def _branch_table(models: dict, sset, doc: dict) -> list[str]:
+    """On a counterfactual-branch data set: the followers' true reaction to the host braking against each
+    model's (mean over its checkpoints); nothing on other data."""
+    from sumo_ai2.predict.plan_response import branch_pairs, branch_response
+
+    if len(branch_pairs(sset)[0]) == 0:
+        return []
+    response = {label: mean_metrics([branch_response(p, sset) for p in ps]) for label, ps in models.items()}
+    doc["branch_response"] = response
+    rows = [[label, int(r["pairs"]), int(r["followers"]), r["host_change_m"], r["true_change_m"],
+             r["predicted_change_m"], r["rmse_true_plan_m"], r["rmse_keep_plan_m"], r["others_true_change_m"],
+             r["others_predicted_change_m"]] for label, r in response.items()]
+    return ["Branch response: the same state with and without the host braking; followers' change of the 5 s "
+            "position along the host heading (m), true and predicted (conditioned on the host's true future), and "
+            "their most-probable RMSE at 50 frames in the braking arm conditioned on the true future and on a "
+            "keep-speed plan; the other scored agents' true and predicted change", "",
+            _md(["Model", "Pairs", "Followers", "Host change", "True change", "Predicted change",
+                 "RMSE, true plan", "RMSE, keep plan", "Others, true", "Others, predicted"], rows), ""]
+
+
 def run(args) -> int:
     from sumo_ai2.predict.api import Predictor
     from sumo_ai2.predict.evaluate import truth
@@ -134,6 +156,7 @@ def run(args) -> int:
     out += _behaviour_tables(models["HGT"][0], sset, fut, doc)
     out += _ablation_tables(models, names, sset, fut, doc)
     out += _response_table(models, sset, doc)
+    out += _branch_table(models, sset, doc)
     if args.out:
         write_json(args.out, doc)
     sys.stdout.write("\n".join(out) + "\n")

@@ -8,6 +8,7 @@ import numpy as np
 import pandas as pd
 import torch
 
+from sumo_ai2.data.branches import branch_host_ids, read_branch_hosts
 from sumo_ai2.data.resources import ngsim_dev_path
 from sumo_ai2.data.scenes import SceneConfig, build_scenes, scored_mask
 from sumo_ai2.data.trajectories import load_trajectories
@@ -31,6 +32,14 @@ class SceneSet:
     def __len__(self) -> int:
         return self.fut_xy.shape[0]
 
+    def concat(self, other: "SceneSet") -> "SceneSet":
+        """Both sets' scenes (same N, T_h, T_p); the numpy ``batch`` is dropped (None)."""
+        lead = None if self.x.lead is None or other.x.lead is None else torch.cat([self.x.lead, other.x.lead])
+        x = SceneTensors(*(torch.cat([getattr(self.x, k), getattr(other.x, k)])
+                           for k in ("hist_xy", "hist_valid", "agent_mask", "cur_vel")), lead)
+        return SceneSet(x, *(torch.cat([getattr(self, k), getattr(other, k)])
+                             for k in ("fut_xy", "fut_valid", "scored", "host_fut_xy")), None)
+
 
 def load_table(kind: str, path: str) -> pd.DataFrame:
     """``kind``/``path`` as in the CLI; ``shipped:ngsim-dev`` names the packaged NGSIM dev data."""
@@ -47,13 +56,27 @@ def frame_slice(table: pd.DataFrame, frames: tuple[int, int] | None) -> pd.DataF
     return table[(table["frame"] >= lo) & (table["frame"] < hi)].reset_index(drop=True)
 
 
-def scene_set(table: pd.DataFrame, scene_overrides: dict | None = None, where: str = "data") -> SceneSet:
-    """Build scenes from a trajectory table; scored = ``scored_mask`` and a complete future."""
+def load_scenes(kind: str, path: str, frames: tuple[int, int] | None, scene_overrides: dict | None = None,
+                where: str = "data") -> SceneSet:
+    """Scenes of the frames [first, end) of a data set. A counterfactual-branch table
+    (:mod:`sumo_ai2.data.branches`) gives the scenes of its branch hosts whose t0 lies in the range, both arms."""
+    table = load_table(kind, path)
+    hosts = read_branch_hosts(path) if kind == "sumo" and path != SHIPPED_NGSIM else None
+    if hosts is None:
+        return scene_set(frame_slice(table, frames), scene_overrides, where)
+    overrides = {**(scene_overrides or {}), "stride_frames": 1}
+    return scene_set(table, overrides, where, host_ids=branch_host_ids(hosts, frames))
+
+
+def scene_set(table: pd.DataFrame, scene_overrides: dict | None = None, where: str = "data",
+              host_ids=None) -> SceneSet:
+    """Build scenes from a trajectory table (hosts: ``host_ids``, default every track); scored =
+    ``scored_mask`` and a complete future."""
     try:
         config = SceneConfig(**(scene_overrides or {}))
     except (TypeError, ValueError) as exc:
         raise UserError(f"{where} [scenes]: {exc}") from None
-    batch = build_scenes(table, config)
+    batch = build_scenes(table, config, host_ids=host_ids)
     fut_valid = np.asarray(batch.fut_valid, dtype=bool)
     scored = np.asarray(scored_mask(batch), dtype=bool) & fut_valid.all(-1)
     scored[:, 0] = False

@@ -54,3 +54,61 @@ def plan_response(predictor, sset, brake_mps2: float = 3.0) -> dict:
     return {"brake_mps2": float(brake_mps2), "host_change_m": float((plans[:, 1, -1, 0] - plans[:, 0, -1, 0]).mean()),
             "followers": int(follow.sum()), "follower_change_m": mean(follow),
             "others": int(others.sum()), "other_change_m": mean(others)}
+
+
+def branch_pairs(sset) -> tuple[np.ndarray, np.ndarray]:
+    """Scene indices (P,), (P,) of the ``brake`` and ``keep`` arms of the same branch host
+    (host ids ``<id>#b<k>`` / ``<id>#k<k>``, :mod:`sumo_ai2.sim.branches`)."""
+    hosts = [str(h) for h in sset.batch.track_ids[:, 0]]
+    where = {h: i for i, h in enumerate(hosts)}
+    brake, keep = [], []
+    for i, h in enumerate(hosts):
+        base, _, arm = h.rpartition("#")
+        if arm.startswith("b") and f"{base}#k{arm[1:]}" in where:
+            brake.append(i)
+            keep.append(where[f"{base}#k{arm[1:]}"])
+    return np.array(brake, dtype=np.int64), np.array(keep, dtype=np.int64)
+
+
+def branch_response(predictor, sset) -> dict:
+    """The true reaction to a host's braking against the predicted one, on a counterfactual-branch scene set.
+
+    For each branch pair, both arms are predicted conditioned on their own true host future (the host's
+    action). Followers (:func:`followers` of the brake arm, scored in both arms; the arms share the history,
+    so slot n is the same vehicle in both) are compared at the last frame along x: the true change (brake
+    minus keep) and the most probable mode's change. Also the followers' most-probable RMSE at the last frame
+    in the brake arm, conditioned on the true host future and on a keep-speed plan (what a model that is not
+    told about the braking can do). The other scored agents (in both arms) get the same true and predicted change.
+    -> {"pairs", "followers", "host_change_m", "true_change_m", "predicted_change_m", "rmse_true_plan_m",
+    "rmse_keep_plan_m", "others", "others_true_change_m", "others_predicted_change_m"}.
+    """
+    brake, keep = branch_pairs(sset)
+    if len(brake) == 0:
+        return {"pairs": 0}
+    n_steps = predictor.model.cfg.fut_steps
+    true_plan = sset.host_fut_xy.numpy()[:, None, :n_steps]  # (S, 1, T, 2)
+    v0 = np.nan_to_num(np.asarray(sset.batch.agent_speed_mps, dtype=float)[:, 0, -1])
+    keep_plan = keep_and_brake_plans(v0, n_steps, 1.0)[:, :1]
+    traj, prob, _ = predictor.predict_tensors(sset.x, np.concatenate([true_plan, keep_plan], axis=1))
+    top = prob.argmax(-1)  # (S, 2, N)
+    end = np.take_along_axis(traj[..., -1, :], top[..., None, None], axis=-2)[..., 0, :]  # (S, 2, N, 2)
+    truth = sset.fut_xy.numpy()[:, :, n_steps - 1]  # (S, N, 2)
+    scored = sset.scored.numpy()
+    both = scored[brake] & scored[keep]
+    follow = followers(sset)[brake] & both  # (P, N)
+    others = both & ~follow
+    true_change = truth[brake, :, 0] - truth[keep, :, 0]  # (P, N)
+    pred_change = end[brake, 0, :, 0] - end[keep, 0, :, 0]
+    host = sset.host_fut_xy.numpy()[:, n_steps - 1, 0]
+
+    def mean(values, mask):
+        return float(values[mask].mean()) if mask.any() else float("nan")
+
+    def rmse(k):
+        return float(np.sqrt(((end[brake, k] - truth[brake]) ** 2).sum(-1)[follow].mean())) if follow.any() else float("nan")
+
+    return {"pairs": int(len(brake)), "followers": int(follow.sum()),
+            "host_change_m": float((host[brake] - host[keep]).mean()),
+            "true_change_m": mean(true_change, follow), "predicted_change_m": mean(pred_change, follow),
+            "rmse_true_plan_m": rmse(0), "rmse_keep_plan_m": rmse(1), "others": int(others.sum()),
+            "others_true_change_m": mean(true_change, others), "others_predicted_change_m": mean(pred_change, others)}

@@ -23,7 +23,7 @@ from sumo_ai2.dynamics import Behaviour
 from sumo_ai2.errors import UserError
 from sumo_ai2.predict import checkpoint
 from sumo_ai2.predict.checkpoint import HostPlan
-from sumo_ai2.predict.dataset import SceneSet, frame_slice, load_table, scene_set
+from sumo_ai2.predict.dataset import SceneSet, frame_slice, load_scenes, load_table, scene_set
 from sumo_ai2.predict.features import SceneTensors, host_plans
 from sumo_ai2.predict.loss import hgt_loss
 from sumo_ai2.predict.model import HGT
@@ -102,23 +102,41 @@ def _resume(path: Path, cfg: TrainConfig, model: HGT, opt) -> tuple[int, list, f
     return int(blob["epoch"]), history, best
 
 
+def _record_missing(cfg: TrainConfig, progress: bool) -> None:
+    """Record the training table and the branch table from ``record_sumocfg`` when they are missing."""
+    if not cfg.record_sumocfg or cfg.data_kind != "sumo":
+        return
+    from sumo_ai2.sim.record import record_if_missing  # libsumo only when a recording is asked for
+
+    record_if_missing(Path(cfg.data_path), Path(cfg.record_sumocfg), cfg.record_duration_s, cfg.record_seed,
+                      progress=progress)
+    if cfg.branches_path:
+        from sumo_ai2.sim.branches import record_branches
+
+        record_if_missing(Path(cfg.branches_path), Path(cfg.record_sumocfg), cfg.record_duration_s,
+                          cfg.branches_seed, progress=progress, recorder=record_branches)
+
+
 def train(cfg: TrainConfig, resume: bool = True, progress: bool = True) -> Path:
     """Train per ``cfg``; returns the path of the best checkpoint (``out_dir/best.pt``)."""
     torch.set_num_threads(cfg.num_threads)
     torch.manual_seed(cfg.seed)
     rng = torch.Generator().manual_seed(cfg.seed)
-    if cfg.record_sumocfg and cfg.data_kind == "sumo":
-        from sumo_ai2.sim.record import record_if_missing  # libsumo only when a recording is asked for
-
-        record_if_missing(Path(cfg.data_path), Path(cfg.record_sumocfg), cfg.record_duration_s, cfg.record_seed,
-                          progress=progress)
+    _record_missing(cfg, progress)
     table = load_table(cfg.data_kind, cfg.data_path)
     train_set = scene_set(frame_slice(table, cfg.train_frames), cfg.scenes, "training slice")
     val_set = scene_set(frame_slice(table, cfg.val_frames), cfg.scenes, "validation slice")
     true_plans, rk4_plans = training_plans(cfg, train_set)
+    n_main = len(train_set)
+    if cfg.branches_path:
+        branch_set = load_scenes("sumo", cfg.branches_path, cfg.train_frames, cfg.scenes, cfg.branches_path)
+        b_true, b_rk4 = training_plans(cfg, branch_set)
+        train_set = train_set.concat(branch_set)
+        true_plans, rk4_plans = torch.cat([true_plans, b_true]), torch.cat([rk4_plans, b_rk4])
+    always_true = torch.arange(len(train_set)) >= n_main  # branch scenes: the plan is the host's action
     val_plans = eval_plans(cfg, val_set)
-    print(f"train: {len(train_set)} scenes ({int(train_set.scored.sum())} scored agents), "
-          f"validation: {len(val_set)} scenes", file=sys.stderr)
+    print(f"train: {len(train_set)} scenes ({int(train_set.scored.sum())} scored agents; "
+          f"{len(train_set) - n_main} branch scenes), validation: {len(val_set)} scenes", file=sys.stderr)
 
     model = HGT(cfg.model)
     opt = torch.optim.Adam(model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
@@ -131,9 +149,12 @@ def train(cfg: TrainConfig, resume: bool = True, progress: bool = True) -> Path:
 
     for epoch in range(start, cfg.epochs):
         model.train()
-        order = torch.randperm(len(train_set), generator=rng)
+        order = torch.randperm(n_main, generator=rng)
         if cfg.max_train_scenes:
             order = order[: cfg.max_train_scenes]
+        if len(train_set) > n_main:  # every branch scene in every epoch
+            order = torch.cat([order, torch.arange(n_main, len(train_set)).repeat(cfg.branches_repeat)])
+            order = order[torch.randperm(len(order), generator=rng)]
         batches = order.split(cfg.batch_size)
         sums = np.zeros(4)
         bar = tqdm(batches, desc=f"epoch {epoch + 1}/{cfg.epochs}", disable=not progress, file=sys.stderr)
@@ -143,7 +164,7 @@ def train(cfg: TrainConfig, resume: bool = True, progress: bool = True) -> Path:
                 group["lr"] = cfg.lr * 0.5 * (1.0 + math.cos(math.pi * frac))
             x = train_set.x.take(idx)
             mask, plan_valid = _dropout(x, rng, cfg.neighbour_dropout, cfg.host_dropout)
-            use_true = torch.rand(len(idx), generator=rng) < cfg.true_plan_fraction
+            use_true = (torch.rand(len(idx), generator=rng) < cfg.true_plan_fraction) | always_true[idx]
             plans = torch.where(use_true[:, None, None], true_plans[idx], rk4_plans[idx])
             fut_xy = train_set.fut_xy[idx]
             if cfg.flip_lateral and float(torch.rand((), generator=rng)) < cfg.flip_lateral:

@@ -30,6 +30,11 @@ class TrainConfig:
             ``sumo-ai2 train`` command records and trains; empty: never record.
         record_duration_s: simulated seconds to record.
         record_seed: SUMO random seed of the recording.
+        branches_path: a counterfactual-branch table (``sumo_ai2.sim.branches``) whose hosts with t0 in
+            ``train_frames`` are added to every training epoch (both arms, always conditioned on the true host
+            future: a branch host's plan is its action); recorded from ``record_sumocfg`` with
+            ``branches_seed`` when missing; empty: none.
+        branches_seed: SUMO random seed of the branch recording.
         train_frames: [first, end) frame range used for training (10 Hz frames).
         val_frames: [first, end) frame range used to pick the best epoch (held out from training).
         scenes: keyword overrides of ``sumo_ai2.data.scenes.SceneConfig``.
@@ -52,7 +57,8 @@ class TrainConfig:
         host_dropout: probability of removing the host (and its plan) from a training scene.
         flip_lateral: probability of mirroring a training mini-batch across the host's heading (y -> -y for
             every position, velocity and plan), a left/right symmetry augmentation.
-        max_train_scenes: random subset of training scenes per epoch (0 = all).
+        max_train_scenes: random subset of training scenes per epoch (0 = all; branch scenes not counted).
+        branches_repeat: how many times each branch scene appears per epoch.
         seed: random seed.
         num_threads: torch CPU threads.
         out_dir: folder for ``last.pt`` (resumable) and ``best.pt``; a relative path is taken relative to the
@@ -64,6 +70,8 @@ class TrainConfig:
     record_sumocfg: str = ""
     record_duration_s: float = 600.0
     record_seed: int = 7
+    branches_path: str = ""
+    branches_seed: int = 8
     train_frames: tuple[int, int] = (0, 3000)
     val_frames: tuple[int, int] = (3000, 3300)
     scenes: dict = field(default_factory=dict)
@@ -82,6 +90,7 @@ class TrainConfig:
     host_dropout: float = 0.1
     flip_lateral: float = 0.5
     max_train_scenes: int = 0
+    branches_repeat: int = 1
     seed: int = 0
     num_threads: int = 1
     out_dir: str = "runs/hgt"
@@ -90,7 +99,7 @@ class TrainConfig:
         for name in ("true_plan_fraction", "neighbour_dropout", "host_dropout", "flip_lateral"):
             if not 0.0 <= getattr(self, name) <= 1.0:
                 raise ValueError(f"{name} must be in [0, 1], got {getattr(self, name)}")
-        for name in ("epochs", "batch_size", "num_threads"):
+        for name in ("epochs", "batch_size", "num_threads", "branches_repeat"):
             if getattr(self, name) < 1:
                 raise ValueError(f"{name} must be >= 1, got {getattr(self, name)}")
         if self.record_sumocfg and not self.record_duration_s > 0:
@@ -112,7 +121,7 @@ class TrainConfig:
 _TRAIN_KEYS = {f.name for f in dataclasses.fields(TrainConfig)} - {"model", "scenes"}
 _DATA_KEYS = {"kind": "data_kind", "path": "data_path", "train_frames": "train_frames", "val_frames": "val_frames",
               "record_sumocfg": "record_sumocfg", "record_duration_s": "record_duration_s",
-              "record_seed": "record_seed"}
+              "record_seed": "record_seed", "branches_path": "branches_path", "branches_seed": "branches_seed"}
 
 
 def apply_overrides(doc: dict, overrides: list[str]) -> dict:
@@ -171,6 +180,8 @@ def config_from_dict(doc: dict, base_dir: str = ".", where: str = "config") -> T
     path = str(kw.get("data_path", SHIPPED_NGSIM))
     if path != SHIPPED_NGSIM:
         kw["data_path"] = beside_toml(path)
+    if kw.get("branches_path"):
+        kw["branches_path"] = beside_toml(str(kw["branches_path"]))
     if kw.get("record_sumocfg"):
         kw["record_sumocfg"] = beside_toml(str(kw["record_sumocfg"]))
     kw["out_dir"] = beside_toml(str(kw.get("out_dir", TrainConfig.out_dir)))

@@ -21,6 +21,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--out", type=Path, required=True, metavar="FILE.parquet", help="output table")
     parser.add_argument("--step-length", type=float, default=FRAME_DT_S, metavar="S",
                         help="SUMO step [s]; must divide 0.1 (default 0.1)")
+    parser.add_argument("--branches", action="store_true",
+                        help="record counterfactual branches instead: every 6 s, hosts brake in one arm and drive on "
+                             "in the other, from the same saved state (sumo_ai2/sim/branches.py; step 0.1 s)")
 
 
 def _check(args: argparse.Namespace) -> None:
@@ -35,6 +38,14 @@ def _check(args: argparse.Namespace) -> None:
 
 def run(args: argparse.Namespace) -> int:
     _check(args)
+    if args.branches:
+        from sumo_ai2.sim.branches import record_branches
+
+        if abs(args.step_length - FRAME_DT_S) > 1e-9:
+            raise UserError(f"--step-length {args.step_length!r}: --branches records at 0.1 s steps")
+        hosts = record_branches(args.sumocfg, args.duration, args.seed, args.out)
+        print(f"wrote {hosts} branch hosts (two arms each) to {args.out}", file=sys.stderr)
+        return 0
     rows = record_scenario(args.sumocfg, args.duration, args.seed, args.out, args.step_length)
     print(f"wrote {rows} rows to {args.out}", file=sys.stderr)
     return 0

@@ -36,16 +36,18 @@ def record_scenario(sumocfg: Path, duration_s: float, seed: int, out: Path, step
     return recorder.rows
 
 
-def record_if_missing(out: Path, sumocfg: Path, duration_s: float, seed: int, progress: bool = True) -> None:
+def record_if_missing(out: Path, sumocfg: Path, duration_s: float, seed: int, progress: bool = True,
+                      recorder=record_scenario) -> None:
     """Record ``out`` unless it exists; an interrupted recording leaves no file at ``out`` (it is recorded to
-    a sibling ``.partial`` file and moved into place only when complete)."""
+    a sibling ``.partial`` file and moved into place only when complete). ``recorder(sumocfg, duration_s,
+    seed, out, progress=...)`` writes the file (e.g. :func:`sumo_ai2.sim.branches.record_branches`)."""
     out = Path(out)
     if out.exists():
         return
     partial = out.with_name(out.name + ".partial")
     print(f"recording {out} from {sumocfg} ({duration_s:g} s, seed {seed})", file=sys.stderr)
     try:
-        record_scenario(Path(sumocfg), duration_s, seed, partial, progress=progress)
+        recorder(Path(sumocfg), duration_s, seed, partial, progress=progress)
     except KeyboardInterrupt:
         partial.unlink(missing_ok=True)
         raise

@@ -65,6 +65,7 @@ class TrajectoryRecorder:
         self.row_group_rows = int(row_group_rows)
         self.sort_chunk_rows = int(sort_chunk_rows)
         self.rows = 0
+        self.metadata: dict[str, str] = {}  # further file metadata (key -> text), written on close
         self._pending: list[pa.RecordBatch] = []
         self._pending_rows = 0
         self._tmp_dir = tempfile.TemporaryDirectory(prefix=".rec_", dir=self.path.parent)
@@ -136,7 +137,8 @@ class TrajectoryRecorder:
                     writers[p].write_table(table.filter(pa.array(part == p)))
             for w in writers:
                 w.close()
-        metadata = {b"sumo_ai2_format": FORMAT.encode(), b"source": self.source.encode()}
+        metadata = {k.encode(): v.encode() for k, v in self.metadata.items()}
+        metadata.update({b"sumo_ai2_format": FORMAT.encode(), b"source": self.source.encode()})
         with pq.ParquetWriter(tmp, SCHEMA.with_metadata(metadata)) as out:
             for p in parts:
                 table = pq.read_table(p).sort_by([("track_id", "ascending"), ("frame", "ascending")])
