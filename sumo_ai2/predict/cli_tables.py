@@ -7,6 +7,9 @@ the most probable mode.
 
 Ablation table (paper Table "abalation_test"): RMSE at 10..50 frames of HGT and of the HGT-GNN,
 HGT-Deterministic and HGT-Kinematic checkpoints, each with its default host plan, best-of-M and most probable.
+``--known-plan`` conditions the bicycle-plan checkpoints on the host's true future instead (an ego vehicle
+knows the plan it will drive; on counterfactual branches that is the braking the history cannot show), while
+HGT-Kinematic keeps its constant-velocity plan.
 
 Host-plan response (:mod:`sumo_ai2.predict.plan_response`): how far each model moves the host's followers when
 its host plan brakes instead of keeping speed, i.e. whether the conditioning on the host plan is used. On a
@@ -43,6 +46,10 @@ def add_arguments(parser) -> None:
     for label, key in ABLATIONS:
         parser.add_argument(f"--{key}", metavar="FILE", action="append",
                             help=f"{label} checkpoint (omit to skip its column); repeat for several seeds")
+    parser.add_argument("--known-plan", action="store_true",
+                        help="ablation table: condition the bicycle-plan checkpoints on the host's true future (the "
+                             "plan an ego vehicle knows; HGT-Kinematic keeps its constant-velocity plan) instead of "
+                             "the Average behaviour's RK4 plan; the behaviour table gains a 'Known plan' row")
     parser.add_argument("--out", help="also write the numbers as JSON to this file")
 
 
@@ -70,15 +77,16 @@ def mean_metrics(docs: list[dict]) -> dict:
     return float(np.mean(docs))
 
 
-def _behaviour_tables(hgt, sset, fut, doc: dict) -> list[str]:
+def _behaviour_tables(hgt, sset, fut, doc: dict, known_plan: bool = False) -> list[str]:
     """The host-behaviour table of one checkpoint, both selections; fills ``doc["behaviours"]``."""
     from sumo_ai2.predict.evaluate import model_forecasts
 
     out = []
+    rows_of = list(BEHAVIOURS) + ([("Known plan", None)] if known_plan else [])
     for choose in ("best_of_m", "most_probable"):
         rows = []
-        for label, value in BEHAVIOURS:
-            res = _overall(*model_forecasts(hgt, sset, value), fut, choose)
+        for label, value in rows_of:
+            res = _overall(*model_forecasts(hgt, sset, value, known_plan=value is None), fut, choose)
             doc["behaviours"].setdefault(label, {})[choose] = res
             rows.append([label, res["ade_m"], res["fde_m"], res["mae_m"], res["rmse_m"]])
         out += [f"Host behaviour ({choose.replace('_', '-')} mode, metres)", "",
@@ -86,15 +94,17 @@ def _behaviour_tables(hgt, sset, fut, doc: dict) -> list[str]:
     return out
 
 
-def _ablation_tables(models: dict, names: dict, sset, fut, doc: dict) -> list[str]:
+def _ablation_tables(models: dict, names: dict, sset, fut, doc: dict, known_plan: bool = False) -> list[str]:
     """RMSE by horizon per column (mean over its checkpoints) and, with several, the seed spread."""
     from sumo_ai2.predict.evaluate import model_forecasts
     from sumo_ai2.predict.metrics import HORIZONS, forecast_metrics
 
-    per = {label: [forecast_metrics(*model_forecasts(p, sset), fut) for p in ps] for label, ps in models.items()}
+    per = {label: [forecast_metrics(*model_forecasts(p, sset, known_plan=known_plan), fut) for p in ps]
+           for label, ps in models.items()}
     scores = {label: mean_metrics(docs) for label, docs in per.items()}
     doc["ablations"] = scores
     seeds = " (mean over checkpoints)" if any(len(ps) > 1 for ps in models.values()) else ""
+    seeds += ", known host plan" if known_plan else ""
     out = []
     for choose in ("best_of_m", "most_probable"):
         rows = [[h] + [scores[label][choose]["rmse_m"][str(h)] for label in models] for h in HORIZONS]
@@ -153,8 +163,8 @@ def run(args) -> int:
     fut = truth(sset)
     doc = {"windows": int(fut.shape[0]), "behaviours": {}, "ablations": {}}
     out = [f"Scored windows: {fut.shape[0]} ({args.data}, frames {args.frames or 'all'})", ""]
-    out += _behaviour_tables(models["HGT"][0], sset, fut, doc)
-    out += _ablation_tables(models, names, sset, fut, doc)
+    out += _behaviour_tables(models["HGT"][0], sset, fut, doc, args.known_plan)
+    out += _ablation_tables(models, names, sset, fut, doc, args.known_plan)
     out += _response_table(models, sset, doc)
     out += _branch_table(models, sset, doc)
     if args.out:

@@ -25,11 +25,20 @@ def default_behaviour(predictor: Predictor) -> Behaviour:
     return Behaviour.TRADITIONAL if predictor.host_plan is HostPlan.KINEMATIC else Behaviour.AVERAGE
 
 
-def model_forecasts(predictor: Predictor, sset: SceneSet, behaviour: Behaviour | None = None):
-    """-> traj (K, M, T, 2), prob (K, M) of the scored agents under one host behaviour."""
+def model_forecasts(predictor: Predictor, sset: SceneSet, behaviour: Behaviour | None = None,
+                    known_plan: bool = False):
+    """-> traj (K, M, T, 2), prob (K, M) of the scored agents under one host behaviour.
+
+    ``known_plan``: a bicycle-plan checkpoint is conditioned on the host's true future instead (the plan an ego
+    vehicle knows it will drive); a kinematic checkpoint keeps its constant-velocity plan, which is what the
+    HGT-Kinematic ablation means."""
     behaviour = Behaviour(behaviour) if behaviour is not None else default_behaviour(predictor)
-    helper = predictor.self_predictor(sset.batch.host_lead_feat) if behaviour is Behaviour.SELF_PREDICTION else None
-    plans = host_plans(sset.batch, [behaviour], predictor.model.cfg.fut_steps, self_predictor=helper)
+    n_steps = predictor.model.cfg.fut_steps
+    if known_plan and predictor.host_plan is not HostPlan.KINEMATIC:
+        plans = sset.host_fut_xy.numpy()[:, None, :n_steps]
+    else:
+        helper = predictor.self_predictor(sset.batch.host_lead_feat) if behaviour is Behaviour.SELF_PREDICTION else None
+        plans = host_plans(sset.batch, [behaviour], n_steps, self_predictor=helper)
     traj, prob, _ = predictor.predict_tensors(sset.x, plans)
     sel = sset.scored.numpy()
     return traj[:, 0][sel].astype(np.float64), prob[:, 0][sel].astype(np.float64)

@@ -50,3 +50,20 @@ def test_response_is_zero_only_for_a_model_that_ignores_the_plan(scenes):
         model.plan.mlp[-1].weight.zero_()
     blind = plan_response(Predictor(model, {"model": {}}), scenes)
     assert blind["follower_change_m"] == 0.0 and blind["other_change_m"] == 0.0
+
+
+def test_known_plan_conditions_bicycle_checkpoints_on_the_true_host_future(scenes):
+    from sumo_ai2.predict.evaluate import model_forecasts
+
+    torch.manual_seed(1)
+    model = HGT(TINY).eval()
+    sel = scenes.scored.numpy()
+    bicycle = Predictor(model, {"model": {}, "host_plan": "bicycle"})
+    traj, prob = model_forecasts(bicycle, scenes, known_plan=True)
+    want, want_p, _ = bicycle.predict_tensors(scenes.x, scenes.host_fut_xy.numpy()[:, None])
+    np.testing.assert_allclose(traj, want[:, 0][sel], rtol=0, atol=1e-6)
+    np.testing.assert_allclose(prob, want_p[:, 0][sel], rtol=0, atol=1e-6)
+    assert not np.allclose(traj, model_forecasts(bicycle, scenes)[0])  # the Average plan is another plan
+    kinematic = Predictor(model, {"model": {}, "host_plan": "kinematic"})  # keeps its constant-velocity plan
+    np.testing.assert_array_equal(model_forecasts(kinematic, scenes, known_plan=True)[0],
+                                  model_forecasts(kinematic, scenes)[0])

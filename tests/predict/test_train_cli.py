@@ -105,6 +105,11 @@ def test_train_resume_evaluate_tables(tmp_path, capsys):
                  "--checkpoint", str(tmp_path / "tiny.pt"), "--deterministic", str(tmp_path / "tiny.pt")]) == 0
     text = capsys.readouterr().out
     assert "| Self-Prediction |" in text and "HGT-Deterministic" in text and "Host-plan response" in text
+    assert "Known plan" not in text and "Branch response" not in text  # NGSIM is no branch table
+    assert main(["tables", "--data", "ngsim:shipped:ngsim-dev", "--frames", "3300:3500", "--known-plan",
+                 "--checkpoint", str(tmp_path / "tiny.pt")]) == 0
+    text = capsys.readouterr().out
+    assert "| Known plan |" in text and "known host plan" in text
     # several checkpoints per column: the column is the mean of what each checkpoint scores alone
     epoch1 = tmp_path / "epoch1.pt"
     model, config, _blob = checkpoint.load(tmp_path / "tiny.pt")
