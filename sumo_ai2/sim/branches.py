@@ -16,10 +16,11 @@ it drives normally again afterwards, a stop ends it early).
 
 Output: one trajectory table (``trajectories/1``). Arm ``brake`` keeps the original frames, arm ``keep`` is
 shifted by :data:`KEEP_FRAME_OFFSET` frames, and track ids carry the arm and branch (``<id>#b<k>`` /
-``<id>#k<k>``), so scenes of different arms and branches never see each other. Vehicles within
+``<id>#k<k>``), so scenes of different arms and branches never see each other (branches are more than 5 s
+apart, so no branch has rows at another's t0). Vehicles within
 ``window_radius_m`` of a host at t0 keep their whole 8 s window (30 history + 50 future frames); vehicles
 within ``context_radius_m`` keep only frames t0 - 10 and t0, which the leader-chain features read. The file
-metadata ``sumo_ai2_branches`` lists the hosts (JSON: arm ids, t0 frame, deceleration, duration); read it
+metadata ``sumo_ai2_branches`` lists the hosts (JSON: arm ids, t0 frame, speed, target speed, duration); read it
 with :func:`sumo_ai2.data.branches.read_branch_hosts`.
 
 SUMO cannot reload a state whose vehicles come from ``from``/``to`` flows, so the demand is first expanded into
@@ -66,6 +67,10 @@ class BranchConfig:
     window_radius_m: float = 45.0
     context_radius_m: float = 200.0
     x_range_m: tuple[float, float] = (300.0, 4700.0)  # hosts away from the network's ends and the overpass
+
+    def __post_init__(self) -> None:
+        if not self.every_s > FUTURE_FRAMES * FRAME_DT_S:
+            raise ValueError(f"BranchConfig.every_s must exceed the 5 s future, got {self.every_s}")
 
 
 def expand_routes(sumocfg: Path, out_dir: Path, seed: int) -> tuple[Path, Path, list[Path]]:

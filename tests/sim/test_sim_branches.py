@@ -172,3 +172,8 @@ def test_cli_record_branches_errors(scenario, tmp_path, capsys):
     assert main(["record", "--branches", "--sumocfg", str(scenario["sumocfg"]), "--duration", "25",
                  "--out", str(out)]) == 2
     assert "no branch host in 25 s" in capsys.readouterr().err and not out.exists()
+
+
+def test_branches_must_be_more_than_a_future_apart():
+    with pytest.raises(ValueError, match="every_s"):
+        BranchConfig(every_s=5.0)  # a branch would have rows at the next one's t0
