@@ -5,7 +5,9 @@ Reads top to bottom: load data -> build scenes (train and validation time slices
 neighbour and host dropout and a cosine-decayed learning rate -> validation (most-probable-mode RMSE at the
 last frame, host plan from the evaluation-time behaviour) -> ``last.pt`` every epoch, ``best.pt`` when
 validation improves. A training scene is conditioned on the true host future with probability
-``true_plan_fraction`` and otherwise on the RK4 plan it will see in evaluation.
+``true_plan_fraction`` and otherwise on the RK4 plan it will see in evaluation; the scenes of a
+counterfactual-branch table (``branches_path``) join every epoch and always get the true host future (the
+host's action is what tells their two arms apart).
 """
 
 from __future__ import annotations
@@ -117,6 +119,13 @@ def _record_missing(cfg: TrainConfig, progress: bool) -> None:
                           cfg.branches_seed, progress=progress, recorder=record_branches)
 
 
+def _add_branches(cfg: TrainConfig, train_set: SceneSet, true_plans, rk4_plans):
+    """The training scenes and plans followed by the branch scenes whose t0 lies in the training frames."""
+    branch_set = load_scenes("sumo", cfg.branches_path, cfg.train_frames, cfg.scenes, cfg.branches_path)
+    b_true, b_rk4 = training_plans(cfg, branch_set)
+    return train_set.concat(branch_set), torch.cat([true_plans, b_true]), torch.cat([rk4_plans, b_rk4])
+
+
 def train(cfg: TrainConfig, resume: bool = True, progress: bool = True) -> Path:
     """Train per ``cfg``; returns the path of the best checkpoint (``out_dir/best.pt``)."""
     torch.set_num_threads(cfg.num_threads)
@@ -129,10 +138,7 @@ def train(cfg: TrainConfig, resume: bool = True, progress: bool = True) -> Path:
     true_plans, rk4_plans = training_plans(cfg, train_set)
     n_main = len(train_set)
     if cfg.branches_path:
-        branch_set = load_scenes("sumo", cfg.branches_path, cfg.train_frames, cfg.scenes, cfg.branches_path)
-        b_true, b_rk4 = training_plans(cfg, branch_set)
-        train_set = train_set.concat(branch_set)
-        true_plans, rk4_plans = torch.cat([true_plans, b_true]), torch.cat([rk4_plans, b_rk4])
+        train_set, true_plans, rk4_plans = _add_branches(cfg, train_set, true_plans, rk4_plans)
     always_true = torch.arange(len(train_set)) >= n_main  # branch scenes: the plan is the host's action
     val_plans = eval_plans(cfg, val_set)
     print(f"train: {len(train_set)} scenes ({int(train_set.scored.sum())} scored agents; "
