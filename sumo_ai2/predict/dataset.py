@@ -61,7 +61,7 @@ def load_scenes(kind: str, path: str, frames: tuple[int, int] | None, scene_over
     """Scenes of the frames [first, end) of a data set. A counterfactual-branch table
     (:mod:`sumo_ai2.data.branches`) gives the scenes of its branch hosts whose t0 lies in the range, both arms."""
     table = load_table(kind, path)
-    hosts = read_branch_hosts(path) if kind == "sumo" and path != SHIPPED_NGSIM else None
+    hosts = read_branch_hosts(path) if kind == "sumo" else None
     if hosts is None:
         return scene_set(frame_slice(table, frames), scene_overrides, where)
     overrides = {**(scene_overrides or {}), "stride_frames": 1}

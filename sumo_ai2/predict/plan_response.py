@@ -36,24 +36,32 @@ def followers(sset, reach_m: float = 40.0, half_lane_m: float = LANE_HALF_WIDTH_
     return sset.scored.numpy() & behind
 
 
+def _host_speed(sset) -> np.ndarray:
+    """(S,) the host's current speed [m/s] (0 where unknown)."""
+    return np.nan_to_num(np.asarray(sset.batch.agent_speed_mps, dtype=float)[:, 0, -1])
+
+
+def _most_probable_end(traj: np.ndarray, prob: np.ndarray) -> np.ndarray:
+    """traj (S, B, N, M, T, 2), prob (S, B, N, M) -> last position of the most probable mode (S, B, N, 2)."""
+    top = prob.argmax(-1)
+    return np.take_along_axis(traj[..., -1, :], top[..., None, None], axis=-2)[..., 0, :]
+
+
+def _mean(values: np.ndarray, mask: np.ndarray) -> float:
+    return float(values[mask].mean()) if mask.any() else float("nan")
+
+
 def plan_response(predictor, sset, brake_mps2: float = 3.0) -> dict:
     """-> {"brake_mps2", "host_change_m", "followers", "follower_change_m", "others", "other_change_m"}."""
     n_steps = predictor.model.cfg.fut_steps
-    v0 = np.nan_to_num(np.asarray(sset.batch.agent_speed_mps, dtype=float)[:, 0, -1])
-    plans = keep_and_brake_plans(v0, n_steps, brake_mps2)
-    traj, prob, _ = predictor.predict_tensors(sset.x, plans)  # (S, 2, N, M, T, 2), (S, 2, N, M)
-    top = prob.argmax(-1)  # (S, 2, N)
-    end_x = np.take_along_axis(traj[..., -1, 0], top[..., None], axis=-1)[..., 0]  # (S, 2, N)
+    plans = keep_and_brake_plans(_host_speed(sset), n_steps, brake_mps2)
+    end_x = _most_probable_end(*predictor.predict_tensors(sset.x, plans)[:2])[..., 0]  # (S, 2, N)
     change = end_x[:, 1] - end_x[:, 0]  # (S, N)
     follow = followers(sset)
     others = sset.scored.numpy() & ~follow
-
-    def mean(mask):
-        return float(change[mask].mean()) if mask.any() else float("nan")
-
     return {"brake_mps2": float(brake_mps2), "host_change_m": float((plans[:, 1, -1, 0] - plans[:, 0, -1, 0]).mean()),
-            "followers": int(follow.sum()), "follower_change_m": mean(follow),
-            "others": int(others.sum()), "other_change_m": mean(others)}
+            "followers": int(follow.sum()), "follower_change_m": _mean(change, follow),
+            "others": int(others.sum()), "other_change_m": _mean(change, others)}
 
 
 def branch_pairs(sset) -> tuple[np.ndarray, np.ndarray]:
@@ -87,11 +95,9 @@ def branch_response(predictor, sset) -> dict:
         return {"pairs": 0}
     n_steps = predictor.model.cfg.fut_steps
     true_plan = sset.host_fut_xy.numpy()[:, None, :n_steps]  # (S, 1, T, 2)
-    v0 = np.nan_to_num(np.asarray(sset.batch.agent_speed_mps, dtype=float)[:, 0, -1])
-    keep_plan = keep_and_brake_plans(v0, n_steps, 1.0)[:, :1]
+    keep_plan = keep_and_brake_plans(_host_speed(sset), n_steps, 1.0)[:, :1]  # the keep-speed plan only
     traj, prob, _ = predictor.predict_tensors(sset.x, np.concatenate([true_plan, keep_plan], axis=1))
-    top = prob.argmax(-1)  # (S, 2, N)
-    end = np.take_along_axis(traj[..., -1, :], top[..., None, None], axis=-2)[..., 0, :]  # (S, 2, N, 2)
+    end = _most_probable_end(traj, prob)  # (S, 2, N, 2)
     truth = sset.fut_xy.numpy()[:, :, n_steps - 1]  # (S, N, 2)
     scored = sset.scored.numpy()
     both = scored[brake] & scored[keep]
@@ -101,14 +107,11 @@ def branch_response(predictor, sset) -> dict:
     pred_change = end[brake, 0, :, 0] - end[keep, 0, :, 0]
     host = sset.host_fut_xy.numpy()[:, n_steps - 1, 0]
 
-    def mean(values, mask):
-        return float(values[mask].mean()) if mask.any() else float("nan")
-
     def rmse(k):
         return float(np.sqrt(((end[brake, k] - truth[brake]) ** 2).sum(-1)[follow].mean())) if follow.any() else float("nan")
 
     return {"pairs": int(len(brake)), "followers": int(follow.sum()),
             "host_change_m": float((host[brake] - host[keep]).mean()),
-            "true_change_m": mean(true_change, follow), "predicted_change_m": mean(pred_change, follow),
+            "true_change_m": _mean(true_change, follow), "predicted_change_m": _mean(pred_change, follow),
             "rmse_true_plan_m": rmse(0), "rmse_keep_plan_m": rmse(1), "others": int(others.sum()),
-            "others_true_change_m": mean(true_change, others), "others_predicted_change_m": mean(pred_change, others)}
+            "others_true_change_m": _mean(true_change, others), "others_predicted_change_m": _mean(pred_change, others)}

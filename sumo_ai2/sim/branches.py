@@ -144,7 +144,8 @@ def _trim_lane_change_state(state: Path) -> None:
         state.write_text(fixed)
 
 
-def _run_arm(puller: FramePuller, state: str, actions: list[tuple[str, float, float]]) -> list[VehicleFrame]:
+def _run_arm(session: SumoSession, puller: FramePuller, state: str,
+             actions: list[tuple[str, float, float]]) -> list[VehicleFrame]:
     """Reload ``state``, apply ``actions`` (id, target speed, duration) and return the next 50 frames."""
     ls = libsumo()
     ls.simulation.loadState(state)
@@ -152,7 +153,7 @@ def _run_arm(puller: FramePuller, state: str, actions: list[tuple[str, float, fl
         ls.vehicle.slowDown(vid, target, duration)
     frames = []
     for _ in range(FUTURE_FRAMES):
-        ls.simulationStep()
+        session.step()  # SUMO's refusals become a one-line UserError, as in the main run
         frames.append(puller())
     return frames
 
@@ -173,8 +174,8 @@ def _write_branch(rec: TrajectoryRecorder, past: list[VehicleFrame], arms: dict,
             rec.append(_subset(frame, np.array([v in window for v in frame.ids]), suffix, shift))
 
 
-def _branch(rec: TrajectoryRecorder, past: list[VehicleFrame], puller: FramePuller, state: str, k: int,
-            cfg: BranchConfig, rng: np.random.Generator) -> list[dict]:
+def _branch(session: SumoSession, rec: TrajectoryRecorder, past: list[VehicleFrame], puller: FramePuller,
+            state: str, k: int, cfg: BranchConfig, rng: np.random.Generator) -> list[dict]:
     """Branch ``k`` at the last frame of ``past``: pick hosts, draw their braking, run and record both arms,
     reload the state. Returns the hosts' metadata (none when no vehicle qualifies)."""
     now = past[-1]
@@ -188,7 +189,7 @@ def _branch(rec: TrajectoryRecorder, past: list[VehicleFrame], puller: FramePull
         actions.append((now.ids[i], target, (v - target) / a))  # a stop ends the manoeuvre early
     libsumo().simulation.saveState(state)
     _trim_lane_change_state(Path(state))
-    arms = {"brake": _run_arm(puller, state, actions), "keep": _run_arm(puller, state, [])}
+    arms = {"brake": _run_arm(session, puller, state, actions), "keep": _run_arm(session, puller, state, [])}
     libsumo().simulation.loadState(state)
     _write_branch(rec, past, arms, hosts, k, cfg)
     t0 = int(round(now.time_s / FRAME_DT_S))
@@ -225,7 +226,9 @@ def record_branches(sumocfg: Path, duration_s: float, seed: int, out: Path, cfg:
                 past.append(puller())
                 if step < first or (step - first) % every or len(past) < HISTORY_FRAMES:
                     continue
-                hosts_meta += _branch(rec, list(past), puller, state, len({h["branch"] for h in hosts_meta}), cfg, rng)
+                k = hosts_meta[-1]["branch"] + 1 if hosts_meta else 0
+                hosts_meta += _branch(session, rec, list(past), puller, state, k, cfg, rng)
+                # kept current after every branch, so a Ctrl-C'd recording still lists its hosts
                 rec.metadata[BRANCHES_KEY] = json.dumps({"keep_frame_offset": KEEP_FRAME_OFFSET, "hosts": hosts_meta})
             if not hosts_meta:  # raised inside: the recorder discards the file and an older one stays
                 raise UserError(f"{sumocfg}: no branch host in {duration_s:g} s (branches start at {cfg.first_s:g} s, "

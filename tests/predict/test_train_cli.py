@@ -1,6 +1,7 @@
 """Training config parsing and a tiny end-to-end ``sumo-ai2 train`` / ``evaluate`` / ``tables`` run on NGSIM."""
 
 import json
+from pathlib import Path
 
 import pytest
 import torch
@@ -11,6 +12,7 @@ from sumo_ai2.predict import checkpoint
 from sumo_ai2.predict.model import Interaction
 from sumo_ai2.predict.train_config import load_config
 
+TINY_TRAIN = (Path(__file__).resolve().parents[1] / "fixtures" / "tiny_train.toml").read_text()
 TOML = """
 [data]
 kind = "ngsim"
@@ -19,18 +21,7 @@ train_frames = [1000, 1300]
 val_frames = [3000, 3150]
 [scenes]
 stride_frames = 10
-[model]
-d_model = 16
-d_ffn = 32
-n_heads = 2
-n_layers = 1
-n_modes = 2
-d_head_hidden = 16
-[train]
-epochs = 1
-batch_size = 32
-out_dir = "run"
-"""
+""" + TINY_TRAIN
 
 
 def _write(tmp_path, text=TOML):

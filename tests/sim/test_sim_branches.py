@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -145,17 +146,8 @@ train_frames = [0, {first + 61}]
 val_frames = [0, {first + 61}]
 [scenes]
 stride_frames = 1
-[model]
-d_model = 16
-d_ffn = 32
-n_heads = 2
-n_layers = 1
-n_modes = 2
-d_head_hidden = 16
-[train]
-epochs = 1
-out_dir = "run"
-""")  # the branch table doubles as the main table here (its windows are real SUMO trajectories too)
+""" + (Path(__file__).resolve().parents[1] / "fixtures" / "tiny_train.toml").read_text())
+    # the branch table doubles as the main table here (its windows are real SUMO trajectories too)
     assert main(["train", str(cfg), "--no-progress"]) == 0
     in_frames = int((hosts["t0_frame"] < first + 61).sum())  # the first two branches (every 60 frames)
     assert f"{2 * in_frames} branch scenes" in capsys.readouterr().err and in_frames < len(hosts)
