@@ -20,8 +20,9 @@ Seeds: every model option may be repeated (``--checkpoint A --checkpoint B --kin
 same recipe trained with ``--set train.seed=0,1,2``). A column is then the mean over its checkpoints of each
 RMSE, a "seed spread" table lists every checkpoint's RMSE at 50 frames, and the JSON keeps each checkpoint's
 metrics under ``"checkpoints"``. Training noise on our data is about 0.02 m at 50 frames, as large as some
-ablation gaps, so comparisons between single checkpoints can mislead. The host-behaviour table uses the first
-``--checkpoint``.
+ablation gaps, so comparisons between single checkpoints can mislead: with two or more full-HGT checkpoints a
+last table (JSON ``"seed_gaps"``) gives each ablation's gap to the full HGT at 50 frames with a Welch 95 %
+interval over seeds (:mod:`sumo_ai2.predict.seed_gap`). The host-behaviour table uses the first ``--checkpoint``.
 """
 
 from __future__ import annotations
@@ -116,7 +117,31 @@ def _ablation_tables(models: dict, names: dict, sset, fut, doc: dict, known_plan
         out += ["Seed spread: RMSE (m) at 50 frames of every checkpoint", "",
                 _md(["Model", "Checkpoint", "Most probable", "Best-of-M"], rows), ""]
         doc["checkpoints"] = {label: dict(zip(map(str, names[label]), per[label])) for label in models}
+        out += _gap_table(per, doc)
     return out
+
+
+def _gap_table(per: dict, doc: dict) -> list[str]:
+    """Seed-to-seed significance of HGT minus each ablation at 50 frames (:mod:`sumo_ai2.predict.seed_gap`);
+    nothing unless the full HGT has at least two checkpoints."""
+    from sumo_ai2.predict.seed_gap import seed_gap
+
+    if len(per["HGT"]) < 2:
+        return []
+    rows, doc["seed_gaps"] = [], {}
+    for label in per:
+        if label == "HGT":
+            continue
+        row = [label, str(len(per[label]))]
+        for choose in ("most_probable", "best_of_m"):
+            g = seed_gap(*([m[choose]["rmse_m"]["50"] for m in per[name]] for name in ("HGT", label)))
+            doc["seed_gaps"].setdefault(label, {})[choose] = g
+            row += [g["gap_m"], f"{g['low_m']:+.3f} .. {g['high_m']:+.3f}", f"{g['p']:.2f}"]
+        rows.append(row)
+    return ["Gap to the full HGT at 50 frames over seeds: HGT mean minus ablation mean (m; negative: HGT better), "
+            "Welch 95 % interval and p-value", "",
+            _md(["Ablation", "Seeds", "Most probable", "95 % interval", "p", "Best-of-M", "95 % interval", "p"], rows),
+            ""]
 
 
 def _response_table(models: dict, sset, doc: dict) -> list[str]:

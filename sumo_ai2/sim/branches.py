@@ -24,7 +24,10 @@ metadata ``sumo_ai2_branches`` lists the hosts (JSON: arm ids, t0 frame, speed, 
 with :func:`sumo_ai2.data.branches.read_branch_hosts`.
 
 SUMO cannot reload a state whose vehicles come from ``from``/``to`` flows, so the demand is first expanded into
-explicit routes with ``duarouter`` (:func:`expand_routes`; same flows, seeded).
+explicit routes with ``duarouter`` (:func:`expand_routes`; same flows, seeded). After a reload SUMO freezes a
+few vehicles in place while they report their speed (:func:`_drop_frozen`); they are removed from the simulation
+as soon as they stop moving, in the arms and in the main run alike, and the metadata counts them
+(``frozen_removed``). A host removed so in either arm is dropped from the host list.
 """
 
 from __future__ import annotations
@@ -144,18 +147,57 @@ def _trim_lane_change_state(state: Path) -> None:
         state.write_text(fixed)
 
 
-def _run_arm(session: SumoSession, puller: FramePuller, state: str,
-             actions: list[tuple[str, float, float]]) -> list[VehicleFrame]:
-    """Reload ``state``, apply ``actions`` (id, target speed, duration) and return the next 50 frames."""
+FROZEN_MIN_SPEED_MPS = 0.5
+
+
+def _drop_frozen(prev: VehicleFrame, frame: VehicleFrame) -> tuple[VehicleFrame, list[str]]:
+    """Work around a SUMO ``loadState`` defect (SUMO 1.28; continuous lane changes): some time after a state is
+    reloaded a few vehicles stop moving while they keep reporting their speed (up to 37 m/s) and stay so for
+    good, and the drivers behind them queue behind a phantom. On the highway branch recording before this guard
+    982 of 76,792 tracks (1.3 %) froze, mostly on the outflow edges and just past the on-ramp merges; never in
+    an unbranched run. A vehicle that reports more than :data:`FROZEN_MIN_SPEED_MPS` in both frames but sits at
+    exactly the same position (a moving vehicle covers 0.05 m or more per step) is removed from the simulation
+    and from ``frame``. Returns the cleaned frame and the removed ids."""
+    where = {v: i for i, v in enumerate(prev.ids)}
+    pairs = [(j, where[v]) for j, v in enumerate(frame.ids) if v in where]
+    if not pairs:
+        return frame, []
+    j, i = np.array(pairs).T
+    still = np.all(frame.xyz_m[j] == prev.xyz_m[i], axis=1)
+    frozen = j[still & (frame.speed_mps[j] > FROZEN_MIN_SPEED_MPS) & (prev.speed_mps[i] > FROZEN_MIN_SPEED_MPS)]
+    if len(frozen) == 0:
+        return frame, []
+    removed = [frame.ids[k] for k in frozen]
+    for vid in removed:
+        libsumo().vehicle.remove(vid)
+    keep = np.ones(len(frame.ids), dtype=bool)
+    keep[frozen] = False
+    return _subset(frame, keep, "", 0), removed
+
+
+def _step_and_pull(session: SumoSession, puller: FramePuller,
+                   prev: VehicleFrame | None) -> tuple[VehicleFrame, list[str]]:
+    """One step; the new frame without the vehicles :func:`_drop_frozen` removes against ``prev`` (none on the
+    first step), and their ids."""
+    session.step()  # SUMO's refusals become a one-line UserError, as in the main run
+    frame = puller()
+    return (frame, []) if prev is None else _drop_frozen(prev, frame)
+
+
+def _run_arm(session: SumoSession, puller: FramePuller, state: str, start: VehicleFrame,
+             actions: list[tuple[str, float, float]]) -> tuple[list[VehicleFrame], set[str]]:
+    """Reload ``state`` (whose last frame is ``start``), apply ``actions`` (id, target speed, duration) and
+    return the next 50 frames and the ids of the frozen vehicles removed on the way."""
     ls = libsumo()
     ls.simulation.loadState(state)
     for vid, target, duration in actions:
         ls.vehicle.slowDown(vid, target, duration)
-    frames = []
+    frames, removed, prev = [], set(), start
     for _ in range(FUTURE_FRAMES):
-        session.step()  # SUMO's refusals become a one-line UserError, as in the main run
-        frames.append(puller())
-    return frames
+        prev, gone = _step_and_pull(session, puller, prev)
+        frames.append(prev)
+        removed.update(gone)
+    return frames, removed
 
 
 def _write_branch(rec: TrajectoryRecorder, past: list[VehicleFrame], arms: dict, hosts: list[int], k: int,
@@ -175,13 +217,14 @@ def _write_branch(rec: TrajectoryRecorder, past: list[VehicleFrame], arms: dict,
 
 
 def _branch(session: SumoSession, rec: TrajectoryRecorder, past: list[VehicleFrame], puller: FramePuller,
-            state: str, k: int, cfg: BranchConfig, rng: np.random.Generator) -> list[dict]:
+            state: str, k: int, cfg: BranchConfig, rng: np.random.Generator) -> tuple[list[dict], int]:
     """Branch ``k`` at the last frame of ``past``: pick hosts, draw their braking, run and record both arms,
-    reload the state. Returns the hosts' metadata (none when no vehicle qualifies)."""
+    reload the state. Returns the hosts' metadata (none when no vehicle qualifies) and the number of frozen
+    vehicles removed in the arms."""
     now = past[-1]
     hosts = _pick_hosts(now, set(past[0].ids), cfg, rng)
     if not hosts:
-        return []
+        return [], 0
     actions = []
     for i in hosts:
         v, a, d = float(now.speed_mps[i]), float(rng.uniform(*cfg.decel_mps2)), float(rng.uniform(*cfg.duration_s))
@@ -189,13 +232,14 @@ def _branch(session: SumoSession, rec: TrajectoryRecorder, past: list[VehicleFra
         actions.append((now.ids[i], target, (v - target) / a))  # a stop ends the manoeuvre early
     libsumo().simulation.saveState(state)
     _trim_lane_change_state(Path(state))
-    arms = {"brake": _run_arm(session, puller, state, actions), "keep": _run_arm(session, puller, state, [])}
+    (brake, gone_b), (keep, gone_k) = (_run_arm(session, puller, state, now, a) for a in (actions, []))
     libsumo().simulation.loadState(state)
-    _write_branch(rec, past, arms, hosts, k, cfg)
+    _write_branch(rec, past, {"brake": brake, "keep": keep}, hosts, k, cfg)
     t0 = int(round(now.time_s / FRAME_DT_S))
-    return [{"branch": k, "t0_frame": t0, "brake_id": f"{vid}#b{k}", "keep_id": f"{vid}#k{k}",
+    meta = [{"branch": k, "t0_frame": t0, "brake_id": f"{vid}#b{k}", "keep_id": f"{vid}#k{k}",
              "speed_mps": float(now.speed_mps[i]), "target_mps": target, "duration_s": dur}
-            for (vid, target, dur), i in zip(actions, hosts)]
+            for (vid, target, dur), i in zip(actions, hosts) if vid not in gone_b | gone_k]  # a frozen host: no pair
+    return meta, len(gone_b) + len(gone_k)
 
 
 def record_branches(sumocfg: Path, duration_s: float, seed: int, out: Path, cfg: BranchConfig = BranchConfig(),
@@ -219,17 +263,20 @@ def record_branches(sumocfg: Path, duration_s: float, seed: int, out: Path, cfg:
     first = int(round(cfg.first_s / FRAME_DT_S))
     puller, past = FramePuller(), collections.deque(maxlen=HISTORY_FRAMES)
     hosts_meta: list[dict] = []
+    k = frozen = 0
     try:
         with session, TrajectoryRecorder(out, f"sumo:{Path(sumocfg).resolve()} seed={seed} branches") as rec:
             for step in tqdm(range(1, steps + 1), unit="step", file=sys.stderr, desc="branches", disable=not progress):
-                session.step()
-                past.append(puller())
+                frame, gone = _step_and_pull(session, puller, past[-1] if past else None)
+                past.append(frame)
+                frozen += len(gone)
                 if step < first or (step - first) % every or len(past) < HISTORY_FRAMES:
                     continue
-                k = hosts_meta[-1]["branch"] + 1 if hosts_meta else 0
-                hosts_meta += _branch(session, rec, list(past), puller, state, k, cfg, rng)
+                meta, gone_in_arms = _branch(session, rec, list(past), puller, state, k, cfg, rng)
+                hosts_meta, frozen, k = hosts_meta + meta, frozen + gone_in_arms, k + 1  # k: a branch may lose all hosts
                 # kept current after every branch, so a Ctrl-C'd recording still lists its hosts
-                rec.metadata[BRANCHES_KEY] = json.dumps({"keep_frame_offset": KEEP_FRAME_OFFSET, "hosts": hosts_meta})
+                rec.metadata[BRANCHES_KEY] = json.dumps({"keep_frame_offset": KEEP_FRAME_OFFSET, "hosts": hosts_meta,
+                                                         "frozen_removed": frozen})
             if not hosts_meta:  # raised inside: the recorder discards the file and an older one stays
                 raise UserError(f"{sumocfg}: no branch host in {duration_s:g} s (branches start at {cfg.first_s:g} s, "
                                 f"every {cfg.every_s:g} s, hosts faster than {cfg.min_speed_mps:g} m/s with x in "

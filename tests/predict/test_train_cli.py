@@ -117,9 +117,15 @@ def test_train_resume_evaluate_tables(tmp_path, capsys):
     js = tmp_path / "both.json"
     capsys.readouterr()
     assert main(["tables", "--data", "ngsim:shipped:ngsim-dev", "--frames", "3300:3500", "--checkpoint", str(epoch1),
-                 "--checkpoint", str(tmp_path / "tiny.pt"), "--out", str(js)]) == 0
-    assert "Seed spread" in capsys.readouterr().out
+                 "--checkpoint", str(tmp_path / "tiny.pt"), "--deterministic", str(tmp_path / "tiny.pt"),
+                 "--deterministic", str(epoch1), "--out", str(js)]) == 0
+    text = capsys.readouterr().out
+    assert "Seed spread" in text and "Gap to the full HGT" in text
     both = json.loads(js.read_text())
+    # the same two checkpoints in both columns: no gap, p = 1
+    gap = both["seed_gaps"]["HGT-Deterministic"]["most_probable"]
+    assert gap["gap_m"] == pytest.approx(0.0, abs=1e-12) and gap["p"] == pytest.approx(1.0)
+    assert gap["low_m"] == pytest.approx(-gap["high_m"]) and gap["high_m"] > 0
     for choose in ("best_of_m", "most_probable"):
         for h in ("10", "50"):
             want = (alone["epoch1"][choose]["rmse_m"][h] + alone["tiny"][choose]["rmse_m"][h]) / 2

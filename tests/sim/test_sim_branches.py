@@ -3,6 +3,7 @@ host follows SUMO's slowDown ramp, vehicles ahead of the host are untouched by i
 
 from __future__ import annotations
 
+import json
 import subprocess
 import sys
 from pathlib import Path
@@ -10,8 +11,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from sumo_ai2.data.branches import branch_host_ids, read_branch_hosts
-from sumo_ai2.data.simulated import load_simulated
+from sumo_ai2.data.branches import BRANCHES_KEY, branch_host_ids, read_branch_hosts
+from sumo_ai2.data.simulated import load_simulated, read_metadata
 from sumo_ai2.sim.branches import KEEP_FRAME_OFFSET, BranchConfig, _trim_lane_change_state
 
 CONFIG_KW = {"first_s": 15.0, "every_s": 6.0, "hosts": 4, "spacing_m": 60.0, "x_range_m": (100.0, 2300.0)}
@@ -74,16 +75,21 @@ def test_brake_arm_host_follows_the_slowdown_ramp(branches):
 
 def test_vehicles_ahead_of_the_host_do_not_see_its_braking(branches):
     """Vehicles ahead of a host in its lane differ between the arms by driver noise only (SUMO draws it per
-    lane, so the streams part once the braking changes a lane's draws), far less than the host's own change."""
+    lane, so the streams part once the braking changes a lane's draws), far less than the host's own change.
+    A vehicle with another braking host ahead of it in its lane (within 150 m) is left out: it reacts to that one."""
     _out, _n, hosts, table = branches
     leader_gap, host_gap = [], []
     for r in hosts.itertuples():
         t0 = table.xs(r.t0_frame, level=1)
         host = t0.loc[r.brake_id]
         host_gap.append(abs(_arm(table, r.brake_id)["x_m"].iloc[-1] - _arm(table, r.keep_id)["x_m"].iloc[-1]))
+        others = t0.loc[list(hosts.loc[(hosts["branch"] == r.branch) & (hosts["brake_id"] != r.brake_id), "brake_id"])]
+        others = others.loc[others["lane"] == host["lane"], "x_m"].to_numpy()
         ahead = t0[t0.index.str.endswith(f"#b{r.branch}") & (t0["lane"] == host["lane"])
                    & (t0["x_m"] > host["x_m"] + 1.0) & (t0["x_m"] < host["x_m"] + CONFIG.window_radius_m - 5.0)]
         for track in ahead.index:
+            if np.any((others > ahead.loc[track, "x_m"]) & (others < ahead.loc[track, "x_m"] + 150.0)):
+                continue
             brake, keep = _arm(table, track), _arm(table, track.replace(f"#b{r.branch}", f"#k{r.branch}"))
             if len(brake) == len(keep) == 80:
                 leader_gap.append(abs(brake["x_m"].iloc[-1] - keep["x_m"].iloc[-1]))
@@ -169,3 +175,24 @@ def test_cli_record_branches_errors(scenario, tmp_path, capsys):
 def test_branches_must_be_more_than_a_future_apart():
     with pytest.raises(ValueError, match="every_s"):
         BranchConfig(every_s=5.0)  # a branch would have rows at the next one's t0
+
+
+def test_vehicles_frozen_by_state_reloads_are_removed(tmp_path):
+    """SUMO defect: after loadState a few vehicles of the shipped highway stop moving while they report their
+    speed. The recorder removes them (metadata ``frozen_removed``), so no row of the table stands still at
+    speed."""
+    out = tmp_path / "capacity_branches.parquet"
+    sumocfg = Path(__file__).resolve().parents[2] / "routes" / "capacity.sumocfg"
+    code = ("import sys; from pathlib import Path; from sumo_ai2.sim.branches import BranchConfig, record_branches; "
+            "print(record_branches(Path(sys.argv[1]), 110.0, 8, Path(sys.argv[2]), BranchConfig(hosts=5), "
+            "progress=False))")
+    done = subprocess.run([sys.executable, "-c", code, str(sumocfg), str(out)], capture_output=True, text=True,
+                          timeout=600)
+    assert done.returncode == 0, done.stderr[-2000:]
+    meta = json.loads(read_metadata(out)[BRANCHES_KEY])
+    assert meta["frozen_removed"] > 0  # the defect shows on this recording: the guard has work to do
+    table = load_simulated(out).sort_values(["track_id", "frame"])
+    same = table.groupby("track_id")
+    step = np.hypot(same["x_m"].diff(), same["y_m"].diff())
+    frozen = (same["frame"].diff() == 1) & (step == 0) & (table["speed_mps"] > 0.5)
+    assert not frozen.any(), table[frozen].head()
