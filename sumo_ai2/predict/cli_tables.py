@@ -136,7 +136,8 @@ def _gap_table(per: dict, doc: dict) -> list[str]:
         for choose in ("most_probable", "best_of_m"):
             g = seed_gap(*([m[choose]["rmse_m"]["50"] for m in per[name]] for name in ("HGT", label)))
             doc["seed_gaps"].setdefault(label, {})[choose] = g
-            row += [g["gap_m"], f"{g['low_m']:+.3f} .. {g['high_m']:+.3f}", f"{g['p']:.2f}"]
+            ok = not np.isnan(g["p"])  # NaN: fewer than two seeds on a side
+            row += [g["gap_m"], f"{g['low_m']:+.3f} .. {g['high_m']:+.3f}" if ok else "n/a", f"{g['p']:.2f}" if ok else "n/a"]
         rows.append(row)
     return ["Gap to the full HGT at 50 frames over seeds: HGT mean minus ablation mean (m; negative: HGT better), "
             "Welch 95 % interval and p-value", "",
