@@ -21,8 +21,8 @@ same recipe trained with ``--set train.seed=0,1,2``). A column is then the mean 
 RMSE, a "seed spread" table lists every checkpoint's RMSE at 50 frames, and the JSON keeps each checkpoint's
 metrics under ``"checkpoints"``. Training noise on our data is about 0.02 m at 50 frames, as large as some
 ablation gaps, so comparisons between single checkpoints can mislead: with two or more full-HGT checkpoints a
-last table (JSON ``"seed_gaps"``) gives each ablation's gap to the full HGT at 50 frames with a Welch 95 %
-interval over seeds (:mod:`sumo_ai2.predict.seed_gap`). The host-behaviour table uses the first ``--checkpoint``.
+table after the seed spread (JSON ``"seed_gaps"``, null where a side has one seed) gives each ablation's gap to
+the full HGT at 50 frames with a Welch 95 % interval over seeds (:mod:`sumo_ai2.predict.seed_gap`). The host-behaviour table uses the first ``--checkpoint``.
 """
 
 from __future__ import annotations
@@ -135,8 +135,8 @@ def _gap_table(per: dict, doc: dict) -> list[str]:
         row = [label, str(len(per[label]))]
         for choose in ("most_probable", "best_of_m"):
             g = seed_gap(*([m[choose]["rmse_m"]["50"] for m in per[name]] for name in ("HGT", label)))
-            doc["seed_gaps"].setdefault(label, {})[choose] = g
             ok = not np.isnan(g["p"])  # NaN: fewer than two seeds on a side
+            doc["seed_gaps"].setdefault(label, {})[choose] = {k: v if ok or k == "gap_m" else None for k, v in g.items()}
             row += [g["gap_m"], f"{g['low_m']:+.3f} .. {g['high_m']:+.3f}" if ok else "n/a", f"{g['p']:.2f}" if ok else "n/a"]
         rows.append(row)
     return ["Gap to the full HGT at 50 frames over seeds: HGT mean minus ablation mean (m; negative: HGT better), "

@@ -122,6 +122,13 @@ def test_train_resume_evaluate_tables(tmp_path, capsys):
     text = capsys.readouterr().out
     assert "Seed spread" in text and "Gap to the full HGT" in text
     both = json.loads(js.read_text())
+    # one deterministic seed against two HGT seeds: no interval (null in the JSON)
+    js1 = tmp_path / "one.json"
+    assert main(["tables", "--data", "ngsim:shipped:ngsim-dev", "--frames", "3300:3500", "--checkpoint", str(epoch1),
+                 "--checkpoint", str(tmp_path / "tiny.pt"), "--deterministic", str(epoch1), "--out", str(js1)]) == 0
+    assert "| n/a |" in capsys.readouterr().out
+    one = json.loads(js1.read_text())["seed_gaps"]["HGT-Deterministic"]["best_of_m"]
+    assert one["p"] is None and one["low_m"] is None and one["gap_m"] is not None
     # the same two checkpoints in both columns: no gap, p = 1
     gap = both["seed_gaps"]["HGT-Deterministic"]["most_probable"]
     assert gap["gap_m"] == pytest.approx(0.0, abs=1e-12) and gap["p"] == pytest.approx(1.0)
