@@ -31,6 +31,17 @@ def read_branch_hosts(path: str | os.PathLike) -> pd.DataFrame | None:
     return hosts
 
 
+def arm_suffixes(branch: int) -> tuple[str, str]:
+    """The track-id suffixes of the ``brake`` and ``keep`` arms of branch ``branch``: ``#b<k>``, ``#k<k>``."""
+    return f"#b{branch}", f"#k{branch}"
+
+
+def keep_twin(track_id: str) -> str | None:
+    """The ``keep``-arm id of a ``brake``-arm track id (``<id>#b<k>`` -> ``<id>#k<k>``); None for other ids."""
+    base, _, arm = str(track_id).rpartition("#")
+    return f"{base}#k{arm[1:]}" if base and arm[:1] == "b" and arm[1:].isdigit() else None
+
+
 def branch_host_ids(hosts: pd.DataFrame, frames: tuple[int, int] | None) -> list[str]:
     """Track ids of both arms of the hosts whose t0 frame lies in [first, end) (all hosts when None)."""
     if frames is not None:

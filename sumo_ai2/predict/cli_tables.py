@@ -134,7 +134,8 @@ def _gap_table(per: dict, doc: dict) -> list[str]:
             continue
         row = [label, str(len(per[label]))]
         for choose in ("most_probable", "best_of_m"):
-            g = seed_gap(*([m[choose]["rmse_m"]["50"] for m in per[name]] for name in ("HGT", label)))
+            at50 = {name: [m[choose]["rmse_m"]["50"] for m in per[name]] for name in ("HGT", label)}
+            g = seed_gap(at50["HGT"], at50[label])
             ok = not np.isnan(g["p"])  # NaN: fewer than two seeds on a side
             doc["seed_gaps"].setdefault(label, {})[choose] = {k: v if ok or k == "gap_m" else None for k, v in g.items()}
             row += [g["gap_m"], f"{g['low_m']:+.3f} .. {g['high_m']:+.3f}" if ok else "n/a", f"{g['p']:.2f}" if ok else "n/a"]

@@ -32,6 +32,10 @@ class SceneSet:
     def __len__(self) -> int:
         return self.fut_xy.shape[0]
 
+    def true_host_plans(self, n_steps: int) -> np.ndarray:
+        """(S, 1, n_steps, 2) the host's true future as a one-behaviour plan (the plan an ego vehicle knows)."""
+        return self.host_fut_xy.numpy()[:, None, :n_steps]
+
     def concat(self, other: "SceneSet") -> "SceneSet":
         """Both sets' scenes (same N, T_h, T_p); the numpy ``batch`` is dropped (None)."""
         lead = None if self.x.lead is None or other.x.lead is None else torch.cat([self.x.lead, other.x.lead])

@@ -35,7 +35,7 @@ def model_forecasts(predictor: Predictor, sset: SceneSet, behaviour: Behaviour |
     behaviour = Behaviour(behaviour) if behaviour is not None else default_behaviour(predictor)
     n_steps = predictor.model.cfg.fut_steps
     if known_plan and predictor.host_plan is not HostPlan.KINEMATIC:
-        plans = sset.host_fut_xy.numpy()[:, None, :n_steps]
+        plans = sset.true_host_plans(n_steps)
     else:
         helper = predictor.self_predictor(sset.batch.host_lead_feat) if behaviour is Behaviour.SELF_PREDICTION else None
         plans = host_plans(sset.batch, [behaviour], n_steps, self_predictor=helper)

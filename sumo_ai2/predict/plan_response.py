@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from sumo_ai2.data.branches import keep_twin
 from sumo_ai2.data.leaders import LANE_HALF_WIDTH_M
 from sumo_ai2.predict.baselines import constant_acceleration
 from sumo_ai2.predict.features import DT_S
@@ -71,10 +72,10 @@ def branch_pairs(sset) -> tuple[np.ndarray, np.ndarray]:
     where = {h: i for i, h in enumerate(hosts)}
     brake, keep = [], []
     for i, h in enumerate(hosts):
-        base, _, arm = h.rpartition("#")
-        if arm.startswith("b") and f"{base}#k{arm[1:]}" in where:
+        twin = keep_twin(h)
+        if twin in where:
             brake.append(i)
-            keep.append(where[f"{base}#k{arm[1:]}"])
+            keep.append(where[twin])
     return np.array(brake, dtype=np.int64), np.array(keep, dtype=np.int64)
 
 
@@ -94,7 +95,7 @@ def branch_response(predictor, sset) -> dict:
     if len(brake) == 0:
         return {"pairs": 0}
     n_steps = predictor.model.cfg.fut_steps
-    true_plan = sset.host_fut_xy.numpy()[:, None, :n_steps]  # (S, 1, T, 2)
+    true_plan = sset.true_host_plans(n_steps)  # (S, 1, T, 2)
     keep_plan = keep_and_brake_plans(_host_speed(sset), n_steps, 1.0)[:, :1]  # the keep-speed plan only
     traj, prob, _ = predictor.predict_tensors(sset.x, np.concatenate([true_plan, keep_plan], axis=1))
     end = _most_probable_end(traj, prob)  # (S, 2, N, 2)

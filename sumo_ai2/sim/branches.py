@@ -45,7 +45,7 @@ import numpy as np
 from lxml import etree
 from tqdm import tqdm
 
-from sumo_ai2.data.branches import BRANCHES_KEY
+from sumo_ai2.data.branches import BRANCHES_KEY, arm_suffixes
 from sumo_ai2.errors import UserError
 from sumo_ai2.sim._libsumo import libsumo, sumo_binary
 from sumo_ai2.sim.recorder import FRAME_DT_S, TrajectoryRecorder
@@ -208,7 +208,8 @@ def _write_branch(rec: TrajectoryRecorder, past: list[VehicleFrame], arms: dict,
     dist = np.hypot(now.xyz_m[:, 0, None] - hx, now.xyz_m[:, 1, None] - hy).min(axis=1)
     window = {now.ids[i] for i in np.nonzero(dist <= cfg.window_radius_m)[0]}
     context = {now.ids[i] for i in np.nonzero(dist <= cfg.context_radius_m)[0]}
-    for arm, (suffix, shift) in {"brake": (f"#b{k}", 0), "keep": (f"#k{k}", KEEP_FRAME_OFFSET)}.items():
+    brake_sfx, keep_sfx = arm_suffixes(k)
+    for arm, (suffix, shift) in {"brake": (brake_sfx, 0), "keep": (keep_sfx, KEEP_FRAME_OFFSET)}.items():
         for lag, frame in enumerate(reversed(past)):
             wanted = context if lag in (0, LEAD_LAG_FRAMES) else window
             rec.append(_subset(frame, np.array([v in wanted for v in frame.ids]), suffix, shift))
@@ -236,9 +237,10 @@ def _branch(session: SumoSession, rec: TrajectoryRecorder, past: list[VehicleFra
     libsumo().simulation.loadState(state)
     _write_branch(rec, past, {"brake": brake, "keep": keep}, hosts, k, cfg)
     t0 = int(round(now.time_s / FRAME_DT_S))
-    meta = [{"branch": k, "t0_frame": t0, "brake_id": f"{vid}#b{k}", "keep_id": f"{vid}#k{k}",
+    gone, (brake_sfx, keep_sfx) = gone_b | gone_k, arm_suffixes(k)
+    meta = [{"branch": k, "t0_frame": t0, "brake_id": vid + brake_sfx, "keep_id": vid + keep_sfx,
              "speed_mps": float(now.speed_mps[i]), "target_mps": target, "duration_s": dur}
-            for (vid, target, dur), i in zip(actions, hosts) if vid not in gone_b | gone_k]  # a frozen host: no pair
+            for (vid, target, dur), i in zip(actions, hosts) if vid not in gone]  # a frozen host: no pair
     return meta, len(gone_b) + len(gone_k)
 
 

@@ -19,19 +19,23 @@ CONFIG_KW = {"first_s": 15.0, "every_s": 6.0, "hosts": 4, "spacing_m": 60.0, "x_
 CONFIG = BranchConfig(**CONFIG_KW)
 
 
+def _record_in_subprocess(sumocfg: Path, out: Path, duration_s: float, seed: int, config_kw: dict) -> int:
+    """``record_branches`` in a fresh process: a branch recording is reproducible from process to process, but a
+    second one in the same process differs from the first (libsumo keeps some state across loadState and close),
+    so in this process it would depend on the order of the tests. Returns the number of hosts."""
+    code = ("import sys; from pathlib import Path; from sumo_ai2.sim.branches import BranchConfig, record_branches; "
+            f"print(record_branches(Path(sys.argv[1]), {duration_s!r}, {seed!r}, Path(sys.argv[2]), "
+            f"BranchConfig(**{config_kw!r}), progress=False))")
+    done = subprocess.run([sys.executable, "-c", code, str(sumocfg), str(out)], capture_output=True, text=True,
+                          timeout=600)
+    assert done.returncode == 0, done.stderr[-2000:]
+    return int(done.stdout.split()[-1])
+
+
 @pytest.fixture(scope="module")
 def branches(scenario, tmp_path_factory):
-    """Recorded in a fresh process: a branch recording is reproducible from process to process, but a second one
-    in the same process differs from the first (libsumo keeps some state across loadState and close), so in this
-    process it would depend on the order of the tests."""
     out = tmp_path_factory.mktemp("branches") / "branches.parquet"
-    code = ("import sys; from pathlib import Path; from sumo_ai2.sim.branches import BranchConfig, record_branches; "
-            f"print(record_branches(Path(sys.argv[1]), 45.0, 3, Path(sys.argv[2]), BranchConfig(**{CONFIG_KW!r}), "
-            "progress=False))")
-    done = subprocess.run([sys.executable, "-c", code, str(scenario["sumocfg"]), str(out)], capture_output=True,
-                          text=True, timeout=300)
-    assert done.returncode == 0, done.stderr[-2000:]
-    n = int(done.stdout.split()[-1])
+    n = _record_in_subprocess(scenario["sumocfg"], out, 45.0, 3, CONFIG_KW)
     table = load_simulated(out).set_index(["track_id", "frame"]).sort_index()
     return out, n, read_branch_hosts(out), table
 
@@ -183,12 +187,7 @@ def test_vehicles_frozen_by_state_reloads_are_removed(tmp_path):
     speed."""
     out = tmp_path / "capacity_branches.parquet"
     sumocfg = Path(__file__).resolve().parents[2] / "routes" / "capacity.sumocfg"
-    code = ("import sys; from pathlib import Path; from sumo_ai2.sim.branches import BranchConfig, record_branches; "
-            "print(record_branches(Path(sys.argv[1]), 110.0, 8, Path(sys.argv[2]), BranchConfig(hosts=5), "
-            "progress=False))")
-    done = subprocess.run([sys.executable, "-c", code, str(sumocfg), str(out)], capture_output=True, text=True,
-                          timeout=600)
-    assert done.returncode == 0, done.stderr[-2000:]
+    _record_in_subprocess(sumocfg, out, 110.0, 8, {"hosts": 5})
     meta = json.loads(read_metadata(out)[BRANCHES_KEY])
     assert meta["frozen_removed"] > 0  # the defect shows on this recording: the guard has work to do
     table = load_simulated(out).sort_values(["track_id", "frame"])
