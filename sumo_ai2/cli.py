@@ -24,6 +24,7 @@ COMMANDS: dict[str, str] = {
     "build-network": "sumo_ai2.sim.cli_network",
     "calibrate": "sumo_ai2.sim.cli_calibrate",
     "record": "sumo_ai2.sim.cli_record",
+    "compare": "sumo_ai2.report.cli_compare",
 }
 
 

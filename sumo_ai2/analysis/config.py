@@ -60,6 +60,8 @@ class AnalysisConfig:
         critical_pairs: number of most critical pairs plotted in report.html (default 5).
         write_distributions: which pairs' per-mode rows go to hfttc.parquet: "breach" (any mode breaches
             within the horizon; default) or "all".
+        gzip_ssm: write ``ssm.xml.gz`` (gzip, as SUMO writes its outputs to a ``.gz`` name) instead of
+            ``ssm.xml`` (default false).
     """
 
     interval_s: float = _f(0.5, 0.1, 60.0, "analysis interval of simulated time [s]")
@@ -84,6 +86,7 @@ class AnalysisConfig:
     num_threads: int = _f(1, 1, 64, "torch threads")
     critical_pairs: int = _f(5, 0, 50, "pairs plotted in report.html")
     write_distributions: str = _f("breach", doc='"breach" or "all"')
+    gzip_ssm: bool = _f(False, doc="write ssm.xml.gz (gzip) instead of ssm.xml")
     hosts: HostSelection = field(default_factory=HostSelection, metadata={"doc": "host selection"})
 
     def __post_init__(self):

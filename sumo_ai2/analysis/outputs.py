@@ -27,7 +27,7 @@ class RunOutputs:
         self.dir = Path(out_dir)
         self.scenario = scenario
         self.cfg = cfg
-        self.ssm = SsmXmlWriter(self.dir / "ssm.xml")
+        self.ssm = SsmXmlWriter(self.dir / ("ssm.xml.gz" if cfg.gzip_ssm else "ssm.xml"))
         self.hfttc = HfttcParquetWriter(self.dir / "hfttc.parquet")
         self.network = NetworkStats(NetworkStatsConfig(bin_s=cfg.time_bin_s, ttc_star_s=cfg.ttc_threshold_s,
                                                        severity_ttc_s=tuple(cfg.severity_s)))

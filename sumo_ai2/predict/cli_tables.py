@@ -31,6 +31,7 @@ import sys
 
 import numpy as np
 
+from sumo_ai2.markdown import markdown_table
 from sumo_ai2.predict.cli_evaluate import add_data_arguments, load_scene_set, write_json
 
 HELP = "print the host-behaviour and ablation tables (Markdown) for trained checkpoints"
@@ -64,12 +65,6 @@ def _overall(traj, prob, fut, choose: str) -> dict:
             "rmse_m": float(np.sqrt((d**2).mean()))}
 
 
-def _md(header: list[str], rows: list[list]) -> str:
-    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
-    lines += ["| " + " | ".join(f"{c:.3f}" if isinstance(c, float) else str(c) for c in r) + " |" for r in rows]
-    return "\n".join(lines)
-
-
 def mean_metrics(docs: list[dict]) -> dict:
     """Element-wise mean of metric documents of the same shape (nested dicts of floats)."""
     first = docs[0]
@@ -91,7 +86,7 @@ def _behaviour_tables(hgt, sset, fut, doc: dict, known_plan: bool = False) -> li
             doc["behaviours"].setdefault(label, {})[choose] = res
             rows.append([label, res["ade_m"], res["fde_m"], res["mae_m"], res["rmse_m"]])
         out += [f"Host behaviour ({choose.replace('_', '-')} mode, metres)", "",
-                _md(["Behaviour", "ADE", "FDE", "MAE", "RMSE"], rows), ""]
+                markdown_table(["Behaviour", "ADE", "FDE", "MAE", "RMSE"], rows), ""]
     return out
 
 
@@ -110,12 +105,12 @@ def _ablation_tables(models: dict, names: dict, sset, fut, doc: dict, known_plan
     for choose in ("best_of_m", "most_probable"):
         rows = [[h] + [scores[label][choose]["rmse_m"][str(h)] for label in models] for h in HORIZONS]
         out += [f"Ablation: RMSE (m) by horizon ({choose.replace('_', '-')} mode){seeds}", "",
-                _md(["Horizon (frame)"] + list(models), rows), ""]
+                markdown_table(["Horizon (frame)"] + list(models), rows), ""]
     if seeds:
         rows = [[label, str(n), m["most_probable"]["rmse_m"]["50"], m["best_of_m"]["rmse_m"]["50"]]
                 for label in models for n, m in zip(names[label], per[label])]
         out += ["Seed spread: RMSE (m) at 50 frames of every checkpoint", "",
-                _md(["Model", "Checkpoint", "Most probable", "Best-of-M"], rows), ""]
+                markdown_table(["Model", "Checkpoint", "Most probable", "Best-of-M"], rows), ""]
         doc["checkpoints"] = {label: dict(zip(map(str, names[label]), per[label])) for label in models}
         out += _gap_table(per, doc)
     return out
@@ -142,7 +137,7 @@ def _gap_table(per: dict, doc: dict) -> list[str]:
         rows.append(row)
     return ["Gap to the full HGT at 50 frames over seeds: HGT mean minus ablation mean (m; negative: HGT better), "
             "Welch 95 % interval and p-value", "",
-            _md(["Ablation", "Seeds", "Most probable", "95 % interval", "p", "Best-of-M", "95 % interval", "p"], rows),
+            markdown_table(["Ablation", "Seeds", "Most probable", "95 % interval", "p", "Best-of-M", "95 % interval", "p"], rows),
             ""]
 
 
@@ -156,7 +151,7 @@ def _response_table(models: dict, sset, doc: dict) -> list[str]:
             for label, r in response.items()]
     return ["Host-plan response: the host brakes at 3 m/s^2 instead of keeping its speed; mean change of the "
             "most probable 5 s position along the host heading (m)", "",
-            _md(["Model", "Host plan", "Followers", "Followers' change", "Others' change"], rows), ""]
+            markdown_table(["Model", "Host plan", "Followers", "Followers' change", "Others' change"], rows), ""]
 
 
 def _branch_table(models: dict, sset, doc: dict) -> list[str]:
@@ -175,7 +170,7 @@ def _branch_table(models: dict, sset, doc: dict) -> list[str]:
             "position along the host heading (m), true and predicted (conditioned on the host's true future), and "
             "their most-probable RMSE at 50 frames in the braking arm conditioned on the true future and on a "
             "keep-speed plan; the other scored agents' true and predicted change", "",
-            _md(["Model", "Pairs", "Followers", "Host change", "True change", "Predicted change",
+            markdown_table(["Model", "Pairs", "Followers", "Host change", "True change", "Predicted change",
                  "RMSE, true plan", "RMSE, keep plan", "Others, true", "Others, predicted"], rows), ""]
 
 

@@ -13,8 +13,7 @@ not require.
 
 from __future__ import annotations
 
-import numpy as np
-from scipy import stats
+from sumo_ai2.stats import welch
 
 
 def seed_gap(full: list[float], ablation: list[float], level: float = 0.95) -> dict:
@@ -24,11 +23,5 @@ def seed_gap(full: list[float], ablation: list[float], level: float = 0.95) -> d
     ``level`` Welch t-interval of that difference and p is the two-sided p-value of "no difference"; all three
     are NaN when either side has fewer than two seeds or both spreads are zero.
     """
-    a, b = np.asarray(full, dtype=float), np.asarray(ablation, dtype=float)
-    gap = float(a.mean() - b.mean())
-    nan = {"gap_m": gap, "low_m": float("nan"), "high_m": float("nan"), "p": float("nan")}
-    if len(a) < 2 or len(b) < 2 or (a.std() == 0 and b.std() == 0):
-        return nan
-    res = stats.ttest_ind(a, b, equal_var=False)
-    ci = res.confidence_interval(level)
-    return {"gap_m": gap, "low_m": float(ci.low), "high_m": float(ci.high), "p": float(res.pvalue)}
+    w = welch(full, ablation, level)
+    return {"gap_m": w["diff"], "low_m": w["low"], "high_m": w["high"], "p": w["p"]}

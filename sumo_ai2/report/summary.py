@@ -40,19 +40,20 @@ def utc_now_iso() -> str:
     return _dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
 
 
-def _jsonable(x: object) -> object:
+def jsonable(x: object) -> object:
+    """``x`` with NaN as ``None`` and infinities as ``"inf"``/``"-inf"`` (strict JSON), dict keys as strings."""
     if isinstance(x, float) and not math.isfinite(x):
         return None if math.isnan(x) else ("inf" if x > 0 else "-inf")
     if isinstance(x, dict):
-        return {str(k): _jsonable(v) for k, v in x.items()}
+        return {str(k): jsonable(v) for k, v in x.items()}
     if isinstance(x, (list, tuple)):
-        return [_jsonable(v) for v in x]
+        return [jsonable(v) for v in x]
     return x
 
 
 def summary_dict(summary: RunSummary) -> dict[str, object]:
     """The JSON object of ``summary`` (non-finite floats become ``null``/``"inf"``, as JSON has none)."""
-    return _jsonable({**dataclasses.asdict(summary), "written_utc": utc_now_iso()})
+    return jsonable({**dataclasses.asdict(summary), "written_utc": utc_now_iso()})
 
 
 def write_summary(path: str | os.PathLike, summary: RunSummary) -> None:

@@ -1,5 +1,6 @@
 """End to end: `sumo-ai2 run` on real SUMO scenarios with the shipped weights."""
 
+import gzip
 import json
 import subprocess
 import sys
@@ -52,6 +53,21 @@ def test_incident_yields_a_rear_end_conflict_at_its_place(incident_run):
     assert np.all(np.abs(x - INCIDENT_X_M) < 200.0)
 
 
+def test_compare_reads_a_real_run(incident_run, tmp_path, capsys):
+    """`sumo-ai2 compare` of a run with itself: every difference 0, every rate ratio 1 (p = 1)."""
+    out = tmp_path / "compare.json"
+    assert main(["compare", "--a", str(incident_run), "--b", str(incident_run), "--out", str(out)]) == 0
+    doc = json.loads(out.read_text())
+    c = pd.read_parquet(incident_run / "conflicts.parquet")
+    ttc = doc["measures"]["TTC"]
+    assert ttc["n_a"] == int(np.isfinite(c["TTC"]).sum()) > 0 and ttc["difference"] == 0.0
+    hours = pd.read_parquet(incident_run / "network.parquet")["vehicle_seconds"].sum() / 3600
+    rate = doc["rates"]["conflicts"]
+    assert rate["total_a"] == len(c) and rate["rate_a"] == pytest.approx(len(c) / hours)
+    assert rate["ratio"] == pytest.approx(1.0) and rate["p"] == pytest.approx(1.0)
+    assert "| conflicts |" in capsys.readouterr().out
+
+
 def test_ssm_xml_reads_like_sumos_own_file(incident_run):
     def read(path):
         rows = []
@@ -77,14 +93,16 @@ def test_traditional_ttc_agrees_with_sumo_on_following_conflicts(incident_run):
 
 def test_same_seed_same_outputs(tmp_path):
     outs = []
-    for k in range(2):
+    for k in range(2):  # the second run writes ssm.xml.gz
         out = tmp_path / f"r{k}"
-        assert run_cli("--scenario", "free", "--out", str(out), "--duration", "5", "--set", "warmup_s=60") == 0
+        assert run_cli("--scenario", "free", "--out", str(out), "--duration", "5", "--set", "warmup_s=60",
+                       "--set", f"gzip_ssm={'true' if k else 'false'}") == 0
         outs.append(out)
     for name in ("hfttc.parquet", "conflicts.parquet", "network.parquet"):
         pd.testing.assert_frame_equal(pd.read_parquet(outs[0] / name), pd.read_parquet(outs[1] / name))
     assert len(pd.read_parquet(outs[0] / "hfttc.parquet")) > 0
-    assert (outs[0] / "ssm.xml").read_bytes() == (outs[1] / "ssm.xml").read_bytes()
+    assert not (outs[1] / "ssm.xml").exists()
+    assert (outs[0] / "ssm.xml").read_bytes() == gzip.decompress((outs[1] / "ssm.xml.gz").read_bytes())
 
 
 def test_the_overpass_never_conflicts_with_the_freeway(tmp_path):

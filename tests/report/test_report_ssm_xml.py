@@ -144,3 +144,29 @@ def test_our_additions(tmp_path, events):
     assert crossing.minTTC[0].position == "400.00,-3.20"  # no z given: 2-D like SUMO on a flat net
     assert float(crossing.PET[0].value) == pytest.approx(0.9)
     assert crossing.maxDRAC[0].value == "NA"
+
+
+def test_gz_path_writes_the_same_xml_compressed(tmp_path, events):
+    import gzip
+    import zlib
+
+    plain, packed = tmp_path / "ssm.xml", tmp_path / "ssm.xml.gz"
+    with SsmXmlWriter(plain) as w:
+        for e in events:
+            w.write(e)
+    with SsmXmlWriter(packed) as w:
+        for k, e in enumerate(events):
+            w.write(e)
+            if k == 2:  # mid-run, the temporary file decompresses up to the last conflict (a killed run)
+                tmp = next(tmp_path.glob(".ssm.xml.gz.*.tmp"))
+                so_far = zlib.decompressobj(wbits=31).decompress(tmp.read_bytes()).decode()
+                assert so_far.count("<conflict ") == 3 and so_far.rstrip().endswith("</conflict>")
+    text = gzip.decompress(packed.read_bytes())
+    assert text == plain.read_bytes()
+    assert len(list(sumolib.xml.parse(str(packed), "conflict"))) == len(events)  # sumolib reads .gz too
+    again = tmp_path / "again.xml.gz"
+    with SsmXmlWriter(again) as w:
+        for e in events:
+            w.write(e)
+    assert gzip.decompress(again.read_bytes()) == text
+    assert again.read_bytes()[4:8] == b"\0\0\0\0"  # mtime 0 in the header: reruns give the same bytes

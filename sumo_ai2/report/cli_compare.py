@@ -1,0 +1,117 @@
+"""``sumo-ai2 compare``: SSAM's t-test between two designs, and their conflict rates per vehicle-hour.
+
+``sumo-ai2 compare --a RUN [--a RUN ...] --b RUN [--b RUN ...] [--level 0.95] [--out compare.json]`` reads
+each run folder's ``conflicts.parquet`` and ``network.parquet`` (:mod:`sumo_ai2.report.compare`), prints two
+Markdown tables and writes them as JSON (NaN as null, infinities as "inf").
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from sumo_ai2.errors import UserError
+
+HELP = "compare two designs' run folders: SSAM's t-test per measure and conflict rates per vehicle-hour"
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--a", dest="runs_a", action="append", type=Path, required=True, metavar="RUN",
+                   help="run folder of the base design (repeat for replications)")
+    p.add_argument("--b", dest="runs_b", action="append", type=Path, required=True, metavar="RUN",
+                   help="run folder of the alternative design (repeat for replications)")
+    p.add_argument("--level", type=float, default=0.95, help="confidence level of the intervals (default 0.95)")
+    p.add_argument("--max-ttc", type=float, default=None, metavar="S",
+                   help="per-measure tests only over conflicts with TTC <= S (SSAM's conflict definition, e.g. 1.5)")
+    p.add_argument("--out", type=Path, default=None, metavar="FILE.json", help="also write the tables as JSON")
+
+
+def _read(path: Path, fmt: str):
+    import pyarrow.parquet as pq
+
+    from sumo_ai2.report.schema import FORMAT_KEY
+
+    if not path.is_file():
+        raise UserError(f"{path}: missing (not a sumo-ai2 run folder, or the run wrote no tables yet)")
+    try:
+        table = pq.read_table(path)
+    except Exception as exc:  # pyarrow raises several types for a damaged or foreign file
+        raise UserError(f"{path}: not a Parquet file ({exc})") from exc
+    got = (table.schema.metadata or {}).get(FORMAT_KEY.encode(), b"").decode()
+    if got != fmt:
+        raise UserError(f"{path}: {FORMAT_KEY} is {got or 'missing'!r}, expected {fmt!r}")
+    return table.to_pandas()
+
+
+def _load_side(runs: list[Path]):
+    import pandas as pd
+
+    from sumo_ai2.report import CONFLICTS_PARQUET, NETWORK_PARQUET, SUMMARY_JSON
+    from sumo_ai2.report.compare import run_totals
+    from sumo_ai2.report.schema import CONFLICTS_FORMAT, NETWORK_FORMAT
+    from sumo_ai2.report.summary import read_summary
+
+    conflicts, totals = [], []
+    for run in runs:
+        if not run.is_dir():
+            raise UserError(f"{run}: not a folder")
+        conflicts.append(_read(run / CONFLICTS_PARQUET, CONFLICTS_FORMAT))
+        totals.append(run_totals(_read(run / NETWORK_PARQUET, NETWORK_FORMAT)))
+        if (run / SUMMARY_JSON).is_file() and not read_summary(run / SUMMARY_JSON).complete:
+            print(f"sumo-ai2 compare: warning: {run} did not complete; its tables are partial", file=sys.stderr)
+    return pd.concat(conflicts, ignore_index=True), totals
+
+
+def _ci(low: float, high: float) -> str:
+    import math
+
+    return "n/a" if math.isnan(low) or math.isnan(high) else f"{low:.3f} .. {high:.3f}"
+
+
+def _records(frame) -> dict:
+    """A table as {row: {column: plain Python value}} (numpy scalars unwrapped)."""
+    return {str(k): {c: (v.item() if hasattr(v, "item") else v) for c, v in row.items()}
+            for k, row in frame.to_dict(orient="index").items()}
+
+
+def run(args: argparse.Namespace) -> int:
+    from sumo_ai2.atomic import atomic_write_text
+    from sumo_ai2.markdown import markdown_table
+    from sumo_ai2.report.compare import measure_tests, rate_tests
+    from sumo_ai2.report.summary import jsonable
+
+    if not 0.5 <= args.level < 1.0:
+        raise UserError(f"--level: {args.level} is not in [0.5, 1)")
+    if args.max_ttc is not None and not args.max_ttc > 0:
+        raise UserError(f"--max-ttc: {args.max_ttc} is not a positive time in seconds")
+    conf_a, totals_a = _load_side(args.runs_a)
+    conf_b, totals_b = _load_side(args.runs_b)
+    measures = measure_tests(conf_a, conf_b, args.level, args.max_ttc)
+    rates = rate_tests(totals_a, totals_b, args.level)
+    pct = f"{100 * args.level:g} %"
+    m_rows = [[name, int(r.n_a), r.mean_a, int(r.n_b), r.mean_b, r.difference, _ci(r.low, r.high), r.t, r.p,
+               "yes" if r.significant else "no"] for name, r in measures.iterrows()]
+    r_rows = []
+    for name, r in rates.iterrows():
+        totals = (int(r.total_a), int(r.total_b)) if name.startswith("conflicts") else (r.total_a, r.total_b)
+        r_rows.append([name, *totals, r.rate_a, r.rate_b, r.ratio, _ci(r.low, r.high), r.p, r.p_runs])
+    hours = f"A {sum(t['vehicle_hours'] for t in totals_a):.2f} veh-h in {len(totals_a)} run(s), " \
+            f"B {sum(t['vehicle_hours'] for t in totals_b):.2f} veh-h in {len(totals_b)} run(s)"
+    only = "" if args.max_ttc is None else f", conflicts with TTC <= {args.max_ttc:g} s"
+    print(f"SSAM t-test per measure (Welch, difference = B - A, {pct} interval{only})\n")
+    print(markdown_table(["Measure", "n A", "mean A", "n B", "mean B", "B - A", f"{pct} interval", "t", "p",
+                          "significant"], m_rows))
+    print(f"\nPer vehicle-hour ({hours}; ratio = B / A, exact Poisson test; p runs: Welch over runs)\n")
+    print(markdown_table(["Quantity", "total A", "total B", "A per veh-h", "B per veh-h", "B / A",
+                          f"{pct} interval", "p", "p runs"], r_rows))
+    if args.out is not None:
+        doc = {"level": args.level, "max_ttc_s": args.max_ttc,
+               "runs_a": [str(p) for p in args.runs_a], "runs_b": [str(p) for p in args.runs_b],
+               "vehicle_hours_a": [t["vehicle_hours"] for t in totals_a],
+               "vehicle_hours_b": [t["vehicle_hours"] for t in totals_b],
+               "measures": _records(measures), "rates": _records(rates)}
+        atomic_write_text(args.out, json.dumps(jsonable(doc), indent=2, allow_nan=False) + "\n")
+        print(f"\n-> {args.out}", file=sys.stderr)
+    return 0
