@@ -25,6 +25,7 @@ COMMANDS: dict[str, str] = {
     "calibrate": "sumo_ai2.sim.cli_calibrate",
     "record": "sumo_ai2.sim.cli_record",
     "compare": "sumo_ai2.report.cli_compare",
+    "study": "sumo_ai2.study.cli",
 }
 
 

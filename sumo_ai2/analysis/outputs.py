@@ -38,6 +38,7 @@ class RunOutputs:
 
     def summary(self, state, wall_s: float, complete: bool) -> RunSummary:
         extra = {"sumocfg": str(self.scenario.sumocfg), "duration_s": self.scenario.duration_s,
+                 "scale": self.scenario.scale,
                  "analysis": dataclasses.asdict(self.cfg), "hfttc_rows": self.hfttc.rows, **self.extra}
         if state.interrupted:
             extra["stopped"] = state.interrupted

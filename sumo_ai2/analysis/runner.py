@@ -147,6 +147,8 @@ def run_scenario(scenario: Scenario, out_dir: Path, predictor, progress=None,
     state = RunState()
     wall0 = time.perf_counter()
     extra = ssm_device_args(sumo_ssm_file, cfg) if sumo_ssm_file is not None else ()
+    if scenario.scale != 1.0:
+        extra = (*extra, "--scale", repr(scenario.scale))
     session = SumoSession(sumocfg=scenario.sumocfg, seed=scenario.seed, step_length_s=DT_S, extra_args=extra)
     outputs = RunOutputs(out_dir, scenario, cfg)
     tracker = EventTracker(cfg.merge_gap_s)

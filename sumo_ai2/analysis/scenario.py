@@ -7,6 +7,7 @@ A scenario file has two tables::
     sumocfg = "../routes/capacity.sumocfg"   # relative to this file
     duration_s = 600.0            # simulated seconds to analyse (default: 600)
     seed = 42                     # SUMO's --seed (default 42)
+    scale = 1.0                   # SUMO's --scale: demand factor (default 1)
 
     [analysis]                    # how to analyse it: every field of AnalysisConfig, with units
     interval_s = 0.5
@@ -44,6 +45,7 @@ class Scenario:
         sumocfg: the SUMO configuration to run.
         duration_s: simulated seconds analysed after the warm-up [s] (default 600).
         seed: SUMO's random seed (default 42).
+        scale: demand factor, SUMO's ``--scale`` (vehicles are dropped or duplicated at random; default 1).
         analysis: the analysis parameters.
         source: the TOML file it came from (None for a bare .sumocfg).
     """
@@ -52,11 +54,12 @@ class Scenario:
     sumocfg: Path
     duration_s: float = DEFAULT_DURATION_S
     seed: int = 42
+    scale: float = 1.0
     analysis: AnalysisConfig = dataclasses.field(default_factory=AnalysisConfig)
     source: Path | None = None
 
 
-_SCENARIO_KEYS = {"name": str, "sumocfg": str, "duration_s": float, "seed": int}
+_SCENARIO_KEYS = {"name": str, "sumocfg": str, "duration_s": float, "seed": int, "scale": float}
 
 
 def analyzer_dir() -> Path:
@@ -65,7 +68,7 @@ def analyzer_dir() -> Path:
 
 
 def shipped_scenarios() -> list[str]:
-    return sorted(p.stem for p in analyzer_dir().glob("*.toml") if not p.stem.startswith("train_"))
+    return sorted(p.stem for p in analyzer_dir().glob("*.toml") if not p.stem.startswith(("train_", "study_")))
 
 
 def _convert(where: str, key: str, value, kind):
@@ -169,9 +172,12 @@ def scenario_from_table(data: dict, where: str, base_dir: Path, default_name: st
     duration = values.get("duration_s", DEFAULT_DURATION_S)
     if not 0 < duration <= 86400 * 7:
         raise UserError(f"{where}: scenario.duration_s = {duration!r} is out of range (0, 604800]")
+    scale = values.get("scale", 1.0)
+    if not 0 < scale <= 10:
+        raise UserError(f"{where}: scenario.scale = {scale!r} is out of range (0, 10]")
     analysis = _build(AnalysisConfig, data.get("analysis", {}), where, "analysis.")
     return Scenario(name=values.get("name", default_name), sumocfg=cfg, duration_s=duration,
-                    seed=values.get("seed", 42), analysis=analysis)
+                    seed=values.get("seed", 42), scale=scale, analysis=analysis)
 
 
 def load_scenario(spec: str | None, overrides: list[str] = ()) -> Scenario:

@@ -20,6 +20,7 @@ def write(tmp_path: Path, text: str) -> Path:
 
 def test_shipped_scenarios_load():
     assert {"default", "incident", "free"} <= set(shipped_scenarios())
+    assert not [n for n in shipped_scenarios() if n.startswith(("train_", "study_"))]  # not scenarios
     sc = load_scenario(None)
     assert sc.name == "default" and sc.sumocfg == CAPACITY.resolve()
     assert sc.analysis.interval_s == 0.5
@@ -30,6 +31,7 @@ def test_defaults_and_overrides(tmp_path):
                        ["interval_s=1", "scenario.seed=7", "analysis.hosts.share=0.25", "behaviours=['average']"])
     assert sc.analysis.radius_m == 80.0 and sc.analysis.interval_s == 1.0
     assert sc.seed == 7 and sc.analysis.hosts.share == 0.25 and sc.analysis.behaviours == ("average",)
+    assert sc.scale == 1.0 and load_scenario(None, ["scale=0.8"]).scale == 0.8
     assert sc.analysis.ttc_threshold_s == AnalysisConfig().ttc_threshold_s
 
 
@@ -43,6 +45,7 @@ def test_defaults_and_overrides(tmp_path):
     ("[scenario]\n", "not a valid TOML"),
     ("[analysis]\ninterval_s = nan\n", "analysis.interval_s must be a finite number"),
     ("[analysis]\nbehaviours = []\n", "non-empty"),
+    ('scale = 0\n', "scenario.scale = 0.0 is out of range"),
 ])
 def test_bad_scenarios_name_file_and_key(tmp_path, text, needle):
     path = write(tmp_path, text)

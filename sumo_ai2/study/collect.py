@@ -1,0 +1,88 @@
+"""The tables of a study: one row per finished run, and one row per grid point over its seeds.
+
+``study_runs.parquet`` / ``.csv``: ``run_id, point, seed``, one column per grid key, then from each run's
+``summary.json`` ``vehicles, simulated_s, wall_s, conflicts`` and from its ``network.parquet`` the exposure
+``vehicle_hours`` and, per vehicle-hour, conflicts in total, by type and by TTC severity, TET, TIT and expected
+TET (``<column>_per_veh_h``; the same sums as ``sumo-ai2 compare``, :func:`sumo_ai2.report.compare.run_totals`).
+
+``study_points.csv``: per grid point, the number of finished runs and the mean and sample standard deviation
+over them of ``conflicts_per_veh_h`` and ``tet_s_per_veh_h``, the ratio of the conflict rate to the base point's
+(point 0) and Welch's p of that difference over the runs (NaN below two runs a side).
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from sumo_ai2.report import NETWORK_PARQUET, SUMMARY_JSON
+from sumo_ai2.report.compare import run_totals
+from sumo_ai2.report.tables import write_csv, write_parquet
+from sumo_ai2.stats import welch
+from sumo_ai2.study.plan import Study
+
+STUDY_FORMAT = "study-runs/1"
+#: Rates summarised per grid point.
+POINT_RATES = ("conflicts_per_veh_h", "tet_s_per_veh_h")
+
+
+def run_complete(folder: Path) -> bool:
+    """True when ``folder`` holds a run whose ``summary.json`` says it completed."""
+    try:
+        return bool(json.loads((folder / SUMMARY_JSON).read_text()).get("complete"))
+    except (OSError, ValueError):
+        return False
+
+
+def run_row(folder: Path) -> dict:
+    """Summary counts, exposure and per-vehicle-hour rates of one finished run folder."""
+    summary = json.loads((folder / SUMMARY_JSON).read_text())
+    totals = run_totals(pd.read_parquet(folder / NETWORK_PARQUET))
+    hours = totals.pop("vehicle_hours")
+    row = {k: summary[k] for k in ("vehicles", "simulated_s", "wall_s", "conflicts")}
+    row["vehicle_hours"] = hours
+    row.update({f"{k}_per_veh_h": (v / hours if hours > 0 else np.nan) for k, v in totals.items()})
+    return row
+
+
+def runs_frame(study: Study, runs_dir: Path) -> pd.DataFrame:
+    """One row per finished run of ``study`` (in plan order)."""
+    rows = []
+    for spec in study.runs:
+        folder = runs_dir / spec.run_id
+        if run_complete(folder):
+            rows.append({"run_id": spec.run_id, "point": spec.point, "seed": spec.seed, **spec.params,
+                         **run_row(folder)})
+    return pd.DataFrame(rows)
+
+
+def points_frame(study: Study, runs: pd.DataFrame) -> pd.DataFrame:
+    """Per grid point: runs, mean / sd of :data:`POINT_RATES`, conflict-rate ratio and Welch p against point 0."""
+    if runs.empty:
+        return pd.DataFrame()
+    base = runs.loc[runs["point"] == 0, "conflicts_per_veh_h"].to_numpy()
+    rows = []
+    for point, group in runs.groupby("point", sort=True):
+        row = {"point": int(point), **{k: group[k].iloc[0] for k in study.grid}, "runs": len(group)}
+        for rate in POINT_RATES:
+            v = group[rate].to_numpy(dtype=float)
+            row[f"{rate}_mean"] = v.mean()
+            row[f"{rate}_sd"] = v.std(ddof=1) if v.size > 1 else np.nan
+        mine = group["conflicts_per_veh_h"].to_numpy(dtype=float)
+        row["conflicts_ratio_to_base"] = mine.mean() / base.mean() if base.size and base.mean() > 0 else np.nan
+        row["p_vs_base"] = welch(mine, base)["p"] if point != 0 else np.nan
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def write_tables(study: Study, out_dir: Path) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """(Re)write ``study_runs.parquet/.csv`` and ``study_points.csv`` atomically from the finished runs."""
+    runs = runs_frame(study, out_dir / "runs")
+    points = points_frame(study, runs)
+    write_parquet(out_dir / "study_runs.parquet", runs, STUDY_FORMAT)
+    write_csv(out_dir / "study_runs.csv", runs)
+    write_csv(out_dir / "study_points.csv", points)
+    return runs, points
