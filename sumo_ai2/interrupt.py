@@ -42,3 +42,31 @@ class StopRequest:
         """Raise KeyboardInterrupt when a stop was requested (call between units of work)."""
         if self.requested:
             raise KeyboardInterrupt
+
+
+#: Environment variable naming the process whose death should stop this one (set by ``sumo-ai2 study``).
+PARENT_PID_ENV = "SUMO_AI2_STOP_WITH_PID"
+
+
+def stop_with_parent() -> None:
+    """If ``$SUMO_AI2_STOP_WITH_PID`` is set, get one SIGINT when that parent process dies (Linux).
+
+    ``sumo-ai2 study`` starts each run in its own session (so a terminal's Ctrl-C does not reach it twice) and
+    sets the variable to the Dask worker's pid: when the study is interrupted and its workers shut down, each
+    run gets exactly one SIGINT and stops cleanly after its current step. Uses ``prctl(PR_SET_PDEATHSIG)``,
+    called here in the child itself, not between fork and exec; elsewhere than Linux it does nothing. If the
+    parent is already gone, the signal is raised at once.
+    """
+    import os
+
+    pid = os.environ.get(PARENT_PID_ENV)
+    if not pid or not sys.platform.startswith("linux"):
+        return
+    try:
+        import ctypes
+
+        ctypes.CDLL(None, use_errno=True).prctl(1, int(signal.SIGINT))  # PR_SET_PDEATHSIG = 1
+    except (OSError, AttributeError, ValueError):
+        return
+    if str(os.getppid()) != pid:
+        os.kill(os.getpid(), signal.SIGINT)

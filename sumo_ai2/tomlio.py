@@ -20,6 +20,8 @@ def load_toml(path: str | os.PathLike) -> dict:
             return tomllib.load(fh)
     except FileNotFoundError:
         raise UserError(f"{path}: file not found") from None
+    except OSError as exc:  # a folder, no permission, ...
+        raise UserError(f"{path}: cannot read ({exc.strerror or exc})") from None
     except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
         raise UserError(f"{path}: not a valid TOML file: {exc}") from None
 

@@ -28,6 +28,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     from sumo_ai2.analysis.scenario import load_scenario
+    from sumo_ai2.interrupt import stop_with_parent
+
+    stop_with_parent()  # a run started by `sumo-ai2 study` stops when its Dask worker does
 
     overrides = list(args.overrides)
     if args.duration is not None:

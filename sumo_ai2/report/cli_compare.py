@@ -86,6 +86,8 @@ def run(args: argparse.Namespace) -> int:
         raise UserError(f"--level: {args.level} is not in [0.5, 1)")
     if args.max_ttc is not None and not args.max_ttc > 0:
         raise UserError(f"--max-ttc: {args.max_ttc} is not a positive time in seconds")
+    if args.out is not None and (args.out.is_dir() or not args.out.parent.is_dir()):
+        raise UserError(f"--out {args.out}: not a file path in an existing folder")
     conf_a, totals_a = _load_side(args.runs_a)
     conf_b, totals_b = _load_side(args.runs_b)
     measures = measure_tests(conf_a, conf_b, args.level, args.max_ttc)
@@ -112,6 +114,9 @@ def run(args: argparse.Namespace) -> int:
                "vehicle_hours_a": [t["vehicle_hours"] for t in totals_a],
                "vehicle_hours_b": [t["vehicle_hours"] for t in totals_b],
                "measures": _records(measures), "rates": _records(rates)}
-        atomic_write_text(args.out, json.dumps(jsonable(doc), indent=2, allow_nan=False) + "\n")
+        try:
+            atomic_write_text(args.out, json.dumps(jsonable(doc), indent=2, allow_nan=False) + "\n")
+        except OSError as exc:
+            raise UserError(f"--out {args.out}: cannot write ({exc.strerror or exc})") from None
         print(f"\n-> {args.out}", file=sys.stderr)
     return 0

@@ -31,7 +31,7 @@ import numpy as np
 import pandas as pd
 
 from sumo_ai2.report.tables import MIN_HFTTC_PREFIX, SSAM_MEASURES
-from sumo_ai2.stats import poisson_rates, welch
+from sumo_ai2.stats import poisson_rates, ratio, welch
 
 #: ``network.parquet`` columns summed per run and compared as rates per vehicle-hour (counts first).
 RATE_COUNTS = ("conflicts", "conflicts_rear_end", "conflicts_lane_change", "conflicts_crossing")
@@ -39,8 +39,9 @@ RATE_SUMS = ("tet_s", "tit_s2", "expected_tet_s")
 
 
 def _measures(a: pd.DataFrame, b: pd.DataFrame) -> list[str]:
-    hf_a = [c for c in a.columns if c.startswith(MIN_HFTTC_PREFIX)]
-    return [*SSAM_MEASURES, "max_p_conflict", *[c for c in hf_a if c in b.columns]]
+    """SSAM's measures, then the HF-TTC columns of either side (a run without conflicts has none)."""
+    hf = [c for c in [*a.columns, *b.columns] if c.startswith(MIN_HFTTC_PREFIX)]
+    return [*SSAM_MEASURES, "max_p_conflict", *dict.fromkeys(hf)]
 
 
 def _finite(frame: pd.DataFrame, name: str) -> np.ndarray:
@@ -110,7 +111,7 @@ def rate_tests(runs_a: Sequence[dict[str, float]], runs_b: Sequence[dict[str, fl
         else:
             rate_a = tot_a / hours_a if hours_a > 0 else np.nan
             rate_b = tot_b / hours_b if hours_b > 0 else np.nan
-            pr = {"rate_a": rate_a, "rate_b": rate_b, "ratio": rate_b / rate_a if rate_a else np.nan,
+            pr = {"rate_a": rate_a, "rate_b": rate_b, "ratio": ratio(rate_b, rate_a),
                   "low": np.nan, "high": np.nan, "p": np.nan}
         rows[name] = {"total_a": tot_a, "total_b": tot_b, **pr, "p_runs": welch(per_b, per_a, level)["p"]}
     frame = pd.DataFrame.from_dict(rows, orient="index")

@@ -67,17 +67,15 @@ def run(args: argparse.Namespace) -> int:
     def on_done(spec, result) -> None:
         bar.update(1)
         if result["returncode"]:
-            tqdm.write(f"sumo-ai2 study: {spec.run_id} failed: {result['error']}", file=sys.stderr)
+            log = out / "runs" / f"{spec.run_id}.stderr.txt"
+            tqdm.write(f"sumo-ai2 study: {spec.run_id} failed: {result['error']} (log: {log})", file=sys.stderr)
 
     try:
-        outcome = run_study(study, out, workers=args.workers, scheduler=args.scheduler, timeout_s=args.timeout,
-                            on_done=on_done)
+        outcome, points = run_study(study, out, workers=args.workers, scheduler=args.scheduler,
+                                    timeout_s=args.timeout, on_done=on_done)
     finally:
         bar.close()
-    import pandas as pd
-
-    points = pd.read_csv(out / "study_points.csv") if (out / "study_points.csv").stat().st_size > 1 else None
-    if points is not None and len(points):
+    if len(points):
         print(_points_markdown(study, points))
     print(f"{outcome.ran} run now, {outcome.earlier} earlier, {len(outcome.failed)} failed -> "
           f"{out / 'study_runs.parquet'}", file=sys.stderr)

@@ -21,7 +21,7 @@ import pandas as pd
 from sumo_ai2.report import NETWORK_PARQUET, SUMMARY_JSON
 from sumo_ai2.report.compare import run_totals
 from sumo_ai2.report.tables import write_csv, write_parquet
-from sumo_ai2.stats import welch
+from sumo_ai2.stats import ratio, welch
 from sumo_ai2.study.plan import Study
 
 STUDY_FORMAT = "study-runs/1"
@@ -63,16 +63,17 @@ def points_frame(study: Study, runs: pd.DataFrame) -> pd.DataFrame:
     """Per grid point: runs, mean / sd of :data:`POINT_RATES`, conflict-rate ratio and Welch p against point 0."""
     if runs.empty:
         return pd.DataFrame()
-    base = runs.loc[runs["point"] == 0, "conflicts_per_veh_h"].to_numpy()
+    base = runs.loc[runs["point"] == 0, "conflicts_per_veh_h"].to_numpy(dtype=float)
     rows = []
     for point, group in runs.groupby("point", sort=True):
         row = {"point": int(point), **{k: group[k].iloc[0] for k in study.grid}, "runs": len(group)}
         for rate in POINT_RATES:
             v = group[rate].to_numpy(dtype=float)
-            row[f"{rate}_mean"] = v.mean()
+            v = v[np.isfinite(v)]  # a run without exposure has no rate
+            row[f"{rate}_mean"] = v.mean() if v.size else np.nan
             row[f"{rate}_sd"] = v.std(ddof=1) if v.size > 1 else np.nan
         mine = group["conflicts_per_veh_h"].to_numpy(dtype=float)
-        row["conflicts_ratio_to_base"] = mine.mean() / base.mean() if base.size and base.mean() > 0 else np.nan
+        row["conflicts_ratio_to_base"] = ratio(np.nanmean(mine), np.nanmean(base)) if base.size else np.nan
         row["p_vs_base"] = welch(mine, base)["p"] if point != 0 else np.nan
         rows.append(row)
     return pd.DataFrame(rows)

@@ -7,9 +7,14 @@ one torch thread); ``scheduler`` connects to a running Dask scheduler instead (i
 and the scenario's files at the same paths).
 
 Resuming: a run whose folder already holds a complete ``summary.json`` is not run again (folders are named by
-the hash of the run's scenario and overrides, :mod:`sumo_ai2.study.plan`). The study tables are rewritten
-after every finished run, so Ctrl-C (which cancels the remaining tasks) or a failure loses only the runs in
-progress; the next call runs what is missing.
+the hash of the resolved scenario, :mod:`sumo_ai2.study.plan`). The study tables are rewritten after every
+finished run, so a failure loses only the runs in progress; the next call runs what is missing.
+
+Ctrl-C: the waiting tasks are cancelled and every run in progress gets one SIGINT (by the pid its task left in
+``runs/<run>.pid``; runs start in their own session, so the terminal's signal does not reach them), so it
+stops after its current step with valid files marked incomplete; the study waits for that (a second Ctrl-C
+stops waiting) and exits. On a remote ``scheduler`` the pids are not reachable from here: those runs stop when
+their workers stop (:func:`sumo_ai2.interrupt.stop_with_parent`).
 """
 
 from __future__ import annotations
@@ -27,40 +32,61 @@ from collections.abc import Callable
 from pathlib import Path
 
 from sumo_ai2.atomic import atomic_write_text
+from sumo_ai2.errors import UserError
+from sumo_ai2.interrupt import PARENT_PID_ENV
 from sumo_ai2.study.collect import run_complete, write_tables
 from sumo_ai2.study.plan import RunSpec, Study
 
 
-def _stop_with_parent() -> None:
-    """In the child before exec: get SIGINT when the worker that started it dies (Linux prctl; elsewhere no-op).
+#: Seconds a timed-out run gets to stop cleanly after its SIGINT before it is killed.
+STOP_GRACE_S = 60.0
 
-    So a study interrupted with Ctrl-C, or a worker that is shut down, stops its runs cleanly (their folders
-    say ``complete: false`` and run again next time) instead of leaving them running unattended.
-    """
-    try:
-        import ctypes
 
-        ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGINT)  # PR_SET_PDEATHSIG = 1
-    except (OSError, AttributeError):
-        pass
+def _describe(returncode: int, stderr: str) -> str:
+    """One line for a failed run: its last stderr line, or the signal that ended it."""
+    if returncode < 0:
+        try:
+            return f"killed by {signal.Signals(-returncode).name}"
+        except ValueError:
+            return f"killed by signal {-returncode}"
+    lines = [ln for ln in stderr.strip().splitlines() if ln.strip()]
+    return lines[-1] if lines else f"exit status {returncode}"
 
 
 def run_once(scenario: str, overrides: tuple[str, ...], out_dir: str, timeout_s: float | None = None) -> dict:
-    """Task body: ``sumo-ai2 run`` of one run into ``out_dir`` -> {"returncode", "error", "wall_s"}."""
+    """Task body: ``sumo-ai2 run`` of one run into ``out_dir`` -> {"returncode", "error", "wall_s"}.
+
+    The run's stderr goes to ``<out_dir>.stderr.txt`` beside its folder. The run starts in its own session
+    and stops with this worker (:func:`sumo_ai2.interrupt.stop_with_parent`). After ``timeout_s`` it gets a
+    SIGINT (it closes its files, marked incomplete) and :data:`STOP_GRACE_S` later a SIGKILL.
+    """
     cmd = [sys.executable, "-m", "sumo_ai2", "run", "--no-progress", "--scenario", scenario, "--out", out_dir,
            "--overwrite"]
     for item in overrides:
         cmd += ["--set", item]
-    env = {**os.environ, "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}
+    env = {**os.environ, "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1", PARENT_PID_ENV: str(os.getpid())}
     t0 = time.perf_counter()
-    try:
-        proc = subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=timeout_s,
-                              preexec_fn=_stop_with_parent if sys.platform.startswith("linux") else None)
-    except subprocess.TimeoutExpired:
-        return {"returncode": 124, "error": f"timed out after {timeout_s:g} s", "wall_s": time.perf_counter() - t0}
-    lines = [ln for ln in proc.stderr.strip().splitlines() if ln.strip()]
-    return {"returncode": proc.returncode, "error": lines[-1] if proc.returncode and lines else "",
-            "wall_s": time.perf_counter() - t0}
+    log = Path(f"{out_dir}.stderr.txt")
+    pid_file = Path(f"{out_dir}.pid")
+    with open(log, "w") as err_file:  # a file, not a pipe: the run outlives a dying worker without EPIPE
+        proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=err_file, env=env, start_new_session=True)
+        pid_file.write_text(str(proc.pid))  # lets an interrupted study stop the run (see run_study)
+        timed_out = False
+        try:
+            proc.wait(timeout=timeout_s)
+        except subprocess.TimeoutExpired:
+            timed_out = True
+            proc.send_signal(signal.SIGINT)
+            try:
+                proc.wait(timeout=STOP_GRACE_S)
+            except subprocess.TimeoutExpired:
+                proc.kill()
+                proc.wait()
+    pid_file.unlink(missing_ok=True)
+    err = log.read_text(errors="replace")
+    error = f"timed out after {timeout_s:g} s" if timed_out else (
+        _describe(proc.returncode, err) if proc.returncode else "")
+    return {"returncode": 124 if timed_out else proc.returncode, "error": error, "wall_s": time.perf_counter() - t0}
 
 
 @dataclasses.dataclass
@@ -80,28 +106,79 @@ def _write_plan(study: Study, out_dir: Path) -> None:
 
 @contextlib.contextmanager
 def _client(workers: int, scheduler: str | None):
+    """A Dask client of a running scheduler, or of a local cluster whose workers ignore SIGINT.
+
+    The workers of a local cluster share the terminal's process group; with SIGINT ignored while they start
+    (Python then installs no KeyboardInterrupt handler in them) a Ctrl-C reaches only this process, which
+    cancels the tasks and shuts the workers down, and each run then gets its one SIGINT from its worker's end.
+    """
     from distributed import Client, LocalCluster
 
     if scheduler is not None:
-        with Client(scheduler) as client:
+        try:
+            client = Client(scheduler, timeout="20s")
+        except (OSError, TimeoutError) as exc:
+            raise UserError(f"--scheduler {scheduler}: cannot connect ({exc})") from None
+        with client:
             yield client
         return
-    with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None,
-                      silence_logs=logging.ERROR) as cluster, Client(cluster) as client:
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None,
+                               silence_logs=logging.ERROR)
+    finally:
+        signal.signal(signal.SIGINT, previous)
+    with cluster, Client(cluster) as client:
         yield client
 
 
+def _stop_running(client, futures: dict, runs_dir: Path) -> None:
+    """Cancel the runs not started, SIGINT the running ones once, and wait for them to close their files.
+
+    A run is running when its task left a pid file; the Dask client does not tell queued from running tasks.
+    """
+    from distributed import wait
+
+    running, queued = [], []
+    for fut, spec in futures.items():
+        if fut.done():
+            continue
+        try:
+            os.kill(int((runs_dir / f"{spec.run_id}.pid").read_text()), signal.SIGINT)
+            running.append(fut)
+        except (OSError, ValueError):  # not started, already gone, or on another machine
+            queued.append(fut)
+    client.cancel(queued)
+    if running:
+        print(f"sumo-ai2 study: stopping {len(running)} run(s) in progress (Ctrl-C again to leave them)",
+              file=sys.stderr, flush=True)
+        wait(running, timeout=STOP_GRACE_S)
+
+
+def _result(fut) -> dict:
+    """A task's result, or a failure record when the task itself failed (e.g. its worker was lost)."""
+    try:
+        return fut.result()
+    except Exception as exc:  # KilledWorker, CancelledError, ...: this run failed, the study goes on
+        return {"returncode": -1, "error": f"task failed: {type(exc).__name__}: {exc}", "wall_s": float("nan")}
+
+
 def run_study(study: Study, out_dir: Path, *, workers: int | None = None, scheduler: str | None = None,
-              timeout_s: float | None = None, on_done: Callable[[RunSpec, dict], None] | None = None) -> StudyOutcome:
+              timeout_s: float | None = None, on_done: Callable[[RunSpec, dict], None] | None = None):
     """Run every run of ``study`` that ``out_dir/runs`` does not hold finished; rewrite the study tables.
 
-    ``on_done(spec, result)`` is called in this process after each run (progress display).
+    ``on_done(spec, result)`` is called in this process after each run (progress display). Returns
+    ``(outcome, points)``: a :class:`StudyOutcome` and the per-point table.
     """
     from distributed import as_completed
 
+    out_dir = Path(out_dir).resolve()  # absolute: the paths go to the workers
     runs_dir = out_dir / "runs"
-    runs_dir.mkdir(parents=True, exist_ok=True)
-    _write_plan(study, out_dir)
+    try:
+        runs_dir.mkdir(parents=True, exist_ok=True)
+        _write_plan(study, out_dir)
+    except OSError as exc:
+        raise UserError(f"{out_dir}: cannot write the study folder ({exc.strerror or exc})") from None
     todo = [r for r in study.runs if not run_complete(runs_dir / r.run_id)]
     outcome = StudyOutcome(earlier=len(study.runs) - len(todo))
     if todo:
@@ -110,7 +187,7 @@ def run_study(study: Study, out_dir: Path, *, workers: int | None = None, schedu
                                      key=f"sumo-ai2-{study.name}-{r.run_id}", pure=False): r for r in todo}
             try:
                 for fut in as_completed(futures):
-                    spec, result = futures[fut], fut.result()
+                    spec, result = futures[fut], _result(fut)
                     if result["returncode"] == 0:
                         outcome.ran += 1
                     else:
@@ -118,8 +195,11 @@ def run_study(study: Study, out_dir: Path, *, workers: int | None = None, schedu
                     write_tables(study, out_dir)
                     if on_done is not None:
                         on_done(spec, result)
+            except KeyboardInterrupt:
+                _stop_running(client, futures, runs_dir)
+                raise
             except BaseException:
                 client.cancel(list(futures))
                 raise
-    write_tables(study, out_dir)
-    return outcome
+    _, points = write_tables(study, out_dir)
+    return outcome, points

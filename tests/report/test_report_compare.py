@@ -35,6 +35,8 @@ def test_welch_matches_the_written_out_formula():
     assert (got["t"], got["dof"], got["p"]) == pytest.approx((t, dof, p))
     assert (got["low"], got["high"]) == pytest.approx((got["diff"] - half, got["diff"] + half))
     assert math.isnan(welch([1.0], [2.0, 3.0])["p"]) and welch([1.0], [2.0, 3.0])["diff"] == -1.5
+    assert math.isnan(welch([0.1] * 3, [0.3] * 3)["p"])  # two constant samples: nothing to test against
+    assert welch([0.1] * 3, [0.2, 0.3, 0.4])["p"] > 0  # one constant side is fine
 
 
 def test_poisson_rates_equal_exposure_is_a_fair_coin():
@@ -49,9 +51,22 @@ def test_poisson_rates_equal_exposure_is_a_fair_coin():
 
 
 def test_poisson_rates_follow_exposure():
-    # 3 events in 1 h against 9 in 3 h: equal rates, and 9 of 12 is the most likely split (p0 = 3/4): p = 1
+    # 3 events in 1 h against 9 in 3 h: equal rates, so the central p is 2 min(P(X <= 9), P(X >= 9)) capped at 1
     got = poisson_rates(3, 1.0, 9, 3.0)
     assert got["ratio"] == pytest.approx(1.0) and got["p"] == pytest.approx(1.0)
+    # 7 events in 2 h against 15 in 3 h: at each end of the interval the binomial tail of the observed split
+    # is 2.5 % (pi = r E_b / (E_a + r E_b) for a rate ratio r), the Clopper-Pearson definition
+    got = poisson_rates(7, 2.0, 15, 3.0)
+    assert got["ratio"] == pytest.approx((15 / 3) / (7 / 2))
+    pi = lambda r: r * 3.0 / (2.0 + r * 3.0)  # noqa: E731
+    assert sps.binom.sf(14, 22, pi(got["low"])) == pytest.approx(0.025)
+    assert sps.binom.cdf(15, 22, pi(got["high"])) == pytest.approx(0.025)
+    p0 = 3.0 / 5.0
+    assert got["p"] == pytest.approx(min(1.0, 2 * min(sps.binom.cdf(15, 22, p0), sps.binom.sf(14, 22, p0))))
+    # the central p agrees with the interval: p < 0.05 exactly when 1 lies outside it
+    for c_a, e_a, c_b, e_b in [(1, 2.0, 4, 1.0), (2, 1.0, 9, 1.5), (12, 3.0, 3, 2.0), (0, 1.0, 5, 1.0)]:
+        r = poisson_rates(c_a, e_a, c_b, e_b)
+        assert (r["p"] < 0.05) == (not r["low"] <= 1.0 <= r["high"])
     assert poisson_rates(0, 1.0, 0, 1.0)["p"] == 1.0 and math.isnan(poisson_rates(0, 1.0, 0, 1.0)["ratio"])
     assert math.isnan(poisson_rates(1, 0.0, 2, 1.0)["p"])
 
@@ -123,6 +138,16 @@ def test_compare_command(tmp_path, make_rear_end, capsys):
     assert doc["rates"]["conflicts"]["p"] == pytest.approx(poisson_rates(3, 1.0, 4, 1.0)["p"])
 
 
+def test_a_run_without_conflicts_compares(tmp_path, make_rear_end):
+    a = conflicts_frame([])  # typed but empty: no min_hfttc_s_* columns at all
+    b = conflicts_frame(_events(make_rear_end, [4.0, 6.0]))
+    table = measure_tests(a, b)
+    assert table.loc["TTC", "n_a"] == 0 and table.loc["TTC", "n_b"] == 2 and math.isnan(table.loc["TTC", "p"])
+    assert "min_hfttc_s_average" in table.index  # B's HF-TTC columns are kept
+    rates = rate_tests([run_totals(_network([3600.0], [0], [0.0]))], [run_totals(_network([3600.0], [2], [1.0]))])
+    assert rates.loc["conflicts", "ratio"] == math.inf and rates.loc["tet_s", "ratio"] == math.inf
+
+
 def test_compare_rejects_a_folder_without_tables(tmp_path, make_rear_end, capsys):
     a = _run_folder(tmp_path / "a", _events(make_rear_end, [2.0]), _network([3600.0], [1], [0.0]))
     empty = tmp_path / "empty"
@@ -137,3 +162,5 @@ def test_compare_rejects_a_folder_without_tables(tmp_path, make_rear_end, capsys
     assert "foreign/network.parquet: sumo_ai2_format is 'hfttc/1', expected 'network/1'" in err
     assert main(["compare", "--a", str(a), "--b", str(a), "--max-ttc", "0"]) == 2
     assert "--max-ttc: 0.0 is not a positive time" in capsys.readouterr().err
+    assert main(["compare", "--a", str(a), "--b", str(a), "--out", str(tmp_path)]) == 2  # a folder
+    assert "not a file path in an existing folder" in capsys.readouterr().err

@@ -91,3 +91,47 @@ def test_bad_key_is_one_line_before_any_run(tmp_path, capsys):
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1 and str(path) in err and "no_such_key" in err
     assert not (tmp_path / "out").exists()
+
+
+def test_an_incomplete_run_runs_again(tiny, capsys):
+    folder, out = tiny
+    first = sorted((out / "runs").glob("run-*/summary.json"))[0]
+    doc = json.loads(first.read_text())
+    first.write_text(json.dumps({**doc, "complete": False}))  # as an interrupted run leaves it
+    assert main(["study", str(folder / "study_tiny.toml"), "--out", str(out), "--no-progress"]) == 0
+    assert "1 run now, 1 earlier, 0 failed" in capsys.readouterr().err
+    assert json.loads(first.read_text())["complete"] is True
+
+
+def test_ctrl_c_stops_the_runs_in_progress_cleanly(tmp_path):
+    """SIGINT to the whole process group (a terminal's Ctrl-C): runs stop once, files valid, incomplete."""
+    import glob
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    from sumo_ai2.paths import repo_root
+
+    path = write_study(tmp_path).read_text().replace('"scenario.duration_s" = 5', '"scenario.duration_s" = 60')
+    (tmp_path / "study_tiny.toml").write_text(path)
+    out = tmp_path / "out"
+    proc = subprocess.Popen([sys.executable, "-m", "sumo_ai2", "study", str(tmp_path / "study_tiny.toml"), "--out",
+                             str(out), "--no-progress"], cwd=repo_root(), start_new_session=True,
+                            stderr=subprocess.PIPE, text=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+    deadline = time.time() + 240
+    while len(glob.glob(str(out / "runs" / "*" / "summary.json"))) < 2 and time.time() < deadline:
+        time.sleep(0.5)
+    time.sleep(3)  # both runs are analysing now
+    os.killpg(proc.pid, signal.SIGINT)
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 130, err[-2000:]
+    assert "stopping 2 run(s) in progress" in err and "Traceback" not in err
+    summaries = [json.loads(p.read_text()) for p in (out / "runs").glob("*/summary.json")]
+    assert len(summaries) == 2
+    assert all(not s["complete"] and s["extra"]["stopped"] == "interrupted by the user" for s in summaries)
+    for folder in (out / "runs").glob("run-*/"):
+        pd.read_parquet(folder / "conflicts.parquet")  # valid tables of the part that ran
+    assert not list((out / "runs").glob("*.pid"))
