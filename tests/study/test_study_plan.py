@@ -108,3 +108,11 @@ def test_an_incomplete_run_is_not_finished(tmp_path):
     fake_run(tmp_path / "b", True, 3, 1.0)
     assert not run_complete(tmp_path / "a") and run_complete(tmp_path / "b")
     assert not run_complete(tmp_path / "missing")
+
+
+def test_the_shipped_study_plans():
+    from sumo_ai2.paths import repo_root
+
+    study = load_study(repo_root() / "analyzer" / "study_demand.toml")
+    assert study.name == "demand" and len(study.runs) == 9 and study.workers == 2
+    assert study.runs[0].params == {"scenario.scale": 1.0} and {r.seed for r in study.runs} == {1, 2, 3}
