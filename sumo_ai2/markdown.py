@@ -13,6 +13,14 @@ def cell(value: object, digits: int = 3) -> str:
     return str(value)
 
 
+def interval(low: float, high: float, signed: bool = False, digits: int = 3) -> str:
+    """``low .. high`` (with ``+`` signs when ``signed``), or ``n/a`` when either bound is NaN."""
+    if math.isnan(low) or math.isnan(high):
+        return "n/a"
+    fmt = f"{'+' if signed else ''}.{digits}f"
+    return f"{low:{fmt}} .. {high:{fmt}}"
+
+
 def markdown_table(header: Sequence[str], rows: Sequence[Sequence[object]], digits: int = 3) -> str:
     """A GitHub-flavoured Markdown table: ``header`` then one line per row, floats via :func:`cell`."""
     lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]

@@ -2,12 +2,11 @@
 
 from __future__ import annotations
 
-import json
 import sys
 from pathlib import Path
 
 from sumo_ai2.errors import UserError
-from sumo_ai2.atomic import atomic_path
+from sumo_ai2.jsonio import write_json
 
 HELP = "score predictor checkpoints and baselines on a trajectory data set (metrics.json)"
 
@@ -71,13 +70,6 @@ def checkpoint_label(spec: str, taken: set) -> str:
         label, k = f"{base}_{k}", k + 1
     taken.add(label)
     return label
-
-
-def write_json(path: str, doc: dict) -> None:
-    """Write JSON atomically (temp file in the same folder, then rename)."""
-    with atomic_path(path) as tmp, open(tmp, "w") as fh:
-        json.dump(doc, fh, indent=2)
-        fh.write("\n")
 
 
 def run(args) -> int:

@@ -31,8 +31,9 @@ import sys
 
 import numpy as np
 
-from sumo_ai2.markdown import markdown_table
-from sumo_ai2.predict.cli_evaluate import add_data_arguments, load_scene_set, write_json
+from sumo_ai2.markdown import cell, interval, markdown_table
+from sumo_ai2.jsonio import write_json
+from sumo_ai2.predict.cli_evaluate import add_data_arguments, load_scene_set
 
 HELP = "print the host-behaviour and ablation tables (Markdown) for trained checkpoints"
 
@@ -130,10 +131,9 @@ def _gap_table(per: dict, doc: dict) -> list[str]:
         row = [label, str(len(per[label]))]
         for choose in ("most_probable", "best_of_m"):
             at50 = {name: [m[choose]["rmse_m"]["50"] for m in per[name]] for name in ("HGT", label)}
-            g = seed_gap(at50["HGT"], at50[label])
-            ok = not np.isnan(g["p"])  # NaN: fewer than two seeds on a side
-            doc["seed_gaps"].setdefault(label, {})[choose] = {k: v if ok or k == "gap_m" else None for k, v in g.items()}
-            row += [g["gap_m"], f"{g['low_m']:+.3f} .. {g['high_m']:+.3f}" if ok else "n/a", f"{g['p']:.2f}" if ok else "n/a"]
+            g = seed_gap(at50["HGT"], at50[label])  # NaN where a side has one seed: null in the JSON, n/a here
+            doc["seed_gaps"].setdefault(label, {})[choose] = g
+            row += [g["gap_m"], interval(g["low_m"], g["high_m"], signed=True), cell(g["p"], 2)]
         rows.append(row)
     return ["Gap to the full HGT at 50 frames over seeds: HGT mean minus ablation mean (m; negative: HGT better), "
             "Welch 95 % interval and p-value", "",

@@ -8,7 +8,6 @@ Markdown tables and writes them as JSON (NaN as null, infinities as "inf").
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 from pathlib import Path
 
@@ -28,23 +27,6 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--out", type=Path, default=None, metavar="FILE.json", help="also write the tables as JSON")
 
 
-def _read(path: Path, fmt: str):
-    import pyarrow.parquet as pq
-
-    from sumo_ai2.report.schema import FORMAT_KEY
-
-    if not path.is_file():
-        raise UserError(f"{path}: missing (not a sumo-ai2 run folder, or the run wrote no tables yet)")
-    try:
-        table = pq.read_table(path)
-    except Exception as exc:  # pyarrow raises several types for a damaged or foreign file
-        raise UserError(f"{path}: not a Parquet file ({exc})") from exc
-    got = (table.schema.metadata or {}).get(FORMAT_KEY.encode(), b"").decode()
-    if got != fmt:
-        raise UserError(f"{path}: {FORMAT_KEY} is {got or 'missing'!r}, expected {fmt!r}")
-    return table.to_pandas()
-
-
 def _load_side(runs: list[Path]):
     import pandas as pd
 
@@ -52,22 +34,17 @@ def _load_side(runs: list[Path]):
     from sumo_ai2.report.compare import run_totals
     from sumo_ai2.report.schema import CONFLICTS_FORMAT, NETWORK_FORMAT
     from sumo_ai2.report.summary import read_summary
+    from sumo_ai2.report.tables import read_parquet
 
     conflicts, totals = [], []
     for run in runs:
         if not run.is_dir():
             raise UserError(f"{run}: not a folder")
-        conflicts.append(_read(run / CONFLICTS_PARQUET, CONFLICTS_FORMAT))
-        totals.append(run_totals(_read(run / NETWORK_PARQUET, NETWORK_FORMAT)))
+        conflicts.append(read_parquet(run / CONFLICTS_PARQUET, CONFLICTS_FORMAT))
+        totals.append(run_totals(read_parquet(run / NETWORK_PARQUET, NETWORK_FORMAT)))
         if (run / SUMMARY_JSON).is_file() and not read_summary(run / SUMMARY_JSON).complete:
             print(f"sumo-ai2 compare: warning: {run} did not complete; its tables are partial", file=sys.stderr)
     return pd.concat(conflicts, ignore_index=True), totals
-
-
-def _ci(low: float, high: float) -> str:
-    import math
-
-    return "n/a" if math.isnan(low) or math.isnan(high) else f"{low:.3f} .. {high:.3f}"
 
 
 def _records(frame) -> dict:
@@ -77,10 +54,9 @@ def _records(frame) -> dict:
 
 
 def run(args: argparse.Namespace) -> int:
-    from sumo_ai2.atomic import atomic_write_text
-    from sumo_ai2.markdown import markdown_table
+    from sumo_ai2.jsonio import write_json
+    from sumo_ai2.markdown import interval, markdown_table
     from sumo_ai2.report.compare import measure_tests, rate_tests
-    from sumo_ai2.report.summary import jsonable
 
     if not 0.5 <= args.level < 1.0:
         raise UserError(f"--level: {args.level} is not in [0.5, 1)")
@@ -93,12 +69,12 @@ def run(args: argparse.Namespace) -> int:
     measures = measure_tests(conf_a, conf_b, args.level, args.max_ttc)
     rates = rate_tests(totals_a, totals_b, args.level)
     pct = f"{100 * args.level:g} %"
-    m_rows = [[name, int(r.n_a), r.mean_a, int(r.n_b), r.mean_b, r.difference, _ci(r.low, r.high), r.t, r.p,
+    m_rows = [[name, int(r.n_a), r.mean_a, int(r.n_b), r.mean_b, r.difference, interval(r.low, r.high), r.t, r.p,
                "yes" if r.significant else "no"] for name, r in measures.iterrows()]
     r_rows = []
     for name, r in rates.iterrows():
         totals = (int(r.total_a), int(r.total_b)) if name.startswith("conflicts") else (r.total_a, r.total_b)
-        r_rows.append([name, *totals, r.rate_a, r.rate_b, r.ratio, _ci(r.low, r.high), r.p, r.p_runs])
+        r_rows.append([name, *totals, r.rate_a, r.rate_b, r.ratio, interval(r.low, r.high), r.p, r.p_runs])
     hours = f"A {sum(t['vehicle_hours'] for t in totals_a):.2f} veh-h in {len(totals_a)} run(s), " \
             f"B {sum(t['vehicle_hours'] for t in totals_b):.2f} veh-h in {len(totals_b)} run(s)"
     only = "" if args.max_ttc is None else f", conflicts with TTC <= {args.max_ttc:g} s"
@@ -115,7 +91,7 @@ def run(args: argparse.Namespace) -> int:
                "vehicle_hours_b": [t["vehicle_hours"] for t in totals_b],
                "measures": _records(measures), "rates": _records(rates)}
         try:
-            atomic_write_text(args.out, json.dumps(jsonable(doc), indent=2, allow_nan=False) + "\n")
+            write_json(args.out, doc)
         except OSError as exc:
             raise UserError(f"--out {args.out}: cannot write ({exc.strerror or exc})") from None
         print(f"\n-> {args.out}", file=sys.stderr)

@@ -10,13 +10,12 @@ import dataclasses
 import datetime as _dt
 import importlib.metadata
 import json
-import math
 import os
 import platform
 
 from sumo_ai2 import __version__
 from sumo_ai2.errors import UserError
-from sumo_ai2.atomic import atomic_write_text
+from sumo_ai2.jsonio import jsonable, write_json
 from sumo_ai2.report.schema import RunSummary
 
 #: Distributions whose versions are recorded.
@@ -40,17 +39,6 @@ def utc_now_iso() -> str:
     return _dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
 
 
-def jsonable(x: object) -> object:
-    """``x`` with NaN as ``None`` and infinities as ``"inf"``/``"-inf"`` (strict JSON), dict keys as strings."""
-    if isinstance(x, float) and not math.isfinite(x):
-        return None if math.isnan(x) else ("inf" if x > 0 else "-inf")
-    if isinstance(x, dict):
-        return {str(k): jsonable(v) for k, v in x.items()}
-    if isinstance(x, (list, tuple)):
-        return [jsonable(v) for v in x]
-    return x
-
-
 def summary_dict(summary: RunSummary) -> dict[str, object]:
     """The JSON object of ``summary`` (non-finite floats become ``null``/``"inf"``, as JSON has none)."""
     return jsonable({**dataclasses.asdict(summary), "written_utc": utc_now_iso()})
@@ -58,7 +46,7 @@ def summary_dict(summary: RunSummary) -> dict[str, object]:
 
 def write_summary(path: str | os.PathLike, summary: RunSummary) -> None:
     """Write ``summary.json`` atomically (pretty-printed, keys in field order)."""
-    atomic_write_text(path, json.dumps(summary_dict(summary), indent=2, allow_nan=False) + "\n")
+    write_json(path, summary_dict(summary))
 
 
 def read_summary(path: str | os.PathLike) -> RunSummary:

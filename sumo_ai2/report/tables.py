@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import math
 import os
+from pathlib import Path
 from collections.abc import Iterable, Sequence
 
 import numpy as np
@@ -22,6 +23,7 @@ import pyarrow as pa
 import pyarrow.parquet as pq
 
 from sumo_ai2.atomic import atomic_path
+from sumo_ai2.errors import UserError
 from sumo_ai2.report.schema import CONFLICTS_FORMAT, FORMAT_KEY, ConflictEvent, ConflictType
 from sumo_ai2.report.ssam import SEVERITY_TTC_S, ssam_conflict_type
 
@@ -81,6 +83,22 @@ def write_parquet(path: str | os.PathLike, frame: pd.DataFrame, fmt: str, source
     meta.update({FORMAT_KEY.encode(): fmt.encode(), b"source": source.encode()})
     with atomic_path(path) as tmp:
         pq.write_table(table.replace_schema_metadata(meta), tmp)
+
+
+def read_parquet(path: str | os.PathLike, fmt: str) -> pd.DataFrame:
+    """Read a table :func:`write_parquet` wrote with format ``fmt``; a missing, damaged or foreign file is a
+    one-line :class:`~sumo_ai2.errors.UserError` naming it."""
+    path = Path(path)
+    if not path.is_file():
+        raise UserError(f"{path}: missing (not a sumo-ai2 run folder, or the run wrote no tables yet)")
+    try:
+        table = pq.read_table(path)
+    except Exception as exc:  # pyarrow raises several types for a damaged or foreign file
+        raise UserError(f"{path}: not a Parquet file ({exc})") from exc
+    got = (table.schema.metadata or {}).get(FORMAT_KEY.encode(), b"").decode()
+    if got != fmt:
+        raise UserError(f"{path}: {FORMAT_KEY} is {got or 'missing'!r}, expected {fmt!r}")
+    return table.to_pandas()
 
 
 def write_csv(path: str | os.PathLike, frame: pd.DataFrame) -> None:

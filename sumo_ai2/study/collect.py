@@ -20,7 +20,8 @@ import pandas as pd
 
 from sumo_ai2.report import NETWORK_PARQUET, SUMMARY_JSON
 from sumo_ai2.report.compare import run_totals
-from sumo_ai2.report.tables import write_csv, write_parquet
+from sumo_ai2.report.schema import NETWORK_FORMAT
+from sumo_ai2.report.tables import read_parquet, write_csv, write_parquet
 from sumo_ai2.stats import ratio, welch
 from sumo_ai2.study.plan import Study
 
@@ -40,7 +41,7 @@ def run_complete(folder: Path) -> bool:
 def run_row(folder: Path) -> dict:
     """Summary counts, exposure and per-vehicle-hour rates of one finished run folder."""
     summary = json.loads((folder / SUMMARY_JSON).read_text())
-    totals = run_totals(pd.read_parquet(folder / NETWORK_PARQUET))
+    totals = run_totals(read_parquet(folder / NETWORK_PARQUET, NETWORK_FORMAT))
     hours = totals.pop("vehicle_hours")
     row = {k: summary[k] for k in ("vehicles", "simulated_s", "wall_s", "conflicts")}
     row["vehicle_hours"] = hours

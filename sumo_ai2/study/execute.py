@@ -21,7 +21,6 @@ from __future__ import annotations
 
 import contextlib
 import dataclasses
-import json
 import logging
 import os
 import signal
@@ -31,7 +30,7 @@ import time
 from collections.abc import Callable
 from pathlib import Path
 
-from sumo_ai2.atomic import atomic_write_text
+from sumo_ai2.jsonio import write_json
 from sumo_ai2.errors import UserError
 from sumo_ai2.interrupt import PARENT_PID_ENV
 from sumo_ai2.study.collect import run_complete, write_tables
@@ -101,7 +100,7 @@ class StudyOutcome:
 def _write_plan(study: Study, out_dir: Path) -> None:
     plan = {"name": study.name, "scenario": study.scenario, "source": str(study.source),
             "grid": study.grid, "runs": [dataclasses.asdict(r) for r in study.runs]}
-    atomic_write_text(out_dir / "plan.json", json.dumps(plan, indent=2) + "\n")
+    write_json(out_dir / "plan.json", plan)
 
 
 @contextlib.contextmanager

@@ -1,0 +1,29 @@
+"""Strict JSON output shared by every writer (summary.json, metrics.json, tables, compare, study plans).
+
+JSON has no NaN or infinity: :func:`jsonable` writes NaN as ``null`` and infinities as ``"inf"`` / ``"-inf"``
+(as ``summary.json`` always has), and :func:`write_json` writes atomically (temp file, then rename).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+
+from sumo_ai2.atomic import atomic_write_text
+
+
+def jsonable(x: object) -> object:
+    """``x`` with NaN as ``None`` and infinities as ``"inf"``/``"-inf"`` (strict JSON), dict keys as strings."""
+    if isinstance(x, float) and not math.isfinite(x):
+        return None if math.isnan(x) else ("inf" if x > 0 else "-inf")
+    if isinstance(x, dict):
+        return {str(k): jsonable(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [jsonable(v) for v in x]
+    return x
+
+
+def write_json(path: str | os.PathLike, doc: object) -> None:
+    """Write ``doc`` as indented strict JSON (:func:`jsonable`) to ``path`` atomically."""
+    atomic_write_text(path, json.dumps(jsonable(doc), indent=2, allow_nan=False) + "\n")
