@@ -31,12 +31,24 @@ SHIPPED = ("highway", "ngsim", "ngsim-gnn", "ngsim-deterministic", "ngsim-kinema
 class HostPlan(str, enum.Enum):
     """Which host plan conditions the predictor.
 
-    BICYCLE: the true host future in training, the RK4 bicycle-model plan of a behaviour in evaluation.
-    KINEMATIC: the constant-velocity-and-heading plan in training and evaluation (HGT-Kinematic ablation).
+    BICYCLE: the true host future in training (a ``true_plan_fraction`` of the scenes, and every branch scene),
+        the RK4 bicycle-model plan of a behaviour in the other training scenes and in evaluation.
+    KINEMATIC: the HGT-Kinematic ablation as the paper defines it: trained like BICYCLE on the true host future,
+        with the constant-velocity-and-heading plan wherever BICYCLE uses the bicycle model (the other training
+        scenes and evaluation). Only the plan generator differs from the full HGT.
+    KINEMATIC_ONLY: the constant-velocity plan everywhere, the true host future never, branch scenes included
+        (the HGT-Kinematic recipe before 2026-12-14: a model that cannot learn to follow a plan, a plan-free
+        control).
     """
 
     BICYCLE = "bicycle"
     KINEMATIC = "kinematic"
+    KINEMATIC_ONLY = "kinematic_only"
+
+    @property
+    def constant_velocity(self) -> bool:
+        """Whether the evaluation-time plan is the constant-velocity one (the Traditional behaviour)."""
+        return self is not HostPlan.BICYCLE
 
 
 def model_config_to_dict(cfg: HGTConfig) -> dict:

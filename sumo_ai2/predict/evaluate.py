@@ -13,7 +13,6 @@ import numpy as np
 from sumo_ai2.dynamics import Behaviour
 from sumo_ai2.predict.api import Predictor
 from sumo_ai2.predict.baselines import DEFAULT_ACCELS_MPS2, constant_acceleration, constant_velocity
-from sumo_ai2.predict.checkpoint import HostPlan
 from sumo_ai2.predict.dataset import SceneSet
 from sumo_ai2.predict.features import DT_S, host_plans
 from sumo_ai2.predict.metrics import forecast_metrics
@@ -22,7 +21,7 @@ BASELINES = ("constant_velocity", "constant_acceleration_modes")
 
 
 def default_behaviour(predictor: Predictor) -> Behaviour:
-    return Behaviour.TRADITIONAL if predictor.host_plan is HostPlan.KINEMATIC else Behaviour.AVERAGE
+    return Behaviour.TRADITIONAL if predictor.host_plan.constant_velocity else Behaviour.AVERAGE
 
 
 def model_forecasts(predictor: Predictor, sset: SceneSet, behaviour: Behaviour | None = None,
@@ -34,7 +33,7 @@ def model_forecasts(predictor: Predictor, sset: SceneSet, behaviour: Behaviour |
     HGT-Kinematic ablation means."""
     behaviour = Behaviour(behaviour) if behaviour is not None else default_behaviour(predictor)
     n_steps = predictor.model.cfg.fut_steps
-    if known_plan and predictor.host_plan is not HostPlan.KINEMATIC:
+    if known_plan and not predictor.host_plan.constant_velocity:
         plans = sset.true_host_plans(n_steps)
     else:
         helper = predictor.self_predictor(sset.batch.host_lead_feat) if behaviour is Behaviour.SELF_PREDICTION else None

@@ -34,7 +34,7 @@ from sumo_ai2.predict.train_config import TrainConfig
 
 def eval_behaviour(host_plan: HostPlan) -> Behaviour:
     """The host behaviour a checkpoint is validated and evaluated with."""
-    return Behaviour.TRADITIONAL if host_plan is HostPlan.KINEMATIC else Behaviour.AVERAGE
+    return Behaviour.TRADITIONAL if host_plan.constant_velocity else Behaviour.AVERAGE
 
 
 def eval_plans(cfg: TrainConfig, sset: SceneSet) -> torch.Tensor:
@@ -44,9 +44,10 @@ def eval_plans(cfg: TrainConfig, sset: SceneSet) -> torch.Tensor:
 
 
 def training_plans(cfg: TrainConfig, sset: SceneSet) -> tuple[torch.Tensor, torch.Tensor]:
-    """Host plans the model may be conditioned on in training: (true future, RK4 plan), each (S, T_p, 2)."""
+    """Host plans the model may be conditioned on in training: (true future, evaluation-time plan), each
+    (S, T_p, 2); a KINEMATIC_ONLY model gets its constant-velocity plan in both places."""
     rk4 = eval_plans(cfg, sset)
-    if cfg.host_plan is HostPlan.KINEMATIC:
+    if cfg.host_plan is HostPlan.KINEMATIC_ONLY:
         return rk4, rk4
     return sset.host_fut_xy, rk4
 

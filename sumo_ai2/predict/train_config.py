@@ -39,10 +39,13 @@ class TrainConfig:
         val_frames: [first, end) frame range used to pick the best epoch (held out from training).
         scenes: keyword overrides of ``sumo_ai2.data.scenes.SceneConfig``.
         model: the :class:`HGTConfig`.
-        host_plan: bicycle (true future / RK4 plan in training, RK4 plan in evaluation) or kinematic
-            (constant velocity and heading in training and evaluation: the HGT-Kinematic ablation).
-        true_plan_fraction: with a bicycle host plan, the probability that a training scene is conditioned on
-            the true host future rather than on the RK4 ``average``-behaviour plan the model sees in evaluation.
+        host_plan: bicycle (true future / RK4 plan in training, RK4 plan in evaluation), kinematic (the
+            HGT-Kinematic ablation: true future / constant-velocity-and-heading plan in training, that plan in
+            evaluation) or kinematic_only (the constant-velocity plan everywhere, never the true future); see
+            :class:`sumo_ai2.predict.checkpoint.HostPlan`.
+        true_plan_fraction: the probability that a training scene is conditioned on the true host future rather
+            than on the plan the model sees in evaluation (the RK4 ``average``-behaviour plan, or constant
+            velocity for kinematic; ignored by kinematic_only).
         epochs: passes over the training scenes.
         batch_size: scenes per optimiser step.
         lr: Adam learning rate.

@@ -64,6 +64,7 @@ def test_known_plan_conditions_bicycle_checkpoints_on_the_true_host_future(scene
     np.testing.assert_allclose(traj, want[:, 0][sel], rtol=0, atol=1e-6)
     np.testing.assert_allclose(prob, want_p[:, 0][sel], rtol=0, atol=1e-6)
     assert not np.allclose(traj, model_forecasts(bicycle, scenes)[0])  # the Average plan is another plan
-    kinematic = Predictor(model, {"model": {}, "host_plan": "kinematic"})  # keeps its constant-velocity plan
-    np.testing.assert_array_equal(model_forecasts(kinematic, scenes, known_plan=True)[0],
-                                  model_forecasts(kinematic, scenes)[0])
+    for name in ("kinematic", "kinematic_only"):  # both keep their constant-velocity plan
+        kinematic = Predictor(model, {"model": {}, "host_plan": name})
+        np.testing.assert_array_equal(model_forecasts(kinematic, scenes, known_plan=True)[0],
+                                      model_forecasts(kinematic, scenes)[0])

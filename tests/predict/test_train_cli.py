@@ -139,3 +139,27 @@ def test_train_resume_evaluate_tables(tmp_path, capsys):
             assert both["ablations"]["HGT"][choose]["rmse_m"][h] == pytest.approx(want, rel=1e-9)
     assert set(both["checkpoints"]["HGT"]) == {str(epoch1), str(tmp_path / "tiny.pt")}
     assert alone["epoch1"]["most_probable"]["rmse_m"]["50"] != alone["tiny"]["most_probable"]["rmse_m"]["50"]
+
+
+def test_training_plans_per_host_plan(tmp_path):
+    """bicycle: (true future, Average RK4 plan); kinematic (the paper's HGT-Kinematic): (true future, constant
+    velocity and heading); kinematic_only: constant velocity in both places. The constant-velocity plan is the
+    host's current velocity times t, computed here independently from the scene tensors."""
+    from sumo_ai2.predict.dataset import frame_slice, load_table, scene_set
+    from sumo_ai2.predict.train import training_plans
+
+    sset = scene_set(frame_slice(load_table("ngsim", "shipped:ngsim-dev"), (3500, 3600)), {"stride_frames": 10})
+    t = 0.1 * torch.arange(1, 51, dtype=torch.float64)
+    cv = sset.x.cur_vel[:, 0].double()[:, None, :] * t[None, :, None]  # host at the origin of its scene
+    plans = {}
+    for name in ("bicycle", "kinematic", "kinematic_only"):
+        cfg = load_config(_write(tmp_path), [f"train.host_plan={name}"])
+        plans[name] = training_plans(cfg, sset)
+    ok = torch.isfinite(cv).all(-1).all(-1)
+    assert ok.sum() > 10
+    for _true, second in (plans["kinematic"], plans["kinematic_only"]):
+        torch.testing.assert_close(second[ok].double(), cv[ok], rtol=0, atol=1e-3)
+    torch.testing.assert_close(plans["kinematic_only"][0], plans["kinematic_only"][1])
+    for name in ("bicycle", "kinematic"):
+        torch.testing.assert_close(plans[name][0], sset.host_fut_xy)
+    assert not torch.allclose(plans["bicycle"][1][ok], plans["kinematic"][1][ok], atol=1e-2)
