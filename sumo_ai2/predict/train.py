@@ -4,7 +4,7 @@ Reads top to bottom: load data -> build scenes (train and validation time slices
 (resumed from ``out_dir/last.pt`` when it exists and matches) -> epochs of shuffled mini-batches with
 neighbour and host dropout and a cosine-decayed learning rate -> validation (most-probable-mode RMSE at the
 last frame, host plan from the evaluation-time behaviour) -> ``last.pt`` every epoch, ``best.pt`` when
-validation improves. A training scene is conditioned on the true host future with probability
+validation improves (``select = "best"``) or every epoch (``select = "last"``). A training scene is conditioned on the true host future with probability
 ``true_plan_fraction`` and otherwise on the RK4 plan it will see in evaluation; the scenes of a
 counterfactual-branch table (``branches_path``) join every epoch and always get the true host future (the
 host's action is what tells their two arms apart).
@@ -192,8 +192,8 @@ def train(cfg: TrainConfig, resume: bool = True, progress: bool = True) -> Path:
                         "ce": mean[3], "val": val})
         print(json.dumps(history[-1]), file=sys.stderr)
         config = {**cfg.to_dict(), "history": history}
-        if val["rmse_last_most_probable_m"] < best_val:
-            best_val = val["rmse_last_most_probable_m"]
+        if val["rmse_last_most_probable_m"] < best_val or cfg.select == "last":
+            best_val = min(best_val, val["rmse_last_most_probable_m"])
             checkpoint.save(best_path, model, config, epoch=epoch + 1)
         checkpoint.save(last, model, config, optimizer=opt, epoch=epoch + 1)
     return best_path

@@ -60,6 +60,9 @@ class TrainConfig:
         host_dropout: probability of removing the host (and its plan) from a training scene.
         flip_lateral: probability of mirroring a training mini-batch across the host's heading (y -> -y for
             every position, velocity and plan), a left/right symmetry augmentation.
+        select: which epoch ``best.pt`` holds: "best" (the lowest validation most-probable RMSE at the last
+            frame) or "last" (the final epoch; with the cosine-decayed learning rate the weights settle there,
+            and a small validation slice makes "best" a noisy pick; validation is still computed and logged).
         max_train_scenes: random subset of training scenes per epoch (0 = all; branch scenes not counted).
         branches_repeat: how many times each branch scene appears per epoch.
         seed: random seed.
@@ -92,6 +95,7 @@ class TrainConfig:
     neighbour_dropout: float = 0.3
     host_dropout: float = 0.1
     flip_lateral: float = 0.5
+    select: str = "best"
     max_train_scenes: int = 0
     branches_repeat: int = 1
     seed: int = 0
@@ -109,6 +113,8 @@ class TrainConfig:
             raise ValueError(f"record_duration_s must be > 0, got {self.record_duration_s}")
         if not self.lr > 0:
             raise ValueError(f"lr must be > 0, got {self.lr}")
+        if self.select not in ("best", "last"):
+            raise ValueError(f"select must be 'best' or 'last', got {self.select!r}")
         if not self.centre_margin >= 0:
             raise ValueError(f"centre_margin must be >= 0, got {self.centre_margin}")
 

@@ -59,6 +59,7 @@ def test_config_and_overrides(tmp_path):
     (["model.encoder=lstm"], "encoder"),
     (["model.decoder_basis=60"], "decoder_basis"),
     (["train.average=median"], "average"),
+    (["train.select=first"], "select"),
 ])
 def test_bad_config_values_raise_user_error(tmp_path, override, match):
     with pytest.raises(UserError, match=match):
@@ -163,3 +164,17 @@ def test_training_plans_per_host_plan(tmp_path):
     for name in ("bicycle", "kinematic"):
         torch.testing.assert_close(plans[name][0], sset.host_fut_xy)
     assert not torch.allclose(plans["bicycle"][1][ok], plans["kinematic"][1][ok], atol=1e-2)
+
+
+@pytest.mark.parametrize("select", ["best", "last"])
+def test_select_keeps_the_best_or_the_final_epoch(tmp_path, select):
+    cfg = _write(tmp_path)
+    assert main(["train", str(cfg), "--no-progress", "--set", "train.epochs=3", "--set", "train.lr=0.02",
+                 "--set", f"train.select={select}"]) == 0
+    best_model, config, best = checkpoint.load(tmp_path / "run" / "best.pt")
+    last_model, _config, last = checkpoint.load(tmp_path / "run" / "last.pt")
+    vals = [h["val"]["rmse_last_most_probable_m"] for h in config["history"]]
+    want = len(vals) if select == "last" else 1 + vals.index(min(vals))
+    assert last["epoch"] == 3 and best["epoch"] == want
+    same = all(torch.equal(a, b) for a, b in zip(best_model.state_dict().values(), last_model.state_dict().values()))
+    assert same == (want == 3)
