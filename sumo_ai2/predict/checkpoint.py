@@ -19,6 +19,7 @@ from pathlib import Path
 
 import torch
 
+from sumo_ai2.dynamics import Behaviour
 from sumo_ai2.errors import UserError
 from sumo_ai2.atomic import atomic_path
 from sumo_ai2.predict.model import HGT, HGTConfig, Interaction
@@ -49,6 +50,11 @@ class HostPlan(str, enum.Enum):
     def constant_velocity(self) -> bool:
         """Whether the evaluation-time plan is the constant-velocity one (the Traditional behaviour)."""
         return self is not HostPlan.BICYCLE
+
+    @property
+    def behaviour(self) -> Behaviour:
+        """The host behaviour a checkpoint is validated and evaluated with."""
+        return Behaviour.TRADITIONAL if self.constant_velocity else Behaviour.AVERAGE
 
 
 def model_config_to_dict(cfg: HGTConfig) -> dict:

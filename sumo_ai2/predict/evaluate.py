@@ -20,10 +20,6 @@ from sumo_ai2.predict.metrics import forecast_metrics
 BASELINES = ("constant_velocity", "constant_acceleration_modes")
 
 
-def default_behaviour(predictor: Predictor) -> Behaviour:
-    return Behaviour.TRADITIONAL if predictor.host_plan.constant_velocity else Behaviour.AVERAGE
-
-
 def model_forecasts(predictor: Predictor, sset: SceneSet, behaviour: Behaviour | None = None,
                     known_plan: bool = False):
     """-> traj (K, M, T, 2), prob (K, M) of the scored agents under one host behaviour.
@@ -31,7 +27,7 @@ def model_forecasts(predictor: Predictor, sset: SceneSet, behaviour: Behaviour |
     ``known_plan``: a bicycle-plan checkpoint is conditioned on the host's true future instead (the plan an ego
     vehicle knows it will drive); a kinematic checkpoint keeps its constant-velocity plan, which is what the
     HGT-Kinematic ablation means."""
-    behaviour = Behaviour(behaviour) if behaviour is not None else default_behaviour(predictor)
+    behaviour = Behaviour(behaviour) if behaviour is not None else predictor.host_plan.behaviour
     n_steps = predictor.model.cfg.fut_steps
     if known_plan and not predictor.host_plan.constant_velocity:
         plans = sset.true_host_plans(n_steps)

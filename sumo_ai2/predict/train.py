@@ -4,10 +4,10 @@ Reads top to bottom: load data -> build scenes (train and validation time slices
 (resumed from ``out_dir/last.pt`` when it exists and matches) -> epochs of shuffled mini-batches with
 neighbour and host dropout and a cosine-decayed learning rate -> validation (most-probable-mode RMSE at the
 last frame, host plan from the evaluation-time behaviour) -> ``last.pt`` every epoch, ``best.pt`` when
-validation improves (``select = "best"``) or every epoch (``select = "last"``). A training scene is conditioned on the true host future with probability
-``true_plan_fraction`` and otherwise on the RK4 plan it will see in evaluation; the scenes of a
-counterfactual-branch table (``branches_path``) join every epoch and always get the true host future (the
-host's action is what tells their two arms apart).
+validation improves (``select = "best"``) or every epoch (``select = "last"``). A training scene is
+conditioned on the true host future with probability ``true_plan_fraction`` and otherwise on the plan it will
+see in evaluation; the scenes of a counterfactual-branch table (``branches_path``) join every epoch and always
+get the true host future (the host's action is what tells their two arms apart).
 """
 
 from __future__ import annotations
@@ -21,7 +21,6 @@ import numpy as np
 import torch
 from tqdm import tqdm
 
-from sumo_ai2.dynamics import Behaviour
 from sumo_ai2.errors import UserError
 from sumo_ai2.predict import checkpoint
 from sumo_ai2.predict.checkpoint import HostPlan
@@ -29,17 +28,12 @@ from sumo_ai2.predict.dataset import SceneSet, frame_slice, load_scenes, load_ta
 from sumo_ai2.predict.features import SceneTensors, host_plans
 from sumo_ai2.predict.loss import hgt_loss
 from sumo_ai2.predict.model import HGT
-from sumo_ai2.predict.train_config import TrainConfig
-
-
-def eval_behaviour(host_plan: HostPlan) -> Behaviour:
-    """The host behaviour a checkpoint is validated and evaluated with."""
-    return Behaviour.TRADITIONAL if host_plan.constant_velocity else Behaviour.AVERAGE
+from sumo_ai2.predict.train_config import Select, TrainConfig
 
 
 def eval_plans(cfg: TrainConfig, sset: SceneSet) -> torch.Tensor:
     """The RK4 host plans (S, T_p, 2) of the behaviour the checkpoint is validated and evaluated with."""
-    rk4 = host_plans(sset.batch, [eval_behaviour(cfg.host_plan)], cfg.model.fut_steps)[:, 0]
+    rk4 = host_plans(sset.batch, [cfg.host_plan.behaviour], cfg.model.fut_steps)[:, 0]
     return torch.as_tensor(rk4, dtype=torch.float32)
 
 
@@ -192,7 +186,7 @@ def train(cfg: TrainConfig, resume: bool = True, progress: bool = True) -> Path:
                         "ce": mean[3], "val": val})
         print(json.dumps(history[-1]), file=sys.stderr)
         config = {**cfg.to_dict(), "history": history}
-        if val["rmse_last_most_probable_m"] < best_val or cfg.select == "last":
+        if val["rmse_last_most_probable_m"] < best_val or cfg.select is Select.LAST:
             best_val = min(best_val, val["rmse_last_most_probable_m"])
             checkpoint.save(best_path, model, config, epoch=epoch + 1)
         checkpoint.save(last, model, config, optimizer=opt, epoch=epoch + 1)

@@ -5,6 +5,7 @@ plus ``--set section.key=value`` overrides (values parsed as TOML, bare words as
 from __future__ import annotations
 
 import dataclasses
+import enum
 import os
 from functools import partial
 from dataclasses import dataclass, field
@@ -15,6 +16,13 @@ from sumo_ai2.predict.dataset import SHIPPED_NGSIM
 from sumo_ai2.predict.checkpoint import HostPlan, model_config_from_dict, model_config_to_dict
 from sumo_ai2.predict.loss import Average
 from sumo_ai2.predict.model import HGTConfig
+
+
+class Select(str, enum.Enum):
+    """Which epoch ``best.pt`` holds (see :attr:`TrainConfig.select`)."""
+
+    BEST = "best"
+    LAST = "last"
 
 
 @dataclass(frozen=True)
@@ -36,7 +44,8 @@ class TrainConfig:
             ``branches_seed`` when missing; empty: none.
         branches_seed: SUMO random seed of the branch recording.
         train_frames: [first, end) frame range used for training (10 Hz frames).
-        val_frames: [first, end) frame range used to pick the best epoch (held out from training).
+        val_frames: [first, end) frame range validated every epoch (held out from training; picks the best
+            epoch with ``select = "best"``).
         scenes: keyword overrides of ``sumo_ai2.data.scenes.SceneConfig``.
         model: the :class:`HGTConfig`.
         host_plan: bicycle (true future / RK4 plan in training, RK4 plan in evaluation), kinematic (the
@@ -95,7 +104,7 @@ class TrainConfig:
     neighbour_dropout: float = 0.3
     host_dropout: float = 0.1
     flip_lateral: float = 0.5
-    select: str = "best"
+    select: Select = Select.BEST
     max_train_scenes: int = 0
     branches_repeat: int = 1
     seed: int = 0
@@ -113,8 +122,6 @@ class TrainConfig:
             raise ValueError(f"record_duration_s must be > 0, got {self.record_duration_s}")
         if not self.lr > 0:
             raise ValueError(f"lr must be > 0, got {self.lr}")
-        if self.select not in ("best", "last"):
-            raise ValueError(f"select must be 'best' or 'last', got {self.select!r}")
         if not self.centre_margin >= 0:
             raise ValueError(f"centre_margin must be >= 0, got {self.centre_margin}")
 
@@ -123,6 +130,7 @@ class TrainConfig:
         d["model"] = model_config_to_dict(self.model)
         d["host_plan"] = self.host_plan.value
         d["average"] = self.average.value
+        d["select"] = self.select.value
         d["train_frames"], d["val_frames"] = list(self.train_frames), list(self.val_frames)
         return d
 
@@ -165,7 +173,7 @@ def config_from_dict(doc: dict, base_dir: str = ".", where: str = "config") -> T
             raise UserError(f"{where}: unknown key train.{key}")
         kw[key] = value
     try:
-        for key, kind in (("host_plan", HostPlan), ("average", Average)):
+        for key, kind in (("host_plan", HostPlan), ("average", Average), ("select", Select)):
             if key in kw:
                 if kw[key] not in [k.value for k in kind]:
                     raise ValueError(f"train.{key} = {kw[key]!r}: one of {', '.join(k.value for k in kind)}")
