@@ -123,8 +123,10 @@ def _client(workers: int, scheduler: str | None):
         return
     previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
     try:
+        # CRITICAL: on a Ctrl-C shutdown a worker's heartbeat can still log a "Stream is closed" traceback at
+        # ERROR level once the scheduler is gone; task failures reach the study through their results instead.
         cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None,
-                               silence_logs=logging.ERROR)
+                               silence_logs=logging.CRITICAL)
     finally:
         signal.signal(signal.SIGINT, previous)
     with cluster, Client(cluster) as client:
