@@ -21,6 +21,7 @@ COMMANDS: dict[str, str] = {
     "train": "sumo_ai2.predict.cli_train",
     "evaluate": "sumo_ai2.predict.cli_evaluate",
     "tables": "sumo_ai2.predict.cli_tables",
+    "gaps": "sumo_ai2.predict.cli_gaps",
     "build-network": "sumo_ai2.sim.cli_network",
     "calibrate": "sumo_ai2.sim.cli_calibrate",
     "record": "sumo_ai2.sim.cli_record",

@@ -22,7 +22,9 @@ RMSE, a "seed spread" table lists every checkpoint's RMSE at 50 frames, and the 
 metrics under ``"checkpoints"``. Training noise on our data is about 0.02 m at 50 frames, as large as some
 ablation gaps, so comparisons between single checkpoints can mislead: with two or more full-HGT checkpoints a
 table after the seed spread (JSON ``"seed_gaps"``, null where a side has one seed) gives each ablation's gap to
-the full HGT at 50 frames with a Welch 95 % interval over seeds (:mod:`sumo_ai2.predict.seed_gap`). The host-behaviour table uses the first ``--checkpoint``.
+the full HGT at 50 frames (most probable RMSE, best-of-M RMSE, brier-minFDE) with a Welch 95 % interval over
+seeds and the non-inferiority verdict against ``--margin`` (:mod:`sumo_ai2.predict.seed_gap`; ``sumo-ai2 gaps``
+re-judges a saved ``--out`` file). The host-behaviour table uses the first ``--checkpoint``.
 """
 
 from __future__ import annotations
@@ -34,6 +36,7 @@ import numpy as np
 from sumo_ai2.markdown import cell, interval, markdown_table
 from sumo_ai2.jsonio import write_json
 from sumo_ai2.predict.cli_evaluate import add_data_arguments, load_scene_set
+from sumo_ai2.predict.seed_gap import MARGIN_M
 
 HELP = "print the host-behaviour and ablation tables (Markdown) for trained checkpoints"
 
@@ -53,7 +56,15 @@ def add_arguments(parser) -> None:
                         help="ablation table: condition the bicycle-plan checkpoints on the host's true future (the "
                              "plan an ego vehicle knows; HGT-Kinematic keeps its constant-velocity plan) instead of "
                              "the Average behaviour's RK4 plan; the behaviour table gains a 'Known plan' row")
+    add_margin_argument(parser)
     parser.add_argument("--out", help="also write the numbers as JSON to this file")
+
+
+def add_margin_argument(parser) -> None:
+    """``--margin``, shared with ``sumo-ai2 gaps``."""
+    parser.add_argument("--margin", type=float, default=MARGIN_M, metavar="M",
+                        help="non-inferiority margin [m]: the full HGT is at least as good as an ablation when the "
+                             f"upper end of the 95 %% interval of their gap is below M (default {MARGIN_M})")
 
 
 def _overall(traj, prob, fut, choose: str) -> dict:
@@ -91,7 +102,8 @@ def _behaviour_tables(hgt, sset, fut, doc: dict, known_plan: bool = False) -> li
     return out
 
 
-def _ablation_tables(models: dict, names: dict, sset, fut, doc: dict, known_plan: bool = False) -> list[str]:
+def _ablation_tables(models: dict, names: dict, sset, fut, doc: dict, known_plan: bool = False,
+                     margin_m: float = MARGIN_M) -> list[str]:
     """RMSE by horizon per column (mean over its checkpoints) and, with several, the seed spread."""
     from sumo_ai2.predict.evaluate import model_forecasts
     from sumo_ai2.predict.metrics import HORIZONS, forecast_metrics
@@ -113,32 +125,19 @@ def _ablation_tables(models: dict, names: dict, sset, fut, doc: dict, known_plan
         out += ["Seed spread: RMSE (m) at 50 frames of every checkpoint", "",
                 markdown_table(["Model", "Checkpoint", "Most probable", "Best-of-M"], rows), ""]
         doc["checkpoints"] = {label: dict(zip(map(str, names[label]), per[label])) for label in models}
-        out += _gap_table(per, doc)
+        out += _gap_table(per, doc, margin_m)
     return out
 
 
-def _gap_table(per: dict, doc: dict) -> list[str]:
-    """Seed-to-seed significance of HGT minus each ablation at 50 frames (:mod:`sumo_ai2.predict.seed_gap`);
-    nothing unless the full HGT has at least two checkpoints."""
-    from sumo_ai2.predict.seed_gap import seed_gap
+def _gap_table(per: dict, doc: dict, margin_m: float) -> list[str]:
+    """The seed-gap table with its non-inferiority verdicts (:func:`sumo_ai2.predict.seed_gap.gap_table`);
+    fills ``doc["seed_gaps"]``; nothing unless the full HGT has at least two checkpoints."""
+    from sumo_ai2.predict.seed_gap import gap_table
 
-    if len(per["HGT"]) < 2:
-        return []
-    rows, doc["seed_gaps"] = [], {}
-    for label in per:
-        if label == "HGT":
-            continue
-        row = [label, str(len(per[label]))]
-        for choose in ("most_probable", "best_of_m"):
-            at50 = {name: [m[choose]["rmse_m"]["50"] for m in per[name]] for name in ("HGT", label)}
-            g = seed_gap(at50["HGT"], at50[label])  # NaN where a side has one seed: null in the JSON, n/a here
-            doc["seed_gaps"].setdefault(label, {})[choose] = g
-            row += [g["gap_m"], interval(g["low_m"], g["high_m"], signed=True), cell(g["p"], 2)]
-        rows.append(row)
-    return ["Gap to the full HGT at 50 frames over seeds: HGT mean minus ablation mean (m; negative: HGT better), "
-            "Welch 95 % interval and p-value", "",
-            markdown_table(["Ablation", "Seeds", "Most probable", "95 % interval", "p", "Best-of-M", "95 % interval", "p"], rows),
-            ""]
+    gaps, lines = gap_table(per, margin_m)
+    if lines:
+        doc["seed_gaps"] = gaps
+    return lines
 
 
 def _response_table(models: dict, sset, doc: dict) -> list[str]:
@@ -186,7 +185,7 @@ def run(args) -> int:
     doc = {"windows": int(fut.shape[0]), "behaviours": {}, "ablations": {}}
     out = [f"Scored windows: {fut.shape[0]} ({args.data}, frames {args.frames or 'all'})", ""]
     out += _behaviour_tables(models["HGT"][0], sset, fut, doc, args.known_plan)
-    out += _ablation_tables(models, names, sset, fut, doc, args.known_plan)
+    out += _ablation_tables(models, names, sset, fut, doc, args.known_plan, args.margin)
     out += _response_table(models, sset, doc)
     out += _branch_table(models, sset, doc)
     if args.out:

@@ -1,27 +1,107 @@
-"""Is an ablation gap larger than training noise? Welch's t-interval over training seeds.
+"""Is the full HGT at least as good as an ablation? Welch's t-interval over training seeds and a margin.
 
-Each training seed of a recipe gives one RMSE at 50 frames on the same held-out windows; the windows are fixed,
-so the seed-to-seed spread is the noise that matters (about 0.02-0.04 m on our data, as large as some ablation
+Each training seed of a recipe gives one score at 50 frames on the same held-out windows; the windows are fixed,
+so the seed-to-seed spread is the noise that matters (about 0.01-0.04 m on our data, as large as some ablation
 gaps). ``seed_gap`` compares the full HGT's seeds with an ablation's as two independent samples, with unequal
 variances (Welch-Satterthwaite degrees of freedom), and reports the mean gap and its 95 % interval.
 
+**"At least as good"** (the issue's target for the full HGT against each ablation) is judged as a
+non-inferiority test, the standard reading of that phrase for noisy comparisons (CONSORT's extension for
+non-inferiority trials, Piaggio et al., JAMA 2012): the full HGT is at least as good when the upper end of the
+two-sided 95 % interval of mean(HGT) - mean(ablation) lies below a margin delta (a one-sided test at 2.5 %).
+A plain comparison of the two means would be a coin toss wherever the true gap is zero (two recipes whose host
+plans say the same thing): it passes or fails with probability 1/2 whatever the code does, so it cannot be the
+test. Our choice of delta = 0.05 m (``MARGIN_M``), fixed before the verdicts were computed, because:
+- it is a quarter of the smallest ablation effect the paper reports at 50 frames (HGT-Kinematic 2.96 m against
+  2.75 m for the full HGT, 0.21 m), so a model within the margin keeps at least three quarters of every effect
+  the paper claims;
+- it is under 2 % of the RMSE at 50 frames on either data set (2.7 m) and under a hundredth of a car length,
+  far below the separations the HF-TTC thresholds test (metres);
+- it is about two seed standard deviations of one recipe (0.01-0.03 m), so five seeds a side can show it.
+The verdict is ``"yes"`` (upper end < delta), ``"worse"`` (lower end > delta: the ablation is better by more
+than the margin, significantly) or ``"not shown"`` (the interval holds delta); ``"n/a"`` without an interval.
+
 Our choice: the samples are treated as unpaired. Runs with the same ``train.seed`` share their scene draws and
-are positively correlated (the seed-1 runs of HGT and HGT-Kinematic are both the worst of their three on the
-highway), so a paired test would be tighter, but only if every column had the same seeds, which ``tables`` does
-not require.
+are positively correlated, so a paired test would be tighter, but only if every column had the same seeds,
+which ``tables`` does not require.
 """
 
 from __future__ import annotations
 
+import math
+from typing import Callable
+
 from sumo_ai2.stats import welch
 
+#: Non-inferiority margin [m] for "the full HGT at least as good as each ablation" (see the module docstring).
+MARGIN_M = 0.05
 
-def seed_gap(full: list[float], ablation: list[float], level: float = 0.95) -> dict:
-    """full (n,), ablation (m,) RMSEs [m] of the seeds of two recipes -> {"gap_m", "low_m", "high_m", "p"}.
+#: The scores at 50 frames that are compared: (JSON key, table label, metric document -> value [m]).
+MEASURES: tuple[tuple[str, str, Callable[[dict], float]], ...] = (
+    ("most_probable", "most probable RMSE@50", lambda m: m["most_probable"]["rmse_m"]["50"]),
+    ("best_of_m", "best-of-M RMSE@50", lambda m: m["best_of_m"]["rmse_m"]["50"]),
+    ("brier_min_fde", "brier-minFDE", lambda m: m["best_of_m"]["brier_min_fde_m"]),
+)
+
+
+def verdict(low_m: float, high_m: float, margin_m: float = MARGIN_M) -> str:
+    """Non-inferiority verdict of an interval [low_m, high_m] of HGT minus ablation: ``"yes"`` when high_m <
+    margin_m, ``"worse"`` when low_m > margin_m, ``"not shown"`` otherwise, ``"n/a"`` when a bound is NaN."""
+    if math.isnan(low_m) or math.isnan(high_m):
+        return "n/a"
+    if high_m < margin_m:
+        return "yes"
+    return "worse" if low_m > margin_m else "not shown"
+
+
+def seed_gap(full: list[float], ablation: list[float], level: float = 0.95, margin_m: float = MARGIN_M) -> dict:
+    """full (n,), ablation (m,) scores [m] of the seeds of two recipes -> {"gap_m", "low_m", "high_m", "p",
+    "margin_m", "at_least_as_good"}.
 
     gap_m = mean(full) - mean(ablation): negative means the full model is better. low_m / high_m bound the
     ``level`` Welch t-interval of that difference and p is the two-sided p-value of "no difference"; all three
-    are NaN when either side has fewer than two seeds or both spreads are zero.
+    are NaN when either side has fewer than two seeds or both spreads are zero. ``at_least_as_good`` is
+    :func:`verdict` of the interval against ``margin_m``.
     """
     w = welch(full, ablation, level)
-    return {"gap_m": w["diff"], "low_m": w["low"], "high_m": w["high"], "p": w["p"]}
+    return {"gap_m": w["diff"], "low_m": w["low"], "high_m": w["high"], "p": w["p"], "margin_m": margin_m,
+            "at_least_as_good": verdict(w["low"], w["high"], margin_m)}
+
+
+def seed_gaps(per: dict[str, list[dict]], margin_m: float = MARGIN_M) -> dict[str, dict[str, dict]]:
+    """Per-checkpoint metric documents {label: [metrics.json-style model entries]} (with ``"HGT"``) ->
+    {ablation: {measure key: :func:`seed_gap`}} for every ablation and every measure of ``MEASURES``."""
+    out: dict[str, dict[str, dict]] = {}
+    for label, docs in per.items():
+        if label == "HGT":
+            continue
+        for key, _name, value in MEASURES:
+            out.setdefault(label, {})[key] = seed_gap([value(m) for m in per["HGT"]], [value(m) for m in docs],
+                                                      margin_m=margin_m)
+    return out
+
+
+def gap_table(per: dict[str, list[dict]], margin_m: float = MARGIN_M) -> tuple[dict, list[str]]:
+    """(:func:`seed_gaps` of ``per``, Markdown lines of the gap table: one row per ablation and measure, then a
+    one-line overall verdict). Nothing (``({}, [])``) unless the full HGT has at least two checkpoints."""
+    from sumo_ai2.markdown import cell, interval, markdown_table
+
+    if len(per.get("HGT", ())) < 2:
+        return {}, []
+    gaps = seed_gaps(per, margin_m)
+    rows, short = [], []
+    for label, by_measure in gaps.items():
+        for key, name, _value in MEASURES:
+            g = by_measure[key]
+            rows.append([label, name, f"{len(per['HGT'])} / {len(per[label])}", f"{g['gap_m']:+.3f}",
+                         interval(g["low_m"], g["high_m"], signed=True), cell(g["p"], 3), g["at_least_as_good"]])
+            if g["at_least_as_good"] != "yes":
+                short.append(f"{label} {name} ({g['at_least_as_good']})")
+    overall = ("**the full HGT is at least as good as every ablation on every measure**" if not short else
+               "at least as good not shown for: " + "; ".join(short))
+    return gaps, [f"Gap to the full HGT at 50 frames over seeds: HGT mean minus ablation mean (m; negative: HGT "
+                  f"better), Welch 95 % interval and p-value; at least as good = the interval's upper end below "
+                  f"the margin {margin_m:.3f} m", "",
+                  markdown_table(["Ablation", "Measure", "Seeds (HGT / ablation)", "Gap", "95 % interval", "p",
+                                  f"At least as good (margin {margin_m:.3f} m)"], rows), "",
+                  f"Verdict (margin {margin_m:.3f} m): {overall}.", ""]
