@@ -35,6 +35,9 @@ class HGTConfig:
         dropout: dropout probability on the node features entering the decoder and on its hidden units.
         relative_attention: add a projection of each agent pair's relative position and velocity at t0 to
             the keys and values (an extension of the paper's attention; False gives the paper's equations).
+        attention_scope: whom a node attends to in the hypergraph layers: ``"scene"`` (every real agent, the
+            paper's softmax over j = 1..N) or ``"hyperedges"`` (only agents sharing a hyperedge with it, i.e. its
+            neighbours of neighbours in the similarity graph; an experiment, see the README).
         leader_features: add an embedding of each agent's leader-chain features to n^(0) (step 7 of the module
             docstring). False by default so that checkpoints saved before it existed load unchanged; the
             shipped training configs set it.
@@ -59,6 +62,7 @@ class HGTConfig:
     decoder_basis: int = 6  # K smooth basis functions per axis for the residuals; 0: free (T_p, 2) residuals
     central_mode: bool = True  # mode 0 is the probability-weighted mean of modes 1..M-1
     leader_features: bool = False  # add an embedding of each agent's leader chain to n^(0)
+    attention_scope: str = "scene"  # hypergraph layers attend over the whole scene or within hyperedges
 
     def __post_init__(self):
         for name in ("hist_steps", "fut_steps", "d_model", "d_ffn", "n_heads", "n_layers", "n_modes",
@@ -69,6 +73,8 @@ class HGTConfig:
             raise ValueError(f"d_model ({self.d_model}) must be a multiple of n_heads ({self.n_heads})")
         if self.encoder not in ("mlp", "gru"):
             raise ValueError(f"encoder must be 'mlp' or 'gru', got {self.encoder!r}")
+        if self.attention_scope not in ("scene", "hyperedges"):
+            raise ValueError(f"attention_scope must be 'scene' or 'hyperedges', got {self.attention_scope!r}")
         if not 0 <= self.decoder_basis <= self.fut_steps:
             raise ValueError(f"decoder_basis must be in [0, fut_steps], got {self.decoder_basis}")
         if not 0.0 <= self.dropout < 1.0:

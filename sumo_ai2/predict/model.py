@@ -203,7 +203,10 @@ class HGT(nn.Module):
         n0 = torch.where(real, n0, torch.zeros(()))  # (S, N, d)
         incidence = infer_incidence(n0, agent_mask, self.cfg.tau)
         eye = torch.eye(n0.shape[1], dtype=torch.bool)
-        if self.cfg.interaction is Interaction.HYPERGRAPH:
+        if self.cfg.interaction is Interaction.HYPERGRAPH and self.cfg.attention_scope == "hyperedges":
+            inc = incidence.to(n0.dtype)
+            allowed = (inc @ inc.transpose(-1, -2) > 0) | eye  # (S, N, N): keys sharing a hyperedge with i
+        elif self.cfg.interaction is Interaction.HYPERGRAPH:
             allowed = agent_mask[:, None, :] | eye  # (S, N, N): every real key, self for padded queries
         else:
             allowed = incidence.transpose(-1, -2) | eye  # pairwise edges G_ij only

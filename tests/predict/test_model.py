@@ -75,6 +75,36 @@ def test_leader_features_reach_the_agent_they_belong_to_only_with_the_option():
     assert torch.equal(a, b)
 
 
+def test_hyperedge_attention_scope_follows_the_incidence():
+    """attention_scope = "hyperedges": tau > 1 (singletons) cuts every agent off from the others, so another
+    agent's leader features cannot reach it (with the scene-wide scope they do); tau = -1 (one group) makes the
+    scope the whole scene, so the same weights give the same outputs under either scope."""
+    torch.manual_seed(0)
+    hist, fut, vel = _scenes(s=2, n=4)
+    mask = torch.ones(2, 4, dtype=torch.bool)
+    plan = fut[:, :1]
+    lead = torch.rand(2, 4, LEAD_WIDTH)
+    lead2 = lead.clone()
+    lead2[:, 2] += 1.0
+    moved = {}
+    for scope in ("scene", "hyperedges"):
+        torch.manual_seed(1)
+        model = HGT(HGTConfig(**TINY, leader_features=True, tau=2.0, attention_scope=scope)).eval()
+        a, _, inc = _run(model, hist, mask, vel, plan, lead)
+        b, _, _ = _run(model, hist, mask, vel, plan, lead2)
+        assert torch.equal(inc, torch.eye(4, dtype=torch.bool).expand(2, 4, 4))
+        moved[scope] = (a[:, :, [0, 1, 3]] - b[:, :, [0, 1, 3]]).abs().max().item()
+        assert not torch.allclose(a[:, :, 2], b[:, :, 2])  # agent 2's own prediction moves either way
+    assert moved["hyperedges"] == 0.0 and moved["scene"] > 1e-4
+    torch.manual_seed(2)
+    scene = HGT(HGTConfig(**TINY, tau=-1.0)).eval()
+    grouped = HGT(HGTConfig(**TINY, tau=-1.0, attention_scope="hyperedges")).eval()
+    grouped.load_state_dict(scene.state_dict())
+    assert torch.allclose(_run(scene, hist, mask, vel, plan)[0], _run(grouped, hist, mask, vel, plan)[0], atol=1e-6)
+    with pytest.raises(ValueError, match="attention_scope"):
+        HGTConfig(attention_scope="all")
+
+
 def test_shapes_and_probabilities_sum_to_one():
     model = HGT(HGTConfig(**TINY)).eval()
     hist, fut, vel = _scenes(s=3, n=4)
