@@ -57,14 +57,19 @@ def test_padded_agent_does_not_change_real_outputs(interaction, variant):
     assert not inc1[:, 3:].any() and not inc1[:, :, 3:].any()
 
 
-def test_leader_features_reach_the_agent_they_belong_to_only_with_the_option():
+def _leader_change(n):
+    """Two scenes of n agents (host = agent 0, its true future as the plan) and two sets of leader features
+    that differ for agent 2 only: (hist, mask, vel, plan, lead, lead2)."""
     torch.manual_seed(0)
-    hist, fut, vel = _scenes(s=2, n=3)
-    mask = torch.ones(2, 3, dtype=torch.bool)
-    plan = fut[:, :1]
-    lead = torch.rand(2, 3, LEAD_WIDTH)
+    hist, fut, vel = _scenes(s=2, n=n)
+    lead = torch.rand(2, n, LEAD_WIDTH)
     lead2 = lead.clone()
     lead2[:, 2] += 1.0
+    return hist, torch.ones(2, n, dtype=torch.bool), vel, fut[:, :1], lead, lead2
+
+
+def test_leader_features_reach_the_agent_they_belong_to_only_with_the_option():
+    hist, mask, vel, plan, lead, lead2 = _leader_change(3)
     with_leaders = HGT(HGTConfig(**TINY, leader_features=True)).eval()
     a, _, _ = _run(with_leaders, hist, mask, vel, plan, lead)
     b, _, _ = _run(with_leaders, hist, mask, vel, plan, lead2)
@@ -79,13 +84,7 @@ def test_hyperedge_attention_scope_follows_the_incidence():
     """attention_scope = "hyperedges": tau > 1 (singletons) cuts every agent off from the others, so another
     agent's leader features cannot reach it (with the scene-wide scope they do); tau = -1 (one group) makes the
     scope the whole scene, so the same weights give the same outputs under either scope."""
-    torch.manual_seed(0)
-    hist, fut, vel = _scenes(s=2, n=4)
-    mask = torch.ones(2, 4, dtype=torch.bool)
-    plan = fut[:, :1]
-    lead = torch.rand(2, 4, LEAD_WIDTH)
-    lead2 = lead.clone()
-    lead2[:, 2] += 1.0
+    hist, mask, vel, plan, lead, lead2 = _leader_change(4)
     moved = {}
     for scope in ("scene", "hyperedges"):
         torch.manual_seed(1)
