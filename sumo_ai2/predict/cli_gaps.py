@@ -56,7 +56,7 @@ def _per_checkpoint(path: str) -> tuple[int, dict[str, list[dict]]]:
 
 
 def run(args) -> int:
-    from sumo_ai2.predict.seed_gap import gap_table
+    from sumo_ai2.predict.seed_gap import gap_table, not_shown
 
     if not math.isfinite(args.margin):
         raise UserError(f"--margin {args.margin}: expected a finite number of metres")
@@ -65,8 +65,7 @@ def run(args) -> int:
     for path, (windows, per) in loaded.items():
         gaps, lines = gap_table(per, args.margin)
         files[path] = gaps
-        short += [f"{path}: {label} {key}" for label, by in gaps.items() for key, g in by.items()
-                  if g["at_least_as_good"] != "yes"]
+        short += not_shown(gaps)
         out += [f"## {path} ({windows} windows)", ""] + lines
     ok = not short
     out.append(f"All {len(loaded)} file(s), margin {args.margin:.3f} m: " +

@@ -33,10 +33,10 @@ import sys
 
 import numpy as np
 
-from sumo_ai2.markdown import cell, interval, markdown_table
+from sumo_ai2.markdown import markdown_table
 from sumo_ai2.jsonio import write_json
 from sumo_ai2.predict.cli_evaluate import add_data_arguments, load_scene_set
-from sumo_ai2.predict.seed_gap import MARGIN_M
+from sumo_ai2.predict.seed_gap import MARGIN_M, gap_table
 
 HELP = "print the host-behaviour and ablation tables (Markdown) for trained checkpoints"
 
@@ -125,19 +125,11 @@ def _ablation_tables(models: dict, names: dict, sset, fut, doc: dict, known_plan
         out += ["Seed spread: RMSE (m) at 50 frames of every checkpoint", "",
                 markdown_table(["Model", "Checkpoint", "Most probable", "Best-of-M"], rows), ""]
         doc["checkpoints"] = {label: dict(zip(map(str, names[label]), per[label])) for label in models}
-        out += _gap_table(per, doc, margin_m)
+        gaps, lines = gap_table(per, margin_m)  # nothing unless the full HGT has two or more checkpoints
+        if lines:
+            doc["seed_gaps"] = gaps
+        out += lines
     return out
-
-
-def _gap_table(per: dict, doc: dict, margin_m: float) -> list[str]:
-    """The seed-gap table with its non-inferiority verdicts (:func:`sumo_ai2.predict.seed_gap.gap_table`);
-    fills ``doc["seed_gaps"]``; nothing unless the full HGT has at least two checkpoints."""
-    from sumo_ai2.predict.seed_gap import gap_table
-
-    gaps, lines = gap_table(per, margin_m)
-    if lines:
-        doc["seed_gaps"] = gaps
-    return lines
 
 
 def _response_table(models: dict, sset, doc: dict) -> list[str]:

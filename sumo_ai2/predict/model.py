@@ -203,13 +203,13 @@ class HGT(nn.Module):
         n0 = torch.where(real, n0, torch.zeros(()))  # (S, N, d)
         incidence = infer_incidence(n0, agent_mask, self.cfg.tau)
         eye = torch.eye(n0.shape[1], dtype=torch.bool)
-        if self.cfg.interaction is Interaction.HYPERGRAPH and self.cfg.attention_scope == "hyperedges":
+        if self.cfg.interaction is Interaction.GRAPH:
+            allowed = incidence.transpose(-1, -2) | eye  # (S, N, N): pairwise edges G_ij only
+        elif self.cfg.attention_scope == "hyperedges":
             inc = incidence.to(n0.dtype)
-            allowed = (inc @ inc.transpose(-1, -2) > 0) | eye  # (S, N, N): keys sharing a hyperedge with i
-        elif self.cfg.interaction is Interaction.HYPERGRAPH:
-            allowed = agent_mask[:, None, :] | eye  # (S, N, N): every real key, self for padded queries
+            allowed = (inc @ inc.transpose(-1, -2) > 0) | eye  # keys sharing a hyperedge with query i
         else:
-            allowed = incidence.transpose(-1, -2) | eye  # pairwise edges G_ij only
+            allowed = agent_mask[:, None, :] | eye  # every real key, self for padded queries
         h = self.edge_init(_mean_over(incidence.transpose(-1, -2), n0))  # (S, E, d)
         n = n0
         cur_xy = torch.where(real, hist_xy[:, :, -1], torch.zeros(()))

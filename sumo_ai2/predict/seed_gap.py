@@ -81,6 +81,13 @@ def seed_gaps(per: dict[str, list[dict]], margin_m: float = MARGIN_M) -> dict[st
     return out
 
 
+def not_shown(gaps: dict[str, dict[str, dict]]) -> list[str]:
+    """"ABLATION MEASURE (VERDICT)" for every entry of :func:`seed_gaps` output whose verdict is not "yes"."""
+    names = {key: name for key, name, _value in MEASURES}
+    return [f"{label} {names[key]} ({g['at_least_as_good']})" for label, by_measure in gaps.items()
+            for key, g in by_measure.items() if g["at_least_as_good"] != "yes"]
+
+
 def gap_table(per: dict[str, list[dict]], margin_m: float = MARGIN_M) -> tuple[dict, list[str]]:
     """(:func:`seed_gaps` of ``per``, Markdown lines of the gap table: one row per ablation and measure, then a
     one-line overall verdict). Nothing (``({}, [])``) unless the full HGT has at least two checkpoints."""
@@ -89,14 +96,10 @@ def gap_table(per: dict[str, list[dict]], margin_m: float = MARGIN_M) -> tuple[d
     if len(per.get("HGT", ())) < 2:
         return {}, []
     gaps = seed_gaps(per, margin_m)
-    rows, short = [], []
-    for label, by_measure in gaps.items():
-        for key, name, _value in MEASURES:
-            g = by_measure[key]
-            rows.append([label, name, f"{len(per['HGT'])} / {len(per[label])}", f"{g['gap_m']:+.3f}",
-                         interval(g["low_m"], g["high_m"], signed=True), cell(g["p"], 3), g["at_least_as_good"]])
-            if g["at_least_as_good"] != "yes":
-                short.append(f"{label} {name} ({g['at_least_as_good']})")
+    rows = [[label, name, f"{len(per['HGT'])} / {len(per[label])}", f"{g['gap_m']:+.3f}",
+             interval(g["low_m"], g["high_m"], signed=True), cell(g["p"], 3), g["at_least_as_good"]]
+            for label, by_measure in gaps.items() for key, name, _value in MEASURES for g in [by_measure[key]]]
+    short = not_shown(gaps)
     overall = ("**the full HGT is at least as good as every ablation on every measure**" if not short else
                "at least as good not shown for: " + "; ".join(short))
     return gaps, [f"Gap to the full HGT at 50 frames over seeds: HGT mean minus ablation mean (m; negative: HGT "
