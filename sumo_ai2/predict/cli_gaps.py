@@ -1,15 +1,22 @@
 """``sumo-ai2 gaps``: re-judge saved ``sumo-ai2 tables --out`` files without predicting again.
 
 Reads the per-checkpoint metrics (``"checkpoints"``) of one or more tables JSON files and prints, for each, the
-seed-gap table with its non-inferiority verdicts (:func:`sumo_ai2.predict.seed_gap.gap_table`) at ``--margin``,
-then one overall line: is the full HGT at least as good as every ablation on every measure of every file?
-``--out`` writes {"margin_m", "files": {FILE: seed_gaps}, "at_least_as_good": bool} as JSON.
+mean and spread over seeds of every column at 50 frames and the seed-gap table with its non-inferiority verdicts
+(:func:`sumo_ai2.predict.seed_gap.gap_table`) at ``--margin``, then one overall line: is the full HGT at least as
+good as every ablation on every measure of every file? ``--looks K`` judges each file as the last of K
+O'Brien-Fleming looks (seeds added after an earlier verdict).
+
+``--pool`` treats the files as one seed set scored on the same windows (new seeds evaluated in a separate
+``tables`` run): each column's checkpoints are merged, a checkpoint named in several files is counted once and
+must have the same scores in each (within 1e-9 m, a check that the files scored the same windows), and the files
+must agree on the window count and, where both record it, on ``"scored_on"`` (data, frames, scene options).
+
+``--out`` writes {"margin_m", "looks", "files": {FILE (pooled: "A + B"): seed_gaps}, "at_least_as_good": bool}.
 """
 
 from __future__ import annotations
 
 import json
-import math
 import sys
 from pathlib import Path
 
@@ -24,11 +31,15 @@ def add_arguments(parser) -> None:
 
     parser.add_argument("results", nargs="+", metavar="TABLES.json", help="files written by 'sumo-ai2 tables --out'")
     add_margin_argument(parser)
+    parser.add_argument("--pool", action="store_true",
+                        help="treat the files as one seed set scored on the same windows (seeds evaluated in "
+                             "separate 'tables' runs)")
     parser.add_argument("--out", help="also write the gaps and verdicts as JSON to this file")
 
 
-def _per_checkpoint(path: str) -> tuple[int, dict[str, list[dict]]]:
-    """(windows, {column: [metric documents]}) of a tables JSON file; a one-line UserError if it is not one."""
+def _per_checkpoint(path: str) -> tuple[dict, dict[str, dict[str, dict]]]:
+    """(file header {"windows", "scored_on"}, {column: {checkpoint: metric document}}) of a tables JSON file; a
+    one-line UserError if it is not one."""
     from sumo_ai2.predict.seed_gap import MEASURES
 
     try:
@@ -41,9 +52,7 @@ def _per_checkpoint(path: str) -> tuple[int, dict[str, list[dict]]]:
     if not isinstance(columns, dict) or not isinstance(columns.get("HGT"), dict) or len(columns["HGT"]) < 2:
         raise UserError(f"{path}: no 'checkpoints' with two or more full-HGT entries (write it with 'sumo-ai2 "
                         "tables --checkpoint A --checkpoint B ... --out FILE')")
-    per = {}
     for label, by_name in columns.items():
-        per[label] = list(by_name.values())
         for name, metrics in by_name.items():
             for _key, measure, value in MEASURES:
                 try:
@@ -52,26 +61,69 @@ def _per_checkpoint(path: str) -> tuple[int, dict[str, list[dict]]]:
                     ok = False
                 if not ok:
                     raise UserError(f"{path}: checkpoints.{label}.{name}: no {measure} value")
-    return int(doc.get("windows", 0)), per
+    return {"windows": int(doc.get("windows", 0)), "scored_on": doc.get("scored_on")}, columns
+
+
+def _pool(loaded: dict) -> tuple[dict, dict[str, dict[str, dict]]]:
+    """Merge the files of :func:`_per_checkpoint` into one seed set (see the module docstring)."""
+    from sumo_ai2.predict.seed_gap import MEASURES
+
+    (first, (head, _cols)), merged = next(iter(loaded.items())), {}
+    for path, (other, columns) in loaded.items():
+        if other["windows"] != head["windows"]:
+            raise UserError(f"{path}: {other['windows']} windows, {first} has {head['windows']}: --pool needs "
+                            "tables scored on the same windows")
+        if None not in (other["scored_on"], head["scored_on"]) and other["scored_on"] != head["scored_on"]:
+            raise UserError(f"{path}: scored_on {other['scored_on']} differs from {first}'s {head['scored_on']}")
+        for label, by_name in columns.items():
+            into = merged.setdefault(label, {})
+            for name, metrics in by_name.items():
+                if name in into and any(abs(value(into[name]) - value(metrics)) > 1e-9 for *_k, value in MEASURES):
+                    raise UserError(f"{path}: checkpoints.{label}.{name} scores differently in another file: "
+                                    "--pool needs tables scored on the same windows")
+                into[name] = metrics
+    return head, merged
+
+
+def _means(per: dict[str, list[dict]]) -> list[str]:
+    """Markdown lines: every column's seed count and mean +- sample sd of each measure at 50 frames."""
+    import numpy as np
+
+    from sumo_ai2.markdown import markdown_table
+    from sumo_ai2.predict.seed_gap import MEASURES
+
+    def spread(values: list[float]) -> str:
+        sd = f" ± {np.std(values, ddof=1):.3f}" if len(values) > 1 else ""
+        return f"{np.mean(values):.3f}{sd}"
+
+    rows = [[label, len(docs)] + [spread([value(m) for m in docs]) for _key, _name, value in MEASURES]
+            for label, docs in per.items()]
+    return ["Mean ± sd over seeds at 50 frames (m)", "",
+            markdown_table(["Model", "Seeds"] + [name for _key, name, _value in MEASURES], rows), ""]
 
 
 def run(args) -> int:
+    from sumo_ai2.predict.cli_tables import check_judging
     from sumo_ai2.predict.seed_gap import gap_table, not_shown
 
-    if not math.isfinite(args.margin):
-        raise UserError(f"--margin {args.margin}: expected a finite number of metres")
+    check_judging(args)
     loaded = {path: _per_checkpoint(path) for path in args.results}  # every file checked before any output
+    if args.pool:
+        loaded = {" + ".join(loaded): _pool(loaded)}
     out, files, short = [], {}, []
-    for path, (windows, per) in loaded.items():
-        gaps, lines = gap_table(per, args.margin)
+    for path, (head, columns) in loaded.items():
+        per = {label: list(by_name.values()) for label, by_name in columns.items()}
+        gaps, lines = gap_table(per, args.margin, args.looks)
         files[path] = gaps
         short += not_shown(gaps)
-        out += [f"## {path} ({windows} windows)", ""] + lines
+        out += [f"## {path} ({head['windows']} windows)", ""] + _means(per) + lines
     ok = not short
-    out.append(f"All {len(loaded)} file(s), margin {args.margin:.3f} m: " +
+    design = "" if args.looks == 1 else f", the last of {args.looks} O'Brien-Fleming looks"
+    pooled = " pooled" if args.pool else ""
+    out.append(f"All {len(args.results)} file(s){pooled}, margin {args.margin:.3f} m{design}: " +
                ("the full HGT is at least as good as every ablation on every measure." if ok else
                 f"at least as good not shown on {len(short)} row(s)."))
     if args.out:
-        write_json(args.out, {"margin_m": args.margin, "files": files, "at_least_as_good": ok})
+        write_json(args.out, {"margin_m": args.margin, "looks": args.looks, "files": files, "at_least_as_good": ok})
     sys.stdout.write("\n".join(out) + "\n")
     return 0

@@ -23,8 +23,9 @@ metrics under ``"checkpoints"``. Training noise on our data is about 0.02 m at 5
 ablation gaps, so comparisons between single checkpoints can mislead: with two or more full-HGT checkpoints a
 table after the seed spread (JSON ``"seed_gaps"``, null where a side has one seed) gives each ablation's gap to
 the full HGT at 50 frames (most probable RMSE, best-of-M RMSE, brier-minFDE) with a Welch 95 % interval over
-seeds and the non-inferiority verdict against ``--margin`` (:mod:`sumo_ai2.predict.seed_gap`; ``sumo-ai2 gaps``
-re-judges a saved ``--out`` file). The host-behaviour table uses the first ``--checkpoint``.
+seeds and the non-inferiority verdict against ``--margin`` (:mod:`sumo_ai2.predict.seed_gap`; ``--looks K``
+widens the interval to the last of K O'Brien-Fleming looks when seeds were added after an earlier verdict;
+``sumo-ai2 gaps`` re-judges a saved ``--out`` file). The host-behaviour table uses the first ``--checkpoint``.
 """
 
 from __future__ import annotations
@@ -61,10 +62,32 @@ def add_arguments(parser) -> None:
 
 
 def add_margin_argument(parser) -> None:
-    """``--margin``, shared with ``sumo-ai2 gaps``."""
+    """``--margin`` and ``--looks``, shared with ``sumo-ai2 gaps``."""
     parser.add_argument("--margin", type=float, default=MARGIN_M, metavar="M",
                         help="non-inferiority margin [m]: the full HGT is at least as good as an ablation when the "
                              f"upper end of the 95 %% interval of their gap is below M (default {MARGIN_M})")
+    parser.add_argument("--looks", type=int, default=1, metavar="K",
+                        help="judge the seeds as the last of K equally spaced looks at accumulating seeds (seeds "
+                             "added after an earlier verdict): the interval widens to the O'Brien-Fleming final "
+                             "boundary, 95.2 %% for K = 2 (default 1: a plain 95 %% interval)")
+
+
+def check_judging(args) -> None:
+    """One-line UserError for a non-finite ``--margin`` or a ``--looks`` below 1."""
+    import math
+
+    from sumo_ai2.errors import UserError
+
+    if not math.isfinite(args.margin):
+        raise UserError(f"--margin {args.margin}: expected a finite number of metres")
+    if args.looks < 1:
+        raise UserError(f"--looks {args.looks}: expected a whole number of looks >= 1")
+
+
+def scored_on(args) -> dict:
+    """What a table was scored on (``"scored_on"`` in its JSON; ``gaps --pool`` checks that files agree)."""
+    return {"data": args.data, "frames": args.frames, "stride": args.stride, "radius": args.radius,
+            "max_agents": args.max_agents, "known_plan": args.known_plan}
 
 
 def _overall(traj, prob, fut, choose: str) -> dict:
@@ -103,7 +126,7 @@ def _behaviour_tables(hgt, sset, fut, doc: dict, known_plan: bool = False) -> li
 
 
 def _ablation_tables(models: dict, names: dict, sset, fut, doc: dict, known_plan: bool = False,
-                     margin_m: float = MARGIN_M) -> list[str]:
+                     margin_m: float = MARGIN_M, looks: int = 1) -> list[str]:
     """RMSE by horizon per column (mean over its checkpoints) and, with several, the seed spread."""
     from sumo_ai2.predict.evaluate import model_forecasts
     from sumo_ai2.predict.metrics import HORIZONS, forecast_metrics
@@ -125,7 +148,7 @@ def _ablation_tables(models: dict, names: dict, sset, fut, doc: dict, known_plan
         out += ["Seed spread: RMSE (m) at 50 frames of every checkpoint", "",
                 markdown_table(["Model", "Checkpoint", "Most probable", "Best-of-M"], rows), ""]
         doc["checkpoints"] = {label: dict(zip(map(str, names[label]), per[label])) for label in models}
-        gaps, lines = gap_table(per, margin_m)  # nothing unless the full HGT has two or more checkpoints
+        gaps, lines = gap_table(per, margin_m, looks)  # nothing unless the full HGT has two or more checkpoints
         if lines:
             doc["seed_gaps"] = gaps
         out += lines
@@ -169,15 +192,16 @@ def run(args) -> int:
     from sumo_ai2.predict.api import Predictor
     from sumo_ai2.predict.evaluate import truth
 
+    check_judging(args)
     names = {label: getattr(args, key) for label, key in ABLATIONS if getattr(args, key)}
     names["HGT"] = args.checkpoint or ["ngsim"]  # ablation columns first, the full model last
     models = {label: [Predictor.load(n, args.num_threads) for n in files] for label, files in names.items()}
     sset = load_scene_set(args)
     fut = truth(sset)
-    doc = {"windows": int(fut.shape[0]), "behaviours": {}, "ablations": {}}
+    doc = {"windows": int(fut.shape[0]), "scored_on": scored_on(args), "behaviours": {}, "ablations": {}}
     out = [f"Scored windows: {fut.shape[0]} ({args.data}, frames {args.frames or 'all'})", ""]
     out += _behaviour_tables(models["HGT"][0], sset, fut, doc, args.known_plan)
-    out += _ablation_tables(models, names, sset, fut, doc, args.known_plan, args.margin)
+    out += _ablation_tables(models, names, sset, fut, doc, args.known_plan, args.margin, args.looks)
     out += _response_table(models, sset, doc)
     out += _branch_table(models, sset, doc)
     if args.out:

@@ -21,6 +21,16 @@ test. Our choice of delta = 0.05 m (``MARGIN_M``), fixed before the verdicts wer
 The verdict is ``"yes"`` (upper end < delta), ``"worse"`` (lower end > delta: the ablation is better by more
 than the margin, significantly) or ``"not shown"`` (the interval holds delta); ``"n/a"`` without an interval.
 
+**More seeds after a verdict** are a second look at accumulating data: judging every look at 95 % would make a
+false "yes" likelier than 2.5 % (testing until it passes). ``looks`` = K (``--looks``) judges the data as the
+last of K equally spaced looks of an O'Brien-Fleming group-sequential design (:func:`sumo_ai2.stats.
+obrien_fleming`): the interval is widened to the final boundary's level (95.2 % for K = 2, 95.5 % for K = 3),
+and the design keeps the overall one-sided error at 2.5 %. Verdicts of an earlier look at 95 % are replaced,
+not kept: under the design only a row beyond the first boundary (2.797 for the first of two) could have been
+decided there, so every row is judged again at the last look. Our choice: the looks count seeds of the recipes
+that grow (ten seeds a recipe, then twenty); a recipe whose seeds stay fixed makes its looks unequally spaced,
+which the boundary then only approximates.
+
 Our choice: the samples are treated as unpaired. Runs with the same ``train.seed`` share their scene draws and
 are positively correlated, so a paired test would be tighter, but only if every column had the same seeds,
 which ``tables`` does not require.
@@ -31,7 +41,7 @@ from __future__ import annotations
 import math
 from typing import Callable
 
-from sumo_ai2.stats import welch
+from sumo_ai2.stats import final_look_level, welch
 
 #: Non-inferiority margin [m] for "the full HGT at least as good as each ablation" (see the module docstring).
 MARGIN_M = 0.05
@@ -56,7 +66,7 @@ def verdict(low_m: float, high_m: float, margin_m: float = MARGIN_M) -> str:
 
 def seed_gap(full: list[float], ablation: list[float], level: float = 0.95, margin_m: float = MARGIN_M) -> dict:
     """full (n,), ablation (m,) scores [m] of the seeds of two recipes -> {"gap_m", "low_m", "high_m", "p",
-    "margin_m", "at_least_as_good"}.
+    "level", "margin_m", "at_least_as_good"}.
 
     gap_m = mean(full) - mean(ablation): negative means the full model is better. low_m / high_m bound the
     ``level`` Welch t-interval of that difference and p is the two-sided p-value of "no difference"; all three
@@ -64,20 +74,22 @@ def seed_gap(full: list[float], ablation: list[float], level: float = 0.95, marg
     :func:`verdict` of the interval against ``margin_m``.
     """
     w = welch(full, ablation, level)
-    return {"gap_m": w["diff"], "low_m": w["low"], "high_m": w["high"], "p": w["p"], "margin_m": margin_m,
-            "at_least_as_good": verdict(w["low"], w["high"], margin_m)}
+    return {"gap_m": w["diff"], "low_m": w["low"], "high_m": w["high"], "p": w["p"], "level": level,
+            "margin_m": margin_m, "at_least_as_good": verdict(w["low"], w["high"], margin_m)}
 
 
-def seed_gaps(per: dict[str, list[dict]], margin_m: float = MARGIN_M) -> dict[str, dict[str, dict]]:
+def seed_gaps(per: dict[str, list[dict]], margin_m: float = MARGIN_M, looks: int = 1) -> dict[str, dict[str, dict]]:
     """Per-checkpoint metric documents {label: [metrics.json-style model entries]} (with ``"HGT"``) ->
-    {ablation: {measure key: :func:`seed_gap`}} for every ablation and every measure of ``MEASURES``."""
+    {ablation: {measure key: :func:`seed_gap`}} for every ablation and every measure of ``MEASURES``, judged as
+    the last of ``looks`` O'Brien-Fleming looks (1: a plain 95 % interval)."""
+    level = final_look_level(looks)
     out: dict[str, dict[str, dict]] = {}
     for label, docs in per.items():
         if label == "HGT":
             continue
         for key, _name, value in MEASURES:
             out.setdefault(label, {})[key] = seed_gap([value(m) for m in per["HGT"]], [value(m) for m in docs],
-                                                      margin_m=margin_m)
+                                                      level, margin_m)
     return out
 
 
@@ -88,14 +100,17 @@ def not_shown(gaps: dict[str, dict[str, dict]]) -> list[str]:
             for key, g in by_measure.items() if g["at_least_as_good"] != "yes"]
 
 
-def gap_table(per: dict[str, list[dict]], margin_m: float = MARGIN_M) -> tuple[dict, list[str]]:
+def gap_table(per: dict[str, list[dict]], margin_m: float = MARGIN_M, looks: int = 1) -> tuple[dict, list[str]]:
     """(:func:`seed_gaps` of ``per``, Markdown lines of the gap table: one row per ablation and measure, then a
     one-line overall verdict). Nothing (``({}, [])``) unless the full HGT has at least two checkpoints."""
     from sumo_ai2.markdown import cell, interval, markdown_table
 
     if len(per.get("HGT", ())) < 2:
         return {}, []
-    gaps = seed_gaps(per, margin_m)
+    gaps = seed_gaps(per, margin_m, looks)
+    level = f"{100 * final_look_level(looks):.3g} %"
+    design = "" if looks == 1 else f"the last of {looks} O'Brien-Fleming looks"
+    named = f" ({design})" if design else ""
     rows = [[label, name, f"{len(per['HGT'])} / {len(per[label])}", f"{g['gap_m']:+.3f}",
              interval(g["low_m"], g["high_m"], signed=True), cell(g["p"], 3), g["at_least_as_good"]]
             for label, by_measure in gaps.items() for key, name, _value in MEASURES for g in [by_measure[key]]]
@@ -103,8 +118,8 @@ def gap_table(per: dict[str, list[dict]], margin_m: float = MARGIN_M) -> tuple[d
     overall = ("**the full HGT is at least as good as every ablation on every measure**" if not short else
                "at least as good not shown for: " + "; ".join(short))
     return gaps, [f"Gap to the full HGT at 50 frames over seeds: HGT mean minus ablation mean (m; negative: HGT "
-                  f"better), Welch 95 % interval and p-value; at least as good = the interval's upper end below "
-                  f"the margin {margin_m:.3f} m", "",
-                  markdown_table(["Ablation", "Measure", "Seeds (HGT / ablation)", "Gap", "95 % interval", "p",
+                  f"better), Welch {level} interval{named} and p-value; at least as good = the interval's upper end "
+                  f"below the margin {margin_m:.3f} m", "",
+                  markdown_table(["Ablation", "Measure", "Seeds (HGT / ablation)", "Gap", f"{level} interval", "p",
                                   f"At least as good (margin {margin_m:.3f} m)"], rows), "",
-                  f"Verdict (margin {margin_m:.3f} m): {overall}.", ""]
+                  f"Verdict (margin {margin_m:.3f} m{', ' + design if design else ''}): {overall}.", ""]

@@ -1,14 +1,16 @@
-"""Welch's interval over training seeds against the Welch-Satterthwaite formula written out by hand, and the
-non-inferiority verdict ("the full HGT at least as good as the ablation") against that interval and a margin."""
+"""Welch's interval over training seeds against the Welch-Satterthwaite formula written out by hand, the
+non-inferiority verdict ("the full HGT at least as good as the ablation") against that interval and a margin, and
+the O'Brien-Fleming boundaries of a later look against published constants and a bivariate-normal integral."""
 
 import json
 import math
 
 import pytest
-from scipy import stats
+from scipy import integrate, stats
 
 from sumo_ai2.cli import main
 from sumo_ai2.predict.seed_gap import MARGIN_M, gap_table, seed_gap, seed_gaps, verdict
+from sumo_ai2.stats import final_look_level, obrien_fleming
 
 
 def _welch_by_hand(full, abl, level=0.95):
@@ -78,9 +80,9 @@ def test_seed_gaps_cover_every_ablation_and_measure():
     assert gap_table({"A": FAR, "HGT": HGT[:1]}) == ({}, [])  # one full-HGT seed: no table
 
 
-def _write(path, columns, windows=100):
-    path.write_text(json.dumps({"windows": windows, "checkpoints": {
-        label: {f"{label}-{i}.pt": d for i, d in enumerate(docs)} for label, docs in columns.items()}}))
+def _write(path, columns, windows=100, first=0, scored_on=None):
+    path.write_text(json.dumps({"windows": windows, "scored_on": scored_on, "checkpoints": {
+        label: {f"{label}-{first + i}.pt": d for i, d in enumerate(docs)} for label, docs in columns.items()}}))
     return str(path)
 
 
@@ -121,3 +123,85 @@ def test_gaps_command_bad_input_is_one_line(tmp_path, capsys, content, message):
     assert captured.out == "" and message in captured.err and str(path) in captured.err
     assert len(captured.err.strip().splitlines()) == 1
     assert main(["gaps", str(path), "--margin", "nan"]) == 2
+
+
+def test_obrien_fleming_matches_published_constants_and_the_error_it_promises():
+    # Jennison & Turnbull (2000), Table 2.3, one-sided 0.025 (two-sided 0.05): C_B = 1.977, 2.004, 2.024, 2.040
+    assert obrien_fleming(1) == [pytest.approx(1.960, abs=1e-3)]
+    assert obrien_fleming(2) == [pytest.approx(2.797, abs=2e-3), pytest.approx(1.977, abs=1e-3)]
+    assert obrien_fleming(3) == pytest.approx([3.471, 2.454, 2.004], abs=2e-3)
+    assert obrien_fleming(4)[-1] == pytest.approx(2.024, abs=1e-3)
+    # two looks: P(Z1 >= z1 or Z2 >= z2) = 0.025 with corr sqrt(1/2), integrated over Z1 by quadrature
+    z1, z2 = obrien_fleming(2)
+    rho = math.sqrt(0.5)
+    inside, _err = integrate.quad(lambda u: stats.norm.pdf(u) * stats.norm.cdf((z2 - rho * u) / math.sqrt(1 - rho**2)),
+                                  -12.0, z1)
+    assert 1.0 - inside == pytest.approx(0.025, abs=2e-5)
+    assert final_look_level(1) == pytest.approx(0.95) and final_look_level(2) == pytest.approx(0.952, abs=2e-4)
+    with pytest.raises(ValueError):
+        obrien_fleming(0)
+
+
+def test_a_later_look_is_judged_at_the_wider_final_boundary():
+    full, abl = [2.734, 2.769, 2.734], [2.724, 2.760, 2.739, 2.751]
+    gap, half95, _p = _welch_by_hand(full, abl)
+    _gap, half2, _p = _welch_by_hand(full, abl, final_look_level(2))
+    assert half2 > half95
+    margin = gap + (half95 + half2) / 2  # between the two upper ends
+    per = {"HGT-Kinematic": [_doc(v, v, v) for v in abl], "HGT": [_doc(v, v, v) for v in full]}
+    one, two = seed_gaps(per, margin, looks=1), seed_gaps(per, margin, looks=2)
+    assert one["HGT-Kinematic"]["most_probable"]["at_least_as_good"] == "yes"
+    assert two["HGT-Kinematic"]["most_probable"]["at_least_as_good"] == "not shown"
+    assert two["HGT-Kinematic"]["best_of_m"]["high_m"] == pytest.approx(gap + half2, rel=1e-9)
+    assert two["HGT-Kinematic"]["brier_min_fde"]["level"] == pytest.approx(final_look_level(2))
+
+
+def test_gaps_command_looks(tmp_path, capsys):
+    good = _write(tmp_path / "good.json", {"HGT-GNN": FAR, "HGT": HGT})
+    out = tmp_path / "gaps.json"
+    assert main(["gaps", good, "--looks", "2", "--out", str(out)]) == 0
+    text = capsys.readouterr().out
+    assert "| 95.2 % interval |" in text and "the last of 2 O'Brien-Fleming looks" in text
+    doc = json.loads(out.read_text())
+    level = doc["files"][good]["HGT-GNN"]["most_probable"]["level"]
+    assert doc["looks"] == 2 and level == pytest.approx(0.952, abs=2e-4)
+    assert main(["gaps", good, "--looks", "0"]) == 2
+    err = capsys.readouterr().err
+    assert "--looks 0" in err and len(err.strip().splitlines()) == 1
+
+
+def test_gaps_pool_merges_seed_sets_scored_on_the_same_windows(tmp_path, capsys):
+    whole = _write(tmp_path / "whole.json", {"HGT-Kinematic": NOISY, "HGT": HGT})
+    # the same five checkpoints split over two files; HGT-0 is in both (as a re-run 'tables' would list it)
+    a = _write(tmp_path / "a.json", {"HGT-Kinematic": NOISY[:2], "HGT": HGT[:2]})
+    b = _write(tmp_path / "b.json", {"HGT-Kinematic": NOISY[2:], "HGT": HGT[2:]}, first=2)
+    doc_b = json.loads((tmp_path / "b.json").read_text())
+    doc_b["checkpoints"]["HGT"]["HGT-0.pt"] = HGT[0]
+    (tmp_path / "b.json").write_text(json.dumps(doc_b))
+    out_whole, out_pool = tmp_path / "w.json", tmp_path / "p.json"
+    assert main(["gaps", whole, "--out", str(out_whole)]) == 0
+    assert main(["gaps", a, b, "--pool", "--out", str(out_pool)]) == 0
+    text = capsys.readouterr().out
+    assert f"## {a} + {b} (100 windows)" in text and "| HGT-Kinematic | most probable RMSE@50 | 3 / 3 |" in text
+    assert "| HGT | 3 | 2.710 ± 0.010 |" in text  # the means table: 2.70, 2.72, 2.71
+    pooled = json.loads(out_pool.read_text())["files"][f"{a} + {b}"]
+    assert pooled == json.loads(out_whole.read_text())["files"][whole]
+
+
+@pytest.mark.parametrize("change, message", [
+    ({"windows": 99}, "99 windows"),
+    ({"scored_on": {"data": "ngsim:other.csv"}}, "scored_on"),
+    ({"score": 2.75}, "checkpoints.HGT.HGT-0.pt scores differently"),
+])
+def test_gaps_pool_refuses_files_scored_differently(tmp_path, capsys, change, message):
+    on = {"data": "ngsim:shipped:ngsim-dev"}
+    a = _write(tmp_path / "a.json", {"HGT": HGT[:2]}, scored_on=on)
+    b = _write(tmp_path / "b.json", {"HGT": HGT}, windows=change.get("windows", 100),
+               scored_on=change.get("scored_on", on))
+    if "score" in change:
+        doc = json.loads((tmp_path / "b.json").read_text())
+        doc["checkpoints"]["HGT"]["HGT-0.pt"]["most_probable"]["rmse_m"]["50"] = change["score"]
+        (tmp_path / "b.json").write_text(json.dumps(doc))
+    assert main(["gaps", a, b, "--pool"]) == 2
+    err = capsys.readouterr().err
+    assert message in err and b in err and len(err.strip().splitlines()) == 1

@@ -128,6 +128,11 @@ def test_train_resume_evaluate_tables(tmp_path, capsys):
     assert main(["tables", "--data", "ngsim:shipped:ngsim-dev", "--frames", "3300:3500", "--checkpoint", str(epoch1),
                  "--checkpoint", str(tmp_path / "tiny.pt"), "--deterministic", str(epoch1), "--out", str(js1)]) == 0
     assert "| n/a |" in capsys.readouterr().out
+    # a second 'tables' run scores the same checkpoints identically, so 'gaps --pool' merges the two files
+    # (a checkpoint in both counts once; any difference above 1e-9 m would be refused)
+    assert both["scored_on"]["data"] == "ngsim:shipped:ngsim-dev" and both["scored_on"]["frames"] == "3300:3500"
+    assert main(["gaps", str(js), str(js1), "--pool"]) == 0
+    assert "| HGT-Deterministic | 2 |" in capsys.readouterr().out
     one = json.loads(js1.read_text())["seed_gaps"]["HGT-Deterministic"]["best_of_m"]
     assert one["p"] is None and one["low_m"] is None and one["gap_m"] is not None
     # the same two checkpoints in both columns: no gap, p = 1
