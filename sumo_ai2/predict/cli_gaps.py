@@ -37,9 +37,9 @@ def add_arguments(parser) -> None:
     parser.add_argument("--out", help="also write the gaps and verdicts as JSON to this file")
 
 
-def _per_checkpoint(path: str) -> tuple[dict, dict[str, dict[str, dict]]]:
-    """(file header {"windows", "scored_on"}, {column: {checkpoint: metric document}}) of a tables JSON file; a
-    one-line UserError if it is not one."""
+def _per_checkpoint(path: str, min_full: int = 2) -> tuple[dict, dict[str, dict[str, dict]]]:
+    """(file header {"windows", "scored_on"}, {column: {checkpoint: metric document}}) of a tables JSON file with
+    at least ``min_full`` full-HGT checkpoints; a one-line UserError if it is not one."""
     from sumo_ai2.predict.seed_gap import MEASURES
 
     try:
@@ -49,9 +49,9 @@ def _per_checkpoint(path: str) -> tuple[dict, dict[str, dict[str, dict]]]:
     except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
         raise UserError(f"{path}: not a JSON file ({exc})") from None
     columns = doc.get("checkpoints") if isinstance(doc, dict) else None
-    if not isinstance(columns, dict) or not isinstance(columns.get("HGT"), dict) or len(columns["HGT"]) < 2:
-        raise UserError(f"{path}: no 'checkpoints' with two or more full-HGT entries (write it with 'sumo-ai2 "
-                        "tables --checkpoint A --checkpoint B ... --out FILE')")
+    if not isinstance(columns, dict) or not isinstance(columns.get("HGT"), dict) or len(columns["HGT"]) < min_full:
+        raise UserError(f"{path}: no 'checkpoints' with {'two or more' if min_full > 1 else 'any'} full-HGT entries "
+                        "(write it with 'sumo-ai2 tables --checkpoint A --checkpoint B ... --out FILE')")
     for label, by_name in columns.items():
         for name, metrics in by_name.items():
             for _key, measure, value in MEASURES:
@@ -82,6 +82,8 @@ def _pool(loaded: dict) -> tuple[dict, dict[str, dict[str, dict]]]:
                     raise UserError(f"{path}: checkpoints.{label}.{name} scores differently in another file: "
                                     "--pool needs tables scored on the same windows")
                 into[name] = metrics
+    if len(merged["HGT"]) < 2:
+        raise UserError(f"{' + '.join(loaded)}: fewer than two full-HGT checkpoints in all")
     return head, merged
 
 
@@ -107,7 +109,7 @@ def run(args) -> int:
     from sumo_ai2.predict.seed_gap import gap_table, not_shown
 
     check_judging(args)
-    loaded = {path: _per_checkpoint(path) for path in args.results}  # every file checked before any output
+    loaded = {path: _per_checkpoint(path, 1 if args.pool else 2) for path in args.results}  # all checked first
     if args.pool:
         loaded = {" + ".join(loaded): _pool(loaded)}
     out, files, short = [], {}, []

@@ -19,7 +19,7 @@ reaction to the host's braking against the predicted one.
 Seeds: every model option may be repeated (``--checkpoint A --checkpoint B --kinematic C --kinematic D``, e.g. the
 same recipe trained with ``--set train.seed=0,1,2``). A column is then the mean over its checkpoints of each
 RMSE, a "seed spread" table lists every checkpoint's RMSE at 50 frames, and the JSON keeps each checkpoint's
-metrics under ``"checkpoints"``. Training noise on our data is about 0.02 m at 50 frames, as large as some
+metrics under ``"checkpoints"``. The seed-to-seed spread on our data is 0.01-0.05 m at 50 frames, as large as some
 ablation gaps, so comparisons between single checkpoints can mislead: with two or more full-HGT checkpoints a
 table after the seed spread (JSON ``"seed_gaps"``, null where a side has one seed) gives each ablation's gap to
 the full HGT at 50 frames (most probable RMSE, best-of-M RMSE, brier-minFDE) with a Welch 95 % interval over

@@ -1,7 +1,7 @@
 """Is the full HGT at least as good as an ablation? Welch's t-interval over training seeds and a margin.
 
 Each training seed of a recipe gives one score at 50 frames on the same held-out windows; the windows are fixed,
-so the seed-to-seed spread is the noise that matters (about 0.01-0.04 m on our data, as large as some ablation
+so the seed-to-seed spread is the noise that matters (0.01-0.05 m sample sd on our data, as large as some ablation
 gaps). ``seed_gap`` compares the full HGT's seeds with an ablation's as two independent samples, with unequal
 variances (Welch-Satterthwaite degrees of freedom), and reports the mean gap and its 95 % interval.
 
@@ -17,7 +17,8 @@ test. Our choice of delta = 0.05 m (``MARGIN_M``), fixed before the verdicts wer
   the paper claims;
 - it is under 2 % of the RMSE at 50 frames on either data set (2.7 m) and under a hundredth of a car length,
   far below the separations the HF-TTC thresholds test (metres);
-- it is about two seed standard deviations of one recipe (0.01-0.03 m), so five seeds a side can show it.
+- it is about two seed standard deviations of one recipe as first measured (0.01-0.03 m), so five seeds a side
+  could show it (NGSIM's most probable RMSE later spread 0.03-0.05 m, which takes about twenty).
 The verdict is ``"yes"`` (upper end < delta), ``"worse"`` (lower end > delta: the ablation is better by more
 than the margin, significantly) or ``"not shown"`` (the interval holds delta); ``"n/a"`` without an interval.
 

@@ -205,3 +205,13 @@ def test_gaps_pool_refuses_files_scored_differently(tmp_path, capsys, change, me
     assert main(["gaps", a, b, "--pool"]) == 2
     err = capsys.readouterr().err
     assert message in err and b in err and len(err.strip().splitlines()) == 1
+
+
+def test_gaps_pool_accepts_one_seed_a_file(tmp_path, capsys):
+    a = _write(tmp_path / "a.json", {"HGT-GNN": FAR[:1], "HGT": HGT[:1]})
+    b = _write(tmp_path / "b.json", {"HGT-GNN": FAR[1:2], "HGT": HGT[1:2]}, first=1)
+    assert main(["gaps", a, b, "--pool"]) == 0
+    assert "| HGT-GNN | most probable RMSE@50 | 2 / 2 | -0.100 |" in capsys.readouterr().out
+    assert main(["gaps", a, a, "--pool"]) == 2  # the same single checkpoint twice counts once
+    assert "fewer than two full-HGT checkpoints" in capsys.readouterr().err
+    assert main(["gaps", a]) == 2  # alone a one-seed file has nothing to judge
