@@ -68,7 +68,8 @@ def _pool(loaded: dict) -> tuple[dict, dict[str, dict[str, dict]]]:
     """Merge the files of :func:`_per_checkpoint` into one seed set (see the module docstring)."""
     from sumo_ai2.predict.seed_gap import MEASURES
 
-    (first, (head, _cols)), merged = next(iter(loaded.items())), {}
+    first = next(iter(loaded))
+    head, merged = loaded[first][0], {}
     for path, (other, columns) in loaded.items():
         if other["windows"] != head["windows"]:
             raise UserError(f"{path}: {other['windows']} windows, {first} has {head['windows']}: --pool needs "
@@ -106,7 +107,7 @@ def _means(per: dict[str, list[dict]]) -> list[str]:
 
 def run(args) -> int:
     from sumo_ai2.predict.cli_tables import check_judging
-    from sumo_ai2.predict.seed_gap import gap_table, not_shown
+    from sumo_ai2.predict.seed_gap import design, gap_table, not_shown
 
     check_judging(args)
     loaded = {path: _per_checkpoint(path, 1 if args.pool else 2) for path in args.results}  # all checked first
@@ -120,9 +121,10 @@ def run(args) -> int:
         short += not_shown(gaps)
         out += [f"## {path} ({head['windows']} windows)", ""] + _means(per) + lines
     ok = not short
-    design = "" if args.looks == 1 else f", the last of {args.looks} O'Brien-Fleming looks"
+    phrase = design(args.looks)
+    judged = f"margin {args.margin:.3f} m" + (f", {phrase}" if phrase else "")
     pooled = " pooled" if args.pool else ""
-    out.append(f"All {len(args.results)} file(s){pooled}, margin {args.margin:.3f} m{design}: " +
+    out.append(f"All {len(args.results)} file(s){pooled}, {judged}: " +
                ("the full HGT is at least as good as every ablation on every measure." if ok else
                 f"at least as good not shown on {len(short)} row(s)."))
     if args.out:

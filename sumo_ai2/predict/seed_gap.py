@@ -83,7 +83,11 @@ def seed_gaps(per: dict[str, list[dict]], margin_m: float = MARGIN_M, looks: int
     """Per-checkpoint metric documents {label: [metrics.json-style model entries]} (with ``"HGT"``) ->
     {ablation: {measure key: :func:`seed_gap`}} for every ablation and every measure of ``MEASURES``, judged as
     the last of ``looks`` O'Brien-Fleming looks (1: a plain 95 % interval)."""
-    level = final_look_level(looks)
+    return _gaps_at(per, margin_m, final_look_level(looks))
+
+
+def _gaps_at(per: dict[str, list[dict]], margin_m: float, level: float) -> dict[str, dict[str, dict]]:
+    """:func:`seed_gaps` at an interval ``level`` already derived from the number of looks."""
     out: dict[str, dict[str, dict]] = {}
     for label, docs in per.items():
         if label == "HGT":
@@ -92,6 +96,11 @@ def seed_gaps(per: dict[str, list[dict]], margin_m: float = MARGIN_M, looks: int
             out.setdefault(label, {})[key] = seed_gap([value(m) for m in per["HGT"]], [value(m) for m in docs],
                                                       level, margin_m)
     return out
+
+
+def design(looks: int) -> str:
+    """The phrase naming the group-sequential design of ``looks`` looks ("" for a single look)."""
+    return "" if looks == 1 else f"the last of {looks} O'Brien-Fleming looks"
 
 
 def not_shown(gaps: dict[str, dict[str, dict]]) -> list[str]:
@@ -108,10 +117,11 @@ def gap_table(per: dict[str, list[dict]], margin_m: float = MARGIN_M, looks: int
 
     if len(per.get("HGT", ())) < 2:
         return {}, []
-    gaps = seed_gaps(per, margin_m, looks)
-    level = f"{100 * final_look_level(looks):.3g} %"
-    design = "" if looks == 1 else f"the last of {looks} O'Brien-Fleming looks"
-    named = f" ({design})" if design else ""
+    level = final_look_level(looks)  # solving for the boundary once, for the gaps and the labels
+    gaps = _gaps_at(per, margin_m, level)
+    level = f"{100 * level:.3g} %"
+    phrase = design(looks)
+    named = f" ({phrase})" if phrase else ""
     rows = [[label, name, f"{len(per['HGT'])} / {len(per[label])}", f"{g['gap_m']:+.3f}",
              interval(g["low_m"], g["high_m"], signed=True), cell(g["p"], 3), g["at_least_as_good"]]
             for label, by_measure in gaps.items() for key, name, _value in MEASURES for g in [by_measure[key]]]
@@ -123,4 +133,4 @@ def gap_table(per: dict[str, list[dict]], margin_m: float = MARGIN_M, looks: int
                   f"below the margin {margin_m:.3f} m", "",
                   markdown_table(["Ablation", "Measure", "Seeds (HGT / ablation)", "Gap", f"{level} interval", "p",
                                   f"At least as good (margin {margin_m:.3f} m)"], rows), "",
-                  f"Verdict (margin {margin_m:.3f} m{', ' + design if design else ''}): {overall}.", ""]
+                  f"Verdict (margin {margin_m:.3f} m{', ' + phrase if phrase else ''}): {overall}.", ""]
