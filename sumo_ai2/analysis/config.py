@@ -39,8 +39,11 @@ class AnalysisConfig:
             before are not counted) [s] (default 0).
         radius_m: ambient vehicles within this distance of the host are analysed [m] (default 60).
         max_ambient: at most this many nearest ambient vehicles per host (default 8).
-        behaviours: host behaviour hypotheses (default all four: last_step, average, self_prediction,
-            traditional).
+        behaviours: host behaviour hypotheses (default self_prediction and traditional: the dynamics-based
+            behaviours whose plans beat constant velocity on both NGSIM and simulated recordings, plus the
+            constant-velocity baseline; ``sumo-ai2 host-plans``). Any of :class:`~sumo_ai2.dynamics.Behaviour`:
+            last_step, average, self_prediction (road-aware), traditional, and the paper forms
+            last_step_held_yaw, average_held_yaw, self_prediction_path.
         extension_s: beyond-horizon extension of predicted modes past the 5 s horizon [s] (default 2).
         hf_ttc_threshold_s: HF-TTC threshold for conflicts [s] (default 3.0, SUMO's TTC default).
         p_conflict_level: a pair is in conflict while P(HF-TTC <= threshold) exceeds this under any behaviour
@@ -68,7 +71,7 @@ class AnalysisConfig:
     warmup_s: float = _f(0.0, 0.0, 86400.0, "simulated time before the first analysis step [s]")
     radius_m: float = _f(60.0, 1.0, 500.0, "ambient vehicles within this distance [m]")
     max_ambient: int = _f(8, 1, 64, "nearest ambient vehicles per host")
-    behaviours: tuple[str, ...] = _f(("last_step", "average", "self_prediction", "traditional"),
+    behaviours: tuple[str, ...] = _f(("self_prediction", "traditional"),
                                      doc="host behaviour hypotheses")
     extension_s: float = _f(2.0, 0.0, 10.0, "beyond-horizon extension of the modes [s]")
     hf_ttc_threshold_s: float = _f(3.0, 0.1, 10.0, "HF-TTC conflict threshold [s]")

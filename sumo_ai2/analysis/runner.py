@@ -26,7 +26,8 @@ from sumo_ai2.analysis.step import DT_S, analyse
 from sumo_ai2.analysis.sumo_ssm import compare_following, ssm_device_args
 from sumo_ai2.dynamics.grade import GradeProfile
 from sumo_ai2.interrupt import StopRequest
-from sumo_ai2.sim.grade import GradeMap, grade_ahead_of
+from sumo_ai2.sim.grade import GradeMap, grade_ahead_of, routes_ahead
+from sumo_ai2.sim.lane_paths import LanePaths
 from sumo_ai2.sim.history import HistoryBuffer, HistoryField
 from sumo_ai2.sim.session import SumoSession
 from sumo_ai2.sim.state import FramePuller
@@ -70,11 +71,12 @@ class _Critical:
         return [snap for _, snap in sorted(self._best.values(), key=lambda v: v[0], reverse=True)]
 
 
-def _analysis_step(frame, history, selector, predictor, grade_map, cfg, tracker, outputs, critical, state,
-                   interval_s: float):
+def _analysis_step(frame, history, selector, predictor, grade_map, lane_paths, cfg, tracker, outputs, critical,
+                   state, interval_s: float):
     state.analysis_steps += 1
     states, valid = history.window(frame.ids, HISTORY_STEPS)
-    eligible = valid.sum(axis=1) >= MIN_HISTORY_STEPS
+    # A parked vehicle (lane '') is an obstacle, not a host: it stays an ambient vehicle of the others.
+    eligible = (valid.sum(axis=1) >= MIN_HISTORY_STEPS) & (np.asarray(frame.lane_id, dtype=object) != "")
     hosts = selector(frame.ids, frame.edge_id, eligible)
     if hosts.size == 0:
         return
@@ -86,8 +88,12 @@ def _analysis_step(frame, history, selector, predictor, grade_map, cfg, tracker,
                                HistoryField.HEADING_RAD, HistoryField.SPEED_MPS,
                                int(round(frame.time_s / DT_S)), lead_feat=lead)
     host_ids = [frame.ids[h] for h in hosts]
-    grade = GradeProfile(1.0, grade_ahead_of(grade_map, host_ids, horizon_m=400.0, step_m=1.0))
-    res = analyse(scenes, scenes.history[:, 0, :, HistoryField.SLOPE_RAD], predictor, cfg, grade=grade)
+    ahead = routes_ahead(host_ids)
+    grade = GradeProfile(1.0, grade_ahead_of(grade_map, frame, hosts, horizon_m=400.0, step_m=1.0, ahead=ahead))
+    lane = lane_paths.reference([frame.lane_id[h] for h in hosts], frame.xyz_m[hosts, :2], ahead,
+                                length_m=400.0, ds_m=1.0)
+    res = analyse(scenes, scenes.history[:, 0, :, HistoryField.SLOPE_RAD], predictor, cfg, grade=grade,
+                  lane=lane)
     mask = observe.conflict_mask(res, scenes, cfg)
     for s, n in zip(*np.nonzero(mask)):
         score = (float(res.p_threshold[s, :, n].max()), -float(res.ttc_s[s, n]))
@@ -107,6 +113,7 @@ def _analysis_step(frame, history, selector, predictor, grade_map, cfg, tracker,
 def _loop(session, scenario, cfg, grade_map, predictor, selector, tracker, outputs, critical, state, progress,
           stop: StopRequest):
     history = HistoryBuffer(1024, HISTORY_STEPS)
+    lane_paths = LanePaths(grade_map)
     puller = FramePuller()
     every = max(1, int(round(cfg.interval_s / DT_S)))
     n_steps = int(round((cfg.warmup_s + scenario.duration_s) / DT_S))
@@ -124,8 +131,8 @@ def _loop(session, scenario, cfg, grade_map, predictor, selector, tracker, outpu
         ids = set(frame.ids)
         state.vehicles.update(ids)
         if int(round(t / DT_S)) % every == 0:  # on the interval grid of simulated time
-            _analysis_step(frame, history, selector, predictor, grade_map, cfg, tracker, outputs, critical, state,
-                           every * DT_S)
+            _analysis_step(frame, history, selector, predictor, grade_map, lane_paths, cfg, tracker, outputs,
+                           critical, state, every * DT_S)
             state.conflicts += outputs.write_events(tracker.close_stale(t, previous - ids))
             previous = ids
         if session.min_expected_vehicles <= 0 and not frame.ids and t > 1.0:

@@ -3,12 +3,13 @@
 For S hosts (scenes of N slots, slot 0 the host), B behaviour hypotheses, M modes, T = 50 steps of 0.1 s and
 E extension steps:
 
-1. host plans ``plan_host`` per behaviour with the grade profile ahead of the host      -> (S, B, 51, 4)
-2. HGT predictions of every slot conditioned on each plan                               -> (S, B, N, M, 50, 2)
+1. host plans per behaviour over the horizon and the extension, with the grade profile ahead of the host and,
+   for the road-aware behaviours, the host's lane ahead (``plan_hosts``)                -> (S, B, 51 + E, 4)
+2. HGT predictions of every slot conditioned on each plan's first 5 s                   -> (S, B, N, M, 50, 2)
 3. HF-TTC of every (host, slot, behaviour, mode) with size-based thresholds             -> (S, B, N, M)
-4. pair-modes without a breach that can still reach each other are extended past the horizon with their last
-   controls (paper eq. state_space_horizon; on a flat road past the horizon, a documented simplification)
-   and their HF-TTC is looked for there                                                  -> 51 + E samples
+4. pair-modes without a breach that can still reach each other are extended past the horizon: the ambient
+   modes with their last controls (paper eq. state_space_horizon; on a flat road, a documented
+   simplification), the host by its own plan's extension; their HF-TTC is looked for there -> 51 + E samples
 5. classic constant-velocity measures of the same pairs: 2-D TTC of oriented boxes, DRAC along the host heading
    for pairs in the host's lane band, predicted PET for crossing/merging paths            -> (S, N)
 
@@ -22,7 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from sumo_ai2.arrays import wrap_angle
-from sumo_ai2.dynamics import Behaviour, extend_modes, plan_hosts
+from sumo_ai2.dynamics import Behaviour, LaneReference, extend_modes, plan_hosts
 from sumo_ai2.safety import default_thresholds, drac, hf_ttc, p_conflict, pet_from_paths, ttc_rectangles
 
 DT_S = 0.1
@@ -64,9 +65,10 @@ class StepResult:
 
 
 def host_plans(host_hist: np.ndarray, host_valid: np.ndarray, slope_hist: np.ndarray, behaviours, grade,
-               self_predictor) -> np.ndarray:
-    """(S, B, 51, 4) plans of every behaviour; ``grade`` is a callable of distance (S, ...) or None."""
-    return plan_hosts(host_hist, DT_S, FUTURE_STEPS, behaviours, grade=grade, self_predictor=self_predictor,
+               self_predictor, n_steps: int = FUTURE_STEPS, lane: LaneReference | None = None) -> np.ndarray:
+    """(S, B, n_steps + 1, 4) plans of every behaviour; ``grade`` is a callable of distance (S, ...) or None;
+    ``lane`` the hosts' lanes ahead in the scene frame (None: no lane known, the paper forms)."""
+    return plan_hosts(host_hist, DT_S, n_steps, behaviours, lane=lane, grade=grade, self_predictor=self_predictor,
                       history_grade_rad=np.nan_to_num(slope_hist), valid=host_valid)
 
 
@@ -98,7 +100,8 @@ def classic_measures(batch, lat_band_m: np.ndarray):
             lon, lat)
 
 
-def analyse(scenes, slope_hist: np.ndarray, predictor, config, grade=None) -> StepResult:
+def analyse(scenes, slope_hist: np.ndarray, predictor, config, grade=None,
+            lane: LaneReference | None = None) -> StepResult:
     """Run steps 1-5 on one step's scenes (see module docstring).
 
     Args:
@@ -107,13 +110,17 @@ def analyse(scenes, slope_hist: np.ndarray, predictor, config, grade=None) -> St
         predictor: a :class:`sumo_ai2.predict.api.Predictor`.
         config: :class:`~sumo_ai2.analysis.config.AnalysisConfig`.
         grade: grade ahead of each host, a callable of distance travelled (S, ...) -> rad, or None (flat).
+        lane: the hosts' lanes ahead in the world frame (:class:`~sumo_ai2.dynamics.LaneReference`), or None.
     """
     batch = scenes.batch
     behaviours = tuple(config.behaviours)
+    n_ext = int(round(config.extension_s / DT_S))
+    wants_self = any(Behaviour(b).longitudinal is Behaviour.SELF_PREDICTION_PATH for b in behaviours)
+    scene_lane = None if lane is None else lane.rotated(batch.origin_xy, batch.origin_heading_rad)
     plans = host_plans(batch.host_hist_state, batch.hist_valid[:, 0], slope_hist, behaviours, grade,
-                       predictor.self_predictor(batch.host_lead_feat)
-                       if Behaviour.SELF_PREDICTION.value in behaviours else None)
-    pred = predictor.predict(batch, plans[:, :, 1:, :2])
+                       predictor.self_predictor(batch.host_lead_feat) if wants_self else None,
+                       FUTURE_STEPS + n_ext, scene_lane)
+    pred = predictor.predict(batch, plans[:, :, 1:FUTURE_STEPS + 1, :2])
     prob = pred.prob / pred.prob.sum(axis=-1, keepdims=True)  # float32 softmax sums to 1 +- 1e-7
     s, b, n, m = prob.shape
     t0 = np.broadcast_to(batch.hist_xy[:, None, :, None, -1:].astype(float), (s, b, n, m, 1, 2))
@@ -121,19 +128,18 @@ def analyse(scenes, slope_hist: np.ndarray, predictor, config, grade=None) -> St
     size = batch.size_m.astype(float)
     r_long, r_lat = default_thresholds(size[:, :1, 0], size[:, :1, 1], size[..., 0], size[..., 1],
                                        config.margin_long_m, config.margin_lat_m)  # (S, N)
-    host_path = _host_path(plans, plans[..., :2])
-    ttc = hf_ttc(host_path[:, :, None], modes, DT_S, r_long[:, None, :, None], r_lat[:, None, :, None])
+    host_path = plans[..., :3]  # (S, B, 51 + E, 3) [x, y, heading]
+    ttc = hf_ttc(host_path[:, :, None, :FUTURE_STEPS + 1], modes, DT_S, r_long[:, None, :, None],
+                 r_lat[:, None, :, None])
     valid = batch.agent_mask.copy()
     valid[:, 0] = False
     ttc = np.where(valid[:, None, :, None], ttc, np.inf)
-    n_ext = int(round(config.extension_s / DT_S))
     if n_ext:
-        host_path = _host_path(plans, extend_modes(plans[:, :, None, :, :2], DT_S, n_ext)[:, :, 0])
         _extend_breaches(ttc, host_path, modes, r_long, r_lat, n_ext, valid)
     p_thr = p_conflict(ttc, prob, config.hf_ttc_threshold_s)
     p_hor = p_conflict(ttc, prob, np.inf)
     cv_ttc, dr, pet, lon, lat = classic_measures(batch, r_lat)
-    return StepResult(behaviours, _with_speed(plans, host_path), modes, prob, pred.incidence, ttc, p_thr,
+    return StepResult(behaviours, plans, modes, prob, pred.incidence, ttc, p_thr,
                       p_hor, cv_ttc, dr, pet, lon, lat)
 
 
@@ -173,24 +179,3 @@ def _extend_breaches(ttc, host_path, modes, r_long, r_lat, n_ext: int, valid: np
     part = ttc[rows]
     part[near[rows]] = ttc_ext[near[rows]]
     ttc[rows] = part
-
-
-def _host_path(plans: np.ndarray, host_xy: np.ndarray) -> np.ndarray:
-    """(S, B, T', 3) [x, y, heading]: the plan's headings, extended ones from the path direction."""
-    t = plans.shape[-2]
-    heading = np.empty(host_xy.shape[:-1])
-    heading[..., :t] = plans[..., 2]
-    if host_xy.shape[-2] > t:
-        d = np.diff(host_xy[..., t - 1:, :], axis=-2)
-        heading[..., t:] = np.arctan2(d[..., 1], d[..., 0])
-    return np.concatenate([host_xy, heading[..., None]], axis=-1)
-
-
-def _with_speed(plans: np.ndarray, host_path: np.ndarray) -> np.ndarray:
-    """(S, B, T', 4): the host path with speeds (extended ones from the path's step lengths)."""
-    t = plans.shape[-2]
-    speed = np.empty(host_path.shape[:-1])
-    speed[..., :t] = plans[..., 3]
-    if host_path.shape[-2] > t:
-        speed[..., t:] = np.linalg.norm(np.diff(host_path[..., t - 1:, :2], axis=-2), axis=-1) / DT_S
-    return np.concatenate([host_path, speed[..., None]], axis=-1)

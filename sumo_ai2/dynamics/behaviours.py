@@ -9,6 +9,13 @@
 
 All hypotheses start from the last history sample and integrate the gradient-aware bicycle model
 (:func:`sumo_ai2.dynamics.rollout`), except ``TRADITIONAL`` which is exactly straight-line motion.
+
+Road-aware plans (issue 18): given a :class:`~sumo_ai2.dynamics.lane_follow.LaneReference`, ``LAST_STEP``,
+``AVERAGE`` and ``SELF_PREDICTION`` keep only their longitudinal motion (distance travelled per step) and follow
+the host's lane (:mod:`sumo_ai2.dynamics.lane_follow`); their paper forms, which hold the yaw rate or track the
+predicted path as it is, stay available as ``LAST_STEP_HELD_YAW``, ``AVERAGE_HELD_YAW`` and
+``SELF_PREDICTION_PATH``. Without a lane reference (training scenes, recorded data without lanes, a parked
+vehicle) the road-aware names plan like their paper forms.
 """
 
 from __future__ import annotations
@@ -22,7 +29,9 @@ from sumo_ai2.arrays import check_array, wrap_angle
 from sumo_ai2.dynamics.bicycle import G_MPS2
 from sumo_ai2.dynamics.controls import DEFAULT_LIMITS, ControlLimits, clip_controls, estimate_controls
 from sumo_ai2.dynamics.grade import GradeLike, as_grade_fn
+from sumo_ai2.dynamics.extend import extend_modes
 from sumo_ai2.dynamics.integrate import rk4_step, rollout
+from sumo_ai2.dynamics.lane_follow import DEFAULT_LANE_FOLLOWING, LaneFollowing, LaneReference, lane_reference_path
 
 SelfPredictor = Callable[[np.ndarray], np.ndarray]
 """Maps a host history (..., Th, 4) [x, y, heading, speed] to predicted positions (..., n_steps, 2)."""
@@ -35,6 +44,23 @@ class Behaviour(str, Enum):
     AVERAGE = "average"
     SELF_PREDICTION = "self_prediction"
     TRADITIONAL = "traditional"
+    LAST_STEP_HELD_YAW = "last_step_held_yaw"
+    AVERAGE_HELD_YAW = "average_held_yaw"
+    SELF_PREDICTION_PATH = "self_prediction_path"
+
+    @property
+    def longitudinal(self) -> "Behaviour":
+        """The paper form whose controls give the longitudinal motion (itself for the paper forms)."""
+        return _PAPER_FORM.get(self, self)
+
+    @property
+    def follows_lane(self) -> bool:
+        """True for the road-aware hypotheses (lateral motion along the lane when a lane is known)."""
+        return self in _PAPER_FORM
+
+
+_PAPER_FORM = {Behaviour.LAST_STEP: Behaviour.LAST_STEP_HELD_YAW, Behaviour.AVERAGE: Behaviour.AVERAGE_HELD_YAW,
+               Behaviour.SELF_PREDICTION: Behaviour.SELF_PREDICTION_PATH}
 
 
 def track_path(x0: np.ndarray, path_xy: np.ndarray, dt_s: float, grade: GradeLike = None,
@@ -82,47 +108,85 @@ def track_path(x0: np.ndarray, path_xy: np.ndarray, dt_s: float, grade: GradeLik
     return out
 
 
-def plan_hosts(history: np.ndarray, dt_s: float, n_steps: int, behaviours, **kwargs) -> np.ndarray:
-    """:func:`plan_host` for several behaviours: (..., Th, 4) -> (..., B, n_steps + 1, 4)."""
-    return np.stack([plan_host(history, dt_s, n_steps, b, **kwargs) for b in behaviours], axis=-3)
+def plan_hosts(history: np.ndarray, dt_s: float, n_steps: int, behaviours, lane: LaneReference | None = None,
+               lane_following: LaneFollowing = DEFAULT_LANE_FOLLOWING, **kwargs) -> np.ndarray:
+    """:func:`plan_host` for several behaviours: (..., Th, 4) -> (..., B, n_steps + 1, 4).
+
+    With ``lane`` (histories (K, Th, 4), a reference of K hosts) the road-aware behaviours follow the lane
+    (module docstring): the paper form's plan gives the distance travelled per step, the reference
+    (:func:`~sumo_ai2.dynamics.lane_follow.lane_reference_path`) is driven by :func:`track_path` with the same
+    grade and limits; hosts whose reference is not ``valid`` keep the paper form's plan.
+    """
+    behaviours = [Behaviour(b) for b in behaviours]
+    plans = np.stack([plan_host(history, dt_s, n_steps, b.longitudinal, **kwargs) for b in behaviours], axis=-3)
+    follow = [i for i, b in enumerate(behaviours) if b.follows_lane]
+    if lane is None or not follow or not np.any(lane.valid):
+        return plans
+    rows = np.nonzero(lane.valid)[0]
+    base = plans.copy()
+    for i in follow:  # the road-aware forms' longitudinal motion: a relaxing acceleration (LaneFollowing)
+        if behaviours[i].longitudinal is not Behaviour.SELF_PREDICTION_PATH:
+            base[:, i] = plan_host(history, dt_s, n_steps, behaviours[i].longitudinal,
+                                   accel_relax_s=lane_following.accel_relax_s, **kwargs)
+    part = base[rows][:, follow]  # (R, B', T + 1, 4)
+    ref = lane_reference_path(part, lane.take(rows), dt_s, lane_following)
+    grade = kwargs.get("grade")
+    grade_rows = grade.take(rows) if hasattr(grade, "take") else grade
+    tracked = track_path(part[:, :, 0], ref, dt_s, grade=grade_rows,
+                         limits=kwargs.get("limits", DEFAULT_LIMITS))
+    plans[np.ix_(rows, follow)] = tracked
+    return plans
 
 
 def plan_host(history: np.ndarray, dt_s: float, n_steps: int, behaviour: Behaviour | str,
               grade: GradeLike = None, self_predictor: SelfPredictor | None = None,
               history_grade_rad: np.ndarray | float = 0.0, valid: np.ndarray | None = None,
-              limits: ControlLimits = DEFAULT_LIMITS) -> np.ndarray:
+              limits: ControlLimits = DEFAULT_LIMITS, accel_relax_s: float | None = None) -> np.ndarray:
     """The host's planned trajectory under one behaviour hypothesis.
 
     Args:
         history: (..., Th, 4) [x_m, y_m, heading_rad, speed_mps], oldest first; the last sample is t0.
         dt_s: history sample spacing and rollout step [s].
         n_steps: number of future steps.
-        behaviour: a :class:`Behaviour` (or its value).
+        behaviour: a :class:`Behaviour` (or its value); a road-aware one plans as its paper form here (lane
+            following needs a lane reference: :func:`plan_hosts`).
         grade: grade ahead of the host as a function of distance travelled from t0 (see :func:`rollout`).
-        self_predictor: required for ``SELF_PREDICTION``.
+        self_predictor: required for ``SELF_PREDICTION``; a path shorter than ``n_steps`` is extended with its
+            last controls (:func:`~sumo_ai2.dynamics.extend.extend_modes`).
         history_grade_rad: (..., Th) or scalar grade at the history samples, to turn the observed
             acceleration into the commanded one.
         valid: (..., Th) bool, False for padded samples (at the start of short histories).
+        accel_relax_s: None (the paper's hold) or tau [s]: ``LAST_STEP`` / ``AVERAGE`` then command
+            a_k = a_hold + (a - a_hold) exp(-t_k / tau), a_hold = g sin(alpha(t0)) (the command that held the
+            speed at t0), instead of holding a: the held-acceleration error grows like t^2 over 5 s.
 
     Returns:
         (..., n_steps + 1, 4) states; index 0 is the last history sample.
     """
-    behaviour = Behaviour(behaviour)
+    behaviour = Behaviour(behaviour).longitudinal
     hist = check_array("history", history, trailing=(None, 4))
     x0 = hist[..., -1, :]
     if behaviour is Behaviour.TRADITIONAL:
         return rollout(x0, np.zeros(x0.shape[:-1] + (n_steps, 2)), dt_s, grade=None)
-    if behaviour is Behaviour.SELF_PREDICTION:
+    if behaviour is Behaviour.SELF_PREDICTION_PATH:
         if self_predictor is None:
             raise ValueError("self_predictor: required for the self_prediction behaviour")
-        path = check_array("self_predictor output", self_predictor(hist), trailing=(n_steps, 2))
-        return track_path(x0, path, dt_s, grade=grade, limits=limits)
+        path = check_array("self_predictor output", self_predictor(hist), trailing=(None, 2))
+        if path.shape[-2] < n_steps:  # past the predictor's horizon: its last controls (eq. state_space_horizon)
+            full = np.concatenate([np.broadcast_to(x0[..., None, :2], path.shape[:-2] + (1, 2)), path], axis=-2)
+            path = extend_modes(full[..., None, :, :], dt_s, n_steps - path.shape[-2], limits=limits)[..., 0, 1:, :]
+        return track_path(x0, path[..., :n_steps, :], dt_s, grade=grade, limits=limits)
     controls, usable = estimate_controls(hist[..., 3], hist[..., 2], dt_s, xy_m=hist[..., :2],
                                          grade_rad=history_grade_rad, limits=limits, valid=valid)
-    if behaviour is Behaviour.LAST_STEP:
+    if behaviour is Behaviour.LAST_STEP_HELD_YAW:
         u = controls[..., -1, :]
     else:
         weight = usable[..., None].astype(float)
         u = (controls * weight).sum(axis=-2) / np.maximum(weight.sum(axis=-2), 1.0)
     u_seq = np.broadcast_to(u[..., None, :], u.shape[:-1] + (n_steps, 2))
+    if accel_relax_s is not None:
+        a_hold = G_MPS2 * np.sin(np.broadcast_to(history_grade_rad, hist.shape[:-1])[..., -1])
+        decay = np.exp(-np.arange(n_steps) * dt_s / accel_relax_s)
+        u_seq = u_seq.copy()
+        u_seq[..., 0] = a_hold[..., None] + (u[..., 0] - a_hold)[..., None] * decay
     return rollout(x0, u_seq, dt_s, grade=grade)

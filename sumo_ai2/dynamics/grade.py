@@ -40,6 +40,10 @@ class GradeProfile:
             raise ValueError(f"step_m must be > 0, got {self.step_m}")
         object.__setattr__(self, "grade_rad", g)
 
+    def take(self, rows) -> "GradeProfile":
+        """The profiles of vehicles ``rows`` only."""
+        return GradeProfile(self.step_m, self.grade_rad[rows])
+
     def __call__(self, distance_m: np.ndarray) -> np.ndarray:
         d = np.asarray(distance_m, dtype=float)
         k, s = self.grade_rad.shape

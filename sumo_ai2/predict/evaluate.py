@@ -32,7 +32,8 @@ def model_forecasts(predictor: Predictor, sset: SceneSet, behaviour: Behaviour |
     if known_plan and not predictor.host_plan.constant_velocity:
         plans = sset.true_host_plans(n_steps)
     else:
-        helper = predictor.self_predictor(sset.batch.host_lead_feat) if behaviour is Behaviour.SELF_PREDICTION else None
+        wants_self = behaviour.longitudinal is Behaviour.SELF_PREDICTION_PATH
+        helper = predictor.self_predictor(sset.batch.host_lead_feat) if wants_self else None
         plans = host_plans(sset.batch, [behaviour], n_steps, self_predictor=helper)
     traj, prob, _ = predictor.predict_tensors(sset.x, plans)
     sel = sset.scored.numpy()

@@ -40,6 +40,25 @@ class GradeMap:
             raise UserError(f"network file {net_file}: cannot read: {' '.join(str(exc).split())}") from None
         self._lanes: dict[str, tuple[np.ndarray, np.ndarray, float]] = {}
         self._paths: dict[tuple[str, tuple[str, ...]], tuple[np.ndarray, np.ndarray]] = {}
+        self._lane_paths: dict[tuple[str, tuple[str, ...]], tuple[str, ...]] = {}
+        self._known: dict[str, bool] = {}
+
+    def has_lane(self, lane_id: str) -> bool:
+        """True for a lane of the network ('' for a parked vehicle, or an unknown id, is not)."""
+        known = self._known.get(lane_id)
+        if known is None:
+            try:
+                self._net.getLane(lane_id)
+                known = True
+            except (ValueError, KeyError, IndexError):
+                known = False
+            self._known[lane_id] = known
+        return known
+
+    @property
+    def net(self):
+        """The sumolib network (internal lanes included)."""
+        return self._net
 
     def lane_profile(self, lane_id: str) -> tuple[np.ndarray, np.ndarray, float]:
         """(segment starts s_j [m], grades [rad], lane length [m]) of one lane (module docstring)."""
@@ -73,22 +92,19 @@ class GradeMap:
         via = conns[0].getViaLaneID()
         return via if via else conns[0].getToLane().getID()
 
-    def path_profile(self, lane_id: str, edges_ahead: Sequence[str]) -> tuple[np.ndarray, np.ndarray]:
-        """(breakpoints [m] from the start of ``lane_id``, grades [rad]) along lane + later route edges."""
+    def path_lanes(self, lane_id: str, edges_ahead: Sequence[str]) -> tuple[str, ...]:
+        """The lanes (internal ones included) from ``lane_id`` along the later route edges ``edges_ahead``."""
         key = (lane_id, tuple(edges_ahead))
-        cached = self._paths.get(key)
+        cached = self._lane_paths.get(key)
         if cached is not None:
             return cached
-        starts, grades, offset = [], [], 0.0
+        lanes: list[str] = []
         lane: str | None = lane_id
         pending = list(edges_ahead)
         for _ in range(4 * len(pending) + 4):  # each edge is reached through at most a few internal lanes
             if lane is None:
                 break
-            s, g, length_m = self.lane_profile(lane)
-            starts.append(s + offset)
-            grades.append(g)
-            offset += length_m
+            lanes.append(lane)
             if not pending:
                 break
             current_edge = self._net.getLane(lane).getEdge().getID()
@@ -97,6 +113,22 @@ class GradeMap:
                 if not pending:
                     break
             lane = self._next_lane(lane, pending[0])
+        cached = tuple(lanes)
+        self._lane_paths[key] = cached
+        return cached
+
+    def path_profile(self, lane_id: str, edges_ahead: Sequence[str]) -> tuple[np.ndarray, np.ndarray]:
+        """(breakpoints [m] from the start of ``lane_id``, grades [rad]) along lane + later route edges."""
+        key = (lane_id, tuple(edges_ahead))
+        cached = self._paths.get(key)
+        if cached is not None:
+            return cached
+        starts, grades, offset = [], [], 0.0
+        for lane in self.path_lanes(lane_id, edges_ahead):
+            s, g, length_m = self.lane_profile(lane)
+            starts.append(s + offset)
+            grades.append(g)
+            offset += length_m
         cached = (np.concatenate(starts), np.concatenate(grades))
         self._paths[key] = cached
         return cached
@@ -119,7 +151,8 @@ class GradeMap:
             step_m: sample spacing [m].
 
         Returns:
-            grade_rad (K, S): grade at distances 0, step_m, 2 step_m, ... ahead.
+            grade_rad (K, S): grade at distances 0, step_m, 2 step_m, ... ahead (0 for a vehicle whose lane
+            is not a lane of the network, e.g. '' while it is parked).
         """
         offsets = np.arange(int(np.floor(horizon_m / step_m + 1e-9)) + 1) * step_m  # (S,)
         out = np.empty((len(lane_ids), len(offsets)))
@@ -128,6 +161,9 @@ class GradeMap:
             groups.setdefault((lane, tuple(ahead)), []).append(k)
         start_m = np.asarray(start_m, dtype=np.float64)
         for (lane, ahead), rows in groups.items():
+            if not self.has_lane(lane):
+                out[rows] = 0.0
+                continue
             breaks, grades = self.path_profile(lane, ahead)
             s = np.maximum(start_m[rows], 0.0)[:, None] + offsets[None, :]  # (k, S)
             j = np.clip(np.searchsorted(breaks, s, side="right") - 1, 0, len(grades) - 1)
@@ -135,15 +171,24 @@ class GradeMap:
         return out
 
 
-def grade_ahead_of(
-    grade_map: GradeMap, vehicle_ids: Sequence[str], horizon_m: float = 250.0, step_m: float = 1.0
-) -> np.ndarray:
-    """(K, S) grade [rad] ahead of running SUMO vehicles, from their centres (reads libsumo)."""
+def grade_ahead_of(grade_map: GradeMap, frame, rows: np.ndarray, horizon_m: float = 250.0, step_m: float = 1.0,
+                   ahead: Sequence[Sequence[str]] | None = None) -> np.ndarray:
+    """(K, S) grade [rad] ahead of the vehicles ``rows`` of a :class:`~sumo_ai2.sim.state.VehicleFrame`, from
+    their centres (the frame's lane and front position minus half the length; the routes ahead from libsumo
+    unless ``ahead`` gives them, e.g. from :func:`routes_ahead`)."""
+    rows = np.asarray(rows, dtype=np.int64)
+    lanes = [frame.lane_id[r] for r in rows]
+    starts = frame.lane_pos_m[rows] - 0.5 * frame.length_m[rows]
+    if ahead is None:
+        ahead = routes_ahead([frame.ids[r] for r in rows])
+    return grade_map.grade_ahead(lanes, starts, ahead, horizon_m, step_m)
+
+
+def routes_ahead(vehicle_ids: Sequence[str]) -> list[tuple[str, ...]]:
+    """The route edges after each running SUMO vehicle's current one (reads libsumo)."""
     v = libsumo().vehicle
-    lanes, starts, ahead = [], [], []
+    out = []
     for vid in vehicle_ids:
-        lanes.append(v.getLaneID(vid))
-        starts.append(v.getLanePosition(vid) - 0.5 * v.getLength(vid))
         route, index = v.getRoute(vid), v.getRouteIndex(vid)
-        ahead.append(route[index + 1 :])
-    return grade_map.grade_ahead(lanes, np.asarray(starts), ahead, horizon_m, step_m)
+        out.append(tuple(route[index + 1:]))
+    return out

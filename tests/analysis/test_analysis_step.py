@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from sumo_ai2.analysis.live_scenes import nearest_on_level
-from sumo_ai2.analysis.step import DT_S, _extend_breaches, _host_path
+from sumo_ai2.analysis.step import DT_S, _extend_breaches
 
 T = np.arange(51) * DT_S
 
@@ -15,15 +15,14 @@ def straight(x0, v):
 
 def test_a_breach_after_the_horizon_is_found_by_the_extension():
     """Host at 20 m/s, a stopped car 140 m ahead: (140 - 4.5) / 20 = 6.775 s, past the 5 s horizon."""
-    plans = np.concatenate([straight(0.0, 20.0), np.zeros((51, 1)), np.full((51, 1), 20.0)], -1)[None, None]
     modes = np.zeros((1, 1, 3, 2, 51, 2))
     modes[0, 0, 1, :] = straight(140.0, 0.0)  # slot 1: stopped ahead (both modes)
     modes[0, 0, 2, :] = straight(140.0, 0.0)  # slot 2: the same, but padding (not a real agent)
     ttc = np.full((1, 1, 3, 2), np.inf)
     r_long, r_lat = np.full((1, 3), 4.5), np.full((1, 3), 1.8)
     valid = np.array([[False, True, False]])
-    host = _host_path(plans, np.concatenate([plans[..., :2], straight(0.0, 20.0)[None, None, 1:21] + [100.0, 0]],
-                                            axis=-2))
+    host = np.concatenate([np.concatenate([straight(0.0, 20.0), straight(0.0, 20.0)[1:21] + [100.0, 0]]),
+                           np.zeros((71, 1))], -1)[None, None]  # (1, 1, 71, 3) [x, y, heading]
     _extend_breaches(ttc, host, modes, r_long, r_lat, 20, valid)
     np.testing.assert_allclose(ttc[0, 0, 1], (140.0 - 4.5) / 20.0, atol=1e-9)
     assert np.isinf(ttc[0, 0, 2]).all() and np.isinf(ttc[0, 0, 0]).all()
@@ -34,7 +33,7 @@ def test_pairs_that_cannot_reach_each_other_are_not_extended():
     modes = np.zeros((1, 1, 2, 1, 51, 2))
     modes[0, 0, 1, 0] = straight(2000.0, 0.0)
     ttc = np.full((1, 1, 2, 1), np.inf)
-    host = _host_path(plans, plans[..., :2])
+    host = plans[..., :3]
     _extend_breaches(ttc, np.concatenate([host, host[:, :, -20:]], axis=-2), modes, np.full((1, 2), 4.5),
                      np.full((1, 2), 1.8), 20, np.array([[False, True]]))
     assert np.isinf(ttc).all()
@@ -90,7 +89,7 @@ def test_pruning_the_extension_loses_no_breach(seed):
     x0 = np.zeros((s_, b_, 4))
     x0[..., 3] = rng.uniform(5, 35, (s_, b_))
     u = np.stack([rng.uniform(-3, 2, (s_, b_)), rng.uniform(-0.05, 0.05, (s_, b_))], -1)
-    plans = rollout(x0, np.broadcast_to(u[:, :, None], (s_, b_, 50, 2)), DT_S)
+    plans = rollout(x0, np.broadcast_to(u[:, :, None], (s_, b_, 70, 2)), DT_S)  # horizon + extension
     a0 = np.column_stack([rng.uniform(-40, 160, s_ * n_), rng.choice([-3.6, 0.0, 3.6], s_ * n_),
                           rng.uniform(-0.1, 0.1, s_ * n_), rng.uniform(0, 35, s_ * n_)]).reshape(s_, 1, n_, 1, 4)
     ua = np.stack([rng.uniform(-4, 2, (s_, b_, n_, m_)), rng.uniform(-0.1, 0.1, (s_, b_, n_, m_))], -1)
@@ -99,8 +98,8 @@ def test_pruning_the_extension_loses_no_breach(seed):
     r_long, r_lat = np.full((s_, n_), 4.6), np.full((s_, n_), 1.8)
     valid = np.ones((s_, n_), bool)
     valid[:, 0] = False
-    host_ext = _host_path(plans, extend_modes(plans[:, :, None, :, :2], DT_S, 20)[:, :, 0])
-    ttc = hf_ttc(_host_path(plans, plans[..., :2])[:, :, None], modes, DT_S, r_long[:, None, :, None],
+    host_ext = plans[..., :3]
+    ttc = hf_ttc(host_ext[:, :, None, :51], modes, DT_S, r_long[:, None, :, None],
                  r_lat[:, None, :, None])
     ttc = np.where(valid[:, None, :, None], ttc, np.inf)
     pruned = ttc.copy()

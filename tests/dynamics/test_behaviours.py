@@ -80,7 +80,7 @@ def test_self_prediction_needs_a_predictor():
 def test_batched_plans():
     hist = np.broadcast_to(host_history(np.tile([0.3, 0.0], (29, 1))), (7, 30, 4))
     for b in Behaviour:
-        if b is not Behaviour.SELF_PREDICTION:
+        if b.longitudinal is not Behaviour.SELF_PREDICTION_PATH:
             assert plan_host(hist, 0.1, 50, b).shape == (7, 51, 4)
 
 

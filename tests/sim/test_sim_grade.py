@@ -12,6 +12,7 @@ from sumo_ai2.errors import UserError
 from sumo_ai2.sim._libsumo import libsumo
 from sumo_ai2.sim.grade import GradeMap, grade_ahead_of
 from sumo_ai2.sim.session import SumoSession
+from sumo_ai2.sim.state import FramePuller
 
 UP, DOWN = math.atan(0.04), math.atan(-0.02)
 
@@ -42,8 +43,9 @@ def test_profile_follows_sumo_slope_while_driving(scenario):
         v = libsumo().vehicle
         for _ in range(250):
             s.step()
-        ids = list(v.getIDList())
-        profile = GradeProfile(0.5, grade_ahead_of(gm, ids, horizon_m=2600.0, step_m=0.5))
+        frame = FramePuller()()
+        ids = list(frame.ids)
+        profile = GradeProfile(0.5, grade_ahead_of(gm, frame, np.arange(len(ids)), horizon_m=2600.0, step_m=0.5))
         assert profile.grade_rad.shape == (len(ids), 5201)
         start = np.array([v.getDistance(k) for k in ids])
         compared = set()
@@ -70,3 +72,13 @@ def test_bad_network_is_user_error(tmp_path):
     broken.write_text("<net><edge")
     with pytest.raises(UserError, match="broken.net.xml: cannot read"):
         GradeMap(broken)
+
+
+def test_a_parked_vehicle_lane_gets_a_flat_profile_not_a_crash(scenario):
+    """libsumo reports lane '' for a vehicle parked off the road (a bus at a stop with parking="1")."""
+    gm = GradeMap(scenario["net"])
+    grade = gm.grade_ahead(["", "e0_1", "nope_0"], np.array([0.0, 900.0, 0.0]), [(), ("e1",), ()],
+                           horizon_m=200.0, step_m=1.0)
+    np.testing.assert_array_equal(grade[[0, 2]], 0.0)
+    assert np.isclose(grade[1], UP).any()
+    assert not gm.has_lane("") and gm.has_lane("e0_1")

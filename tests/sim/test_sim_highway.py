@@ -28,8 +28,9 @@ def test_grade_profile_equals_sumo_slope_along_routes():
         v = libsumo().vehicle
         for _ in range(400):
             session.step()
-        ids = list(v.getIDList())
-        grade = grade_ahead_of(grade_map, ids, 2500.0, STEP_M)
+        frame0 = FramePuller()()
+        ids = list(frame0.ids)
+        grade = grade_ahead_of(grade_map, frame0, np.arange(len(ids)), 2500.0, STEP_M)
         start = {vid: v.getDistance(vid) for vid in ids}
         compared, errors, grades_seen = 0, [], set()
         buffer, puller = HistoryBuffer(64), FramePuller()

@@ -1,0 +1,72 @@
+"""``sumo-ai2 host-plans --data KIND:PATH [--frames A:B] --out plans.json``: host-plan accuracy per behaviour."""
+
+from __future__ import annotations
+
+import sys
+
+import numpy as np
+
+from sumo_ai2.errors import UserError
+from sumo_ai2.jsonio import write_json
+
+HELP = "score the host behaviours' plans against the recorded futures (plans.json)"
+
+
+def add_arguments(parser) -> None:
+    parser.add_argument("--data", required=True, metavar="KIND:PATH",
+                        help="trajectories: ngsim:FILE.csv, highd:NN_tracks.csv or sumo:FILE.parquet "
+                             "(ngsim:shipped:ngsim-dev = the packaged NGSIM dev data)")
+    parser.add_argument("--frames", metavar="FIRST:END", help="use only frames FIRST <= frame < END")
+    parser.add_argument("--stride", type=int, default=10, metavar="FRAMES",
+                        help="one window per host every FRAMES frames (default 10)")
+    parser.add_argument("--checkpoint", default=None, metavar="NAME|FILE",
+                        help="predictor of the self-prediction behaviours (default: ngsim for NGSIM/HighD "
+                             "data, highway for SUMO recordings)")
+    parser.add_argument("--num-threads", type=int, default=1, help="torch CPU threads (default 1)")
+    parser.add_argument("--out", required=True, help="plans JSON file to write")
+
+
+def _lane_labels(table, track_ids, frames) -> np.ndarray:
+    """Lane label of each (track, frame) pair ('' where the table has no such row)."""
+    index = dict(zip(zip(table["track_id"].to_numpy(), table["frame"].to_numpy()), table["lane"].to_numpy()))
+    return np.array([index.get((t, int(f)), "") for t, f in zip(track_ids, frames)], dtype=object)
+
+
+def run(args) -> int:
+    from sumo_ai2.analysis.config import AnalysisConfig
+    from sumo_ai2.data.lane_axes import StraightLanes
+    from sumo_ai2.data.scenes import SceneConfig, build_scenes
+    from sumo_ai2.data.trajectories import parse_data_spec
+    from sumo_ai2.dynamics import Behaviour
+    from sumo_ai2.predict.api import Predictor
+    from sumo_ai2.predict.cli_evaluate import parse_frames
+    from sumo_ai2.predict.dataset import SHIPPED_NGSIM, frame_slice, load_table
+    from sumo_ai2.predict.plan_eval import host_plan_table
+
+    if args.stride < 1:
+        raise UserError(f"--stride {args.stride}: must be >= 1")
+    kind, path = ("ngsim", SHIPPED_NGSIM) if args.data.endswith(SHIPPED_NGSIM) else parse_data_spec(args.data)
+    table = frame_slice(load_table(kind, path), parse_frames(args.frames))
+    batch = build_scenes(table, SceneConfig(stride_frames=args.stride, max_agents=1))
+    if len(batch) == 0:
+        raise UserError(f"{args.data}: no window with 3 s of history and 5 s of future in the frames given")
+    lanes = StraightLanes.from_table(table)
+    ids, t0 = batch.track_ids[:, 0], batch.t0_frame
+    lane_t0 = _lane_labels(table, ids, t0)
+    lane_end = _lane_labels(table, ids, t0 + batch.fut_xy.shape[2])
+    ref = lanes.reference(lane_t0, batch.origin_xy, batch.origin_heading_rad).rotated(
+        batch.origin_xy, batch.origin_heading_rad)
+    checkpoint = args.checkpoint or ("highway" if kind == "sumo" else "ngsim")
+    predictor = Predictor.load(checkpoint, args.num_threads)
+    behaviours = [b.value for b in Behaviour]
+    doc = host_plan_table(batch, ref, behaviours, lane_t0 == lane_end,
+                          predictor.self_predictor(batch.host_lead_feat), default=AnalysisConfig().behaviours)
+    doc.update(data=args.data, frames=args.frames, stride_frames=args.stride, checkpoint=checkpoint)
+    write_json(args.out, doc)
+    cv = doc["behaviours"]["constant_velocity"]["rmse_m"]["50"]
+    for name, m in doc["behaviours"].items():
+        print(f"{name:>22}: RMSE@5 s {m['rmse_m']['50']:6.2f} m ({m['rmse_m']['50'] / cv:4.2f} x CV), "
+              f"FDE {m['fde_m']:6.2f} m, > 1.8 m sideways {100 * m['lateral_off_share']:5.1f} %", file=sys.stderr)
+    print(f"{doc['windows']} windows ({doc['lane_keeping_windows']} keeping their lane) -> {args.out}",
+          file=sys.stderr)
+    return 0
