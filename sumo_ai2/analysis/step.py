@@ -118,7 +118,7 @@ def analyse(scenes, slope_hist: np.ndarray, predictor, config, grade=None,
     wants_self = any(Behaviour(b).longitudinal is Behaviour.SELF_PREDICTION_PATH for b in behaviours)
     scene_lane = None if lane is None else lane.rotated(batch.origin_xy, batch.origin_heading_rad)
     plans = host_plans(batch.host_hist_state, batch.hist_valid[:, 0], slope_hist, behaviours, grade,
-                       predictor.self_predictor(batch.host_lead_feat) if wants_self else None,
+                       predictor.self_predictor(batch.host_lead_feat, batch.hist_valid[:, 0]) if wants_self else None,
                        FUTURE_STEPS + n_ext, scene_lane)
     pred = predictor.predict(batch, plans[:, :, 1:FUTURE_STEPS + 1, :2])
     prob = pred.prob / pred.prob.sum(axis=-1, keepdims=True)  # float32 softmax sums to 1 +- 1e-7

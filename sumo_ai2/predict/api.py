@@ -78,14 +78,15 @@ class Predictor:
         traj, prob, inc = self.predict_tensors(scene_tensors(batch), host_plans_xy)
         return PredictionResult(traj.astype(np.float64), prob.astype(np.float64), inc)
 
-    def self_predictor(self, host_lead=None):
+    def self_predictor(self, host_lead=None, host_valid=None):
         """A ``plan_host`` self-predictor: host history (..., T_h, 4) -> positions (..., T_p, 2).
 
         The host is put alone in a scene as an ordinary agent with no host plan (the "no host" embedding the
         model learns through host dropout) and its most probable mode is returned. ``host_lead``
         (..., LEAD_WIDTH), the hosts' leader-chain features in the order of the histories (e.g.
         ``batch.host_lead_feat``), lets a model trained with leader features see the host's leaders; without
-        it the host has none.
+        it the host has none. ``host_valid`` (..., T_h) marks the observed history samples in the same order
+        (False for the zero padding of a young host); without it every sample counts as observed.
         """
 
         def predict(history: np.ndarray) -> np.ndarray:
@@ -96,9 +97,12 @@ class Predictor:
             vel = np.stack([flat[:, -1, 3] * np.cos(flat[:, -1, 2]), flat[:, -1, 3] * np.sin(flat[:, -1, 2])], -1)
             leaders = None if host_lead is None else torch.as_tensor(
                 np.asarray(host_lead, dtype=np.float32).reshape(k, 1, -1))
-            x = SceneTensors(torch.as_tensor(flat[:, None, :, :2], dtype=torch.float32),
-                             torch.ones(k, 1, flat.shape[1], dtype=torch.bool), torch.ones(k, 1, dtype=torch.bool),
-                             torch.as_tensor(vel[:, None], dtype=torch.float32), leaders)
+            valid = torch.ones(k, 1, flat.shape[1], dtype=torch.bool) if host_valid is None else torch.as_tensor(
+                np.asarray(host_valid, dtype=bool).reshape(k, 1, flat.shape[1]))
+            xy = np.where(valid.numpy()[:, 0, :, None], flat[:, :, :2], 0.0)
+            x = SceneTensors(torch.as_tensor(xy[:, None], dtype=torch.float32), valid,
+                             torch.ones(k, 1, dtype=torch.bool), torch.as_tensor(vel[:, None], dtype=torch.float32),
+                             leaders)
             plans = np.zeros((k, 1, self.model.cfg.fut_steps, 2))
             traj, prob, _ = self.predict_tensors(x, plans, plan_valid=np.zeros(k, dtype=bool))
             best = prob[:, 0, 0].argmax(-1)

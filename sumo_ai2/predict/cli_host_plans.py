@@ -59,8 +59,8 @@ def run(args) -> int:
     checkpoint = args.checkpoint or ("highway" if kind == "sumo" else "ngsim")
     predictor = Predictor.load(checkpoint, args.num_threads)
     behaviours = [b.value for b in Behaviour]
-    doc = host_plan_table(batch, ref, behaviours, lane_t0 == lane_end,
-                          predictor.self_predictor(batch.host_lead_feat), default=AnalysisConfig().behaviours)
+    helper = predictor.self_predictor(batch.host_lead_feat, batch.hist_valid[:, 0])
+    doc = host_plan_table(batch, ref, behaviours, lane_t0 == lane_end, helper, default=AnalysisConfig().behaviours)
     doc.update(data=args.data, frames=args.frames, stride_frames=args.stride, checkpoint=checkpoint)
     write_json(args.out, doc)
     cv = doc["behaviours"]["constant_velocity"]["rmse_m"]["50"]

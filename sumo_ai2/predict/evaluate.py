@@ -33,7 +33,8 @@ def model_forecasts(predictor: Predictor, sset: SceneSet, behaviour: Behaviour |
         plans = sset.true_host_plans(n_steps)
     else:
         wants_self = behaviour.longitudinal is Behaviour.SELF_PREDICTION_PATH
-        helper = predictor.self_predictor(sset.batch.host_lead_feat) if wants_self else None
+        b = sset.batch
+        helper = predictor.self_predictor(b.host_lead_feat, b.hist_valid[:, 0]) if wants_self else None
         plans = host_plans(sset.batch, [behaviour], n_steps, self_predictor=helper)
     traj, prob, _ = predictor.predict_tensors(sset.x, plans)
     sel = sset.scored.numpy()

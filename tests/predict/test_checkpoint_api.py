@@ -90,3 +90,27 @@ def test_self_predictor_feeds_the_self_prediction_plan(ngsim_scenes):
     # the host moves forward (+x in its own frame) by roughly its speed times 5 s
     speed = hist[:, -1, 3]
     assert np.all(np.abs(path[:, -1, 0] - 5.0 * speed) < 0.5 * 5.0 * speed + 5.0)
+
+
+def test_self_predictor_reads_a_young_host_padding_as_unobserved(ngsim_scenes):
+    """A host seen for 0.5 s (25 zero-padded samples): with its valid mask the self-prediction is the model's
+    prediction of that scene with the padding masked (an independent call of predict_tensors); without the
+    mask the zero samples read as observed positions at the scene origin and the path differs."""
+    import torch
+
+    from sumo_ai2.predict.features import SceneTensors
+
+    p = Predictor.load("ngsim")
+    hist = ngsim_scenes.batch.host_hist_state[:3].astype(float).copy()  # (3, 30, 4)
+    valid = np.zeros((3, 30), bool)
+    valid[:, -5:] = True
+    hist[~valid] = 0.0
+    masked = p.self_predictor(host_valid=valid)(hist)
+    vel = hist[:, -1, 3:4] * np.stack([np.cos(hist[:, -1, 2]), np.sin(hist[:, -1, 2])], -1)
+    x = SceneTensors(torch.as_tensor(hist[:, None, :, :2], dtype=torch.float32), torch.as_tensor(valid[:, None]),
+                     torch.ones(3, 1, dtype=torch.bool), torch.as_tensor(vel[:, None], dtype=torch.float32))
+    traj, prob, _ = p.predict_tensors(x, np.zeros((3, 1, 50, 2)), plan_valid=np.zeros(3, dtype=bool))
+    want = traj[np.arange(3), 0, 0, prob[:, 0, 0].argmax(-1)]
+    np.testing.assert_allclose(masked, want, atol=1e-5)
+    unmasked = p.self_predictor()(hist)
+    assert np.abs(unmasked - masked).max() > 0.01
