@@ -24,6 +24,7 @@ from sumo_ai2.analysis.scenario import Scenario
 from sumo_ai2.analysis.selection import HostSelector
 from sumo_ai2.analysis.step import DT_S, analyse
 from sumo_ai2.analysis.sumo_ssm import compare_following, ssm_device_args
+from sumo_ai2.dynamics import Behaviour
 from sumo_ai2.dynamics.grade import GradeProfile
 from sumo_ai2.interrupt import StopRequest
 from sumo_ai2.sim.grade import GradeMap, grade_ahead_of, routes_ahead
@@ -90,8 +91,8 @@ def _analysis_step(frame, history, selector, predictor, grade_map, lane_paths, c
     host_ids = [frame.ids[h] for h in hosts]
     ahead = routes_ahead(host_ids)
     grade = GradeProfile(1.0, grade_ahead_of(grade_map, frame, hosts, horizon_m=400.0, step_m=1.0, ahead=ahead))
-    lane = lane_paths.reference([frame.lane_id[h] for h in hosts], frame.xyz_m[hosts, :2], ahead,
-                                length_m=400.0, ds_m=1.0)
+    lane = lane_paths.reference([frame.lane_id[h] for h in hosts], frame.xyz_m[hosts, :2], ahead, length_m=400.0,
+                                ds_m=1.0) if any(Behaviour(b).follows_lane for b in cfg.behaviours) else None
     res = analyse(scenes, scenes.history[:, 0, :, HistoryField.SLOPE_RAD], predictor, cfg, grade=grade,
                   lane=lane)
     mask = observe.conflict_mask(res, scenes, cfg)

@@ -115,7 +115,7 @@ def analyse(scenes, slope_hist: np.ndarray, predictor, config, grade=None,
     batch = scenes.batch
     behaviours = tuple(config.behaviours)
     n_ext = int(round(config.extension_s / DT_S))
-    wants_self = any(Behaviour(b).longitudinal is Behaviour.SELF_PREDICTION_PATH for b in behaviours)
+    wants_self = any(Behaviour(b).uses_self_prediction for b in behaviours)
     scene_lane = None if lane is None else lane.rotated(batch.origin_xy, batch.origin_heading_rad)
     plans = host_plans(batch.host_hist_state, batch.hist_valid[:, 0], slope_hist, behaviours, grade,
                        predictor.self_predictor(batch.host_lead_feat, batch.hist_valid[:, 0]) if wants_self else None,

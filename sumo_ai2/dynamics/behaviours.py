@@ -54,6 +54,11 @@ class Behaviour(str, Enum):
         return _PAPER_FORM.get(self, self)
 
     @property
+    def uses_self_prediction(self) -> bool:
+        """True for the behaviours planned from the predictor's forecast of the host (need a self-predictor)."""
+        return self.longitudinal is Behaviour.SELF_PREDICTION_PATH
+
+    @property
     def follows_lane(self) -> bool:
         """True for the road-aware hypotheses (lateral motion along the lane when a lane is known)."""
         return self in _PAPER_FORM
@@ -118,17 +123,22 @@ def plan_hosts(history: np.ndarray, dt_s: float, n_steps: int, behaviours, lane:
     grade and limits; hosts whose reference is not ``valid`` keep the paper form's plan.
     """
     behaviours = [Behaviour(b) for b in behaviours]
-    plans = np.stack([plan_host(history, dt_s, n_steps, b.longitudinal, **kwargs) for b in behaviours], axis=-3)
+    on_lane = lane is not None and bool(np.any(lane.valid))
+    plans = []
+    for b in behaviours:  # the road-aware forms' longitudinal motion relaxes its acceleration (LaneFollowing)
+        relax = lane_following.accel_relax_s if on_lane and b.follows_lane and not b.uses_self_prediction else None
+        plans.append(plan_host(history, dt_s, n_steps, b.longitudinal, accel_relax_s=relax, **kwargs))
+    plans = np.stack(plans, axis=-3)
     follow = [i for i, b in enumerate(behaviours) if b.follows_lane]
-    if lane is None or not follow or not np.any(lane.valid):
+    if not on_lane or not follow:
         return plans
     rows = np.nonzero(lane.valid)[0]
-    base = plans.copy()
-    for i in follow:  # the road-aware forms' longitudinal motion: a relaxing acceleration (LaneFollowing)
-        if behaviours[i].longitudinal is not Behaviour.SELF_PREDICTION_PATH:
-            base[:, i] = plan_host(history, dt_s, n_steps, behaviours[i].longitudinal,
-                                   accel_relax_s=lane_following.accel_relax_s, **kwargs)
-    part = base[rows][:, follow]  # (R, B', T + 1, 4)
+    if len(rows) < len(lane.valid):  # hosts without a lane keep the paper form, held acceleration included
+        off = np.nonzero(~np.asarray(lane.valid))[0]
+        for i in follow:
+            if not behaviours[i].uses_self_prediction:
+                plans[off, i] = plan_host(history, dt_s, n_steps, behaviours[i].longitudinal, **kwargs)[off]
+    part = plans[rows][:, follow]  # (R, B', T + 1, 4)
     ref = lane_reference_path(part, lane.take(rows), dt_s, lane_following)
     grade = kwargs.get("grade")
     grade_rows = grade.take(rows) if hasattr(grade, "take") else grade

@@ -28,8 +28,11 @@ def add_arguments(parser) -> None:
 
 def _lane_labels(table, track_ids, frames) -> np.ndarray:
     """Lane label of each (track, frame) pair ('' where the table has no such row)."""
-    index = dict(zip(zip(table["track_id"].to_numpy(), table["frame"].to_numpy()), table["lane"].to_numpy()))
-    return np.array([index.get((t, int(f)), "") for t, f in zip(track_ids, frames)], dtype=object)
+    import pandas as pd
+
+    lanes = table.set_index(["track_id", "frame"])["lane"]
+    want = pd.MultiIndex.from_arrays([np.asarray(track_ids), np.asarray(frames, dtype=np.int64)])
+    return lanes.reindex(want).fillna("").to_numpy(dtype=object)
 
 
 def run(args) -> int:

@@ -32,10 +32,10 @@ def model_forecasts(predictor: Predictor, sset: SceneSet, behaviour: Behaviour |
     if known_plan and not predictor.host_plan.constant_velocity:
         plans = sset.true_host_plans(n_steps)
     else:
-        wants_self = behaviour.longitudinal is Behaviour.SELF_PREDICTION_PATH
         b = sset.batch
+        wants_self = behaviour.uses_self_prediction
         helper = predictor.self_predictor(b.host_lead_feat, b.hist_valid[:, 0]) if wants_self else None
-        plans = host_plans(sset.batch, [behaviour], n_steps, self_predictor=helper)
+        plans = host_plans(b, [behaviour], n_steps, self_predictor=helper)
     traj, prob, _ = predictor.predict_tensors(sset.x, plans)
     sel = sset.scored.numpy()
     return traj[:, 0][sel].astype(np.float64), prob[:, 0][sel].astype(np.float64)

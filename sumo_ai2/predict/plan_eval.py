@@ -62,7 +62,7 @@ def host_plan_table(batch, lane, behaviours, lane_keeping: np.ndarray, self_pred
     hist = np.asarray(batch.host_hist_state, dtype=float)
     truth = np.asarray(batch.host_fut_xy, dtype=float)
     n = truth.shape[1]
-    needs_self = any(Behaviour(b).longitudinal is Behaviour.SELF_PREDICTION_PATH for b in behaviours)
+    needs_self = any(Behaviour(b).uses_self_prediction for b in behaviours)
     plans = plan_hosts(hist, dt_s, n, list(behaviours), lane=lane, valid=batch.hist_valid[:, 0],
                        self_predictor=self_predictor if needs_self else None)
     scores = {b: plan_metrics(plans[:, i, 1:, :2], truth, lane_keeping) for i, b in enumerate(behaviours)}

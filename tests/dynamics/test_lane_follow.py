@@ -86,3 +86,16 @@ def test_braking_plan_relaxes_its_deceleration_along_the_lane():
     rel = plans[0, 0, :, :2] - past[-1, :2]
     lateral = -np.sin(past[-1, 2]) * rel[:, 0] + np.cos(past[-1, 2]) * rel[:, 1]
     assert np.abs(lateral).max() < 0.3
+
+
+def test_mixed_batch_plans_each_host_by_its_own_lane_knowledge():
+    """One host with a lane, one without: each equals its own single-host plan (lane-following / paper form)."""
+    hist = np.stack([history(1.0, 1.07), history(0.0, 0.3)])
+    two = straight_reference(1.0, k=2)
+    two = LaneReference(1.0, two.centre_xy, two.offset_m, two.lane_width_m, two.has_left, two.has_right,
+                        np.array([True, False]))
+    plans = plan_hosts(hist, DT, 50, ["last_step", "traditional"], lane=two)
+    alone = plan_hosts(hist[:1], DT, 50, ["last_step", "traditional"], lane=straight_reference(1.0))
+    paper = plan_hosts(hist[1:], DT, 50, ["last_step_held_yaw", "traditional"])
+    np.testing.assert_allclose(plans[:1], alone, atol=1e-9)
+    np.testing.assert_allclose(plans[1:], paper, atol=1e-9)
