@@ -21,6 +21,7 @@ COMMANDS: dict[str, str] = {
     "train": "sumo_ai2.predict.cli_train",
     "evaluate": "sumo_ai2.predict.cli_evaluate",
     "host-plans": "sumo_ai2.predict.cli_host_plans",
+    "validate": "sumo_ai2.analysis.cli_validate",
     "tables": "sumo_ai2.predict.cli_tables",
     "gaps": "sumo_ai2.predict.cli_gaps",
     "build-network": "sumo_ai2.sim.cli_network",

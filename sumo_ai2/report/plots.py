@@ -169,3 +169,26 @@ def plot_hfttc_distribution(snap: CriticalPairSnapshot) -> bytes:
     fig.suptitle(f"t = {snap.time_s:.1f} s, host {snap.host_id}, ambient {snap.ambient_id}")
     fig.tight_layout()
     return png_bytes(fig)
+
+
+def plot_reliability(reliability: dict[str, dict]) -> bytes:
+    """Reliability diagram: observed frequency against mean predicted P(conflict) per bin, one line per score
+    (``{name: scoring.reliability(...)}``), with the diagonal of perfect calibration and the counts per bin."""
+    fig, (ax, axc) = plt.subplots(2, 1, figsize=(6, 6), sharex=True, gridspec_kw={"height_ratios": [3, 1]})
+    ax.plot([0, 1], [0, 1], color="0.6", lw=1, ls="--", label="perfect calibration")
+    centres = None
+    for name, rel in reliability.items():
+        edges = np.asarray(rel["edges"])
+        centres = 0.5 * (edges[:-1] + edges[1:])
+        mean_p, obs = np.asarray(rel["mean_predicted"], float), np.asarray(rel["observed"], float)
+        ok = np.isfinite(mean_p)
+        ax.plot(mean_p[ok], obs[ok], marker="o", label=f"{name} (ECE {rel['ece']:.3f})")
+        axc.bar(centres, rel["count"], width=0.09, alpha=0.5, label=name)
+    ax.set_ylabel("observed frequency of a realized near-miss [-]")
+    ax.set_xlim(0, 1)
+    ax.set_ylim(0, 1)
+    ax.legend(fontsize=8)
+    axc.set_yscale("log")
+    axc.set_xlabel("predicted P(HF-TTC <= threshold) [-]")
+    axc.set_ylabel("pairs per bin [-]")
+    return png_bytes(fig)
