@@ -108,6 +108,8 @@ class _Open:
     max_speed: float = 0.0
     first_decel: dict[str, float] = field(default_factory=dict)
     max_decel: dict[str, float] = field(default_factory=dict)
+    hf_flagged: bool = False
+    classic_flagged: bool = False
 
     def add(self, o: PairObservation) -> None:
         self.last_s = o.time_s
@@ -153,14 +155,22 @@ class _Open:
             last_xy_m=tuple(map(float, _ego_view(self.last, ego)[0][:2])),
             edge=w.edge, lane=w.lane, lane_pos_m=w.lane_pos_m, z_m=float(w.host_xyz_m[2]),
             min_hfttc_s=dict(self.min_hf), max_p_conflict=self.max_p, distributions=dists,
+            criterion="both" if self.hf_flagged and self.classic_flagged else
+            "classic_ttc" if self.classic_flagged else "hfttc",
         )
 
 
 class EventTracker:
-    """Open conflict events keyed by vehicle pair; closes those not seen for more than ``merge_gap_s``."""
+    """Open conflict events keyed by vehicle pair; closes those not seen for more than ``merge_gap_s``.
 
-    def __init__(self, merge_gap_s: float):
+    An observation counts for the HF-TTC definition when its P(HF-TTC <= threshold) exceeds ``p_level`` under
+    some behaviour, for the classic one when its constant-velocity TTC is at most ``ttc_threshold_s``; each
+    event records which (``ConflictEvent.criterion``).
+    """
+
+    def __init__(self, merge_gap_s: float, p_level: float = 0.5, ttc_threshold_s: float = 3.0):
         self.merge_gap_s = float(merge_gap_s)
+        self.p_level, self.ttc_threshold_s = float(p_level), float(ttc_threshold_s)
         self._open: dict[tuple[str, str], _Open] = {}
 
     def __len__(self) -> int:
@@ -172,6 +182,8 @@ class EventTracker:
         if ev is None:
             ev = self._open[key] = _Open(o.time_s, o.time_s, o, o, o)
         ev.add(o)
+        ev.hf_flagged |= bool(np.max(o.p_threshold, initial=0.0) > self.p_level)
+        ev.classic_flagged |= bool(o.ttc_s <= self.ttc_threshold_s)
 
     def close_stale(self, now_s: float, gone: set[str] | frozenset = frozenset()) -> list[ConflictEvent]:
         """Events last seen more than ``merge_gap_s`` before ``now_s``, or of vehicles that left."""

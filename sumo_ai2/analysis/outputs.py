@@ -39,13 +39,19 @@ class RunOutputs:
     def summary(self, state, wall_s: float, complete: bool) -> RunSummary:
         extra = {"sumocfg": str(self.scenario.sumocfg), "duration_s": self.scenario.duration_s,
                  "scale": self.scenario.scale,
-                 "analysis": dataclasses.asdict(self.cfg), "hfttc_rows": self.hfttc.rows, **self.extra}
+                 "analysis": dataclasses.asdict(self.cfg), "hfttc_rows": self.hfttc.rows,
+                 "conflicts_by_criterion": self.by_criterion(), **self.extra}
         if state.interrupted:
             extra["stopped"] = state.interrupted
         return RunSummary(scenario=self.scenario.name, seed=self.scenario.seed, versions=collect_versions(),
                           simulated_s=state.simulated_s, wall_s=wall_s, vehicles=len(state.vehicles),
                           analysis_steps=state.analysis_steps, conflicts=state.conflicts, complete=complete,
                           started_utc=self._started, extra=extra)
+
+    def by_criterion(self) -> dict[str, int]:
+        """Conflicts of the HF-TTC set and of the classic-TTC (SSAM) set, and of each criterion alone."""
+        n = {c: sum(e.criterion == c for e in self.events) for c in ("hfttc", "classic_ttc", "both")}
+        return {"hfttc_set": n["hfttc"] + n["both"], "classic_ttc_set": n["classic_ttc"] + n["both"], **n}
 
     def open(self, state) -> None:
         write_summary(self.dir / "summary.json", self.summary(state, 0.0, complete=False))

@@ -159,7 +159,7 @@ def run_scenario(scenario: Scenario, out_dir: Path, predictor, progress=None,
         extra = (*extra, "--scale", repr(scenario.scale))
     session = SumoSession(sumocfg=scenario.sumocfg, seed=scenario.seed, step_length_s=DT_S, extra_args=extra)
     outputs = RunOutputs(out_dir, scenario, cfg)
-    tracker = EventTracker(cfg.merge_gap_s)
+    tracker = EventTracker(cfg.merge_gap_s, cfg.p_conflict_level, cfg.ttc_threshold_s)
     critical = _Critical(cfg.critical_pairs)
     selector = HostSelector(cfg.hosts, scenario.seed)
     error: BaseException | None = None

@@ -19,7 +19,7 @@ Scores per pair (higher = riskier):
 - ``<behaviour>``: P(HF-TTC <= horizon) under that host behaviour;
 - ``rule``: the shipped conflict rule's score, the maximum of those over the default behaviours (its
   decision, max > ``p_conflict_level`` or constant-velocity TTC <= ``ttc_threshold_s``, is reported as
-  ``rule_decision``);
+  ``rule_decision``); ``rule_mean``: their mean (the mixture with equal behaviour weights), a candidate rule;
 - ``classic_ttc_2d``: -TTC of the constant-velocity oriented boxes;
 - ``lane_ttc``: -TTC of the lane-based follower TTC (as SUMO's SSM device): only pairs in the same lane at t0,
   gap = |lon| - (L_h + L_a) / 2 along the host heading, closing speed = follower speed - leader speed along it.
@@ -120,6 +120,7 @@ def validate(batch, lanes_t0: np.ndarray, predictor, config, behaviours, lane=No
     scores = {b: (p[:, i][pairs], True) for i, b in enumerate(behaviours)}
     rule = p[:, rule_b].max(axis=1)[pairs]
     scores["rule"] = (rule, True)
+    scores["rule_mean"] = (p[:, rule_b].mean(axis=1)[pairs], True)
     scores["classic_ttc_2d"] = (-ttc_2d[pairs], False)
     scores["lane_ttc"] = (-lane_ttc(batch, lanes_t0)[pairs], False)
     decision = (rule > config.p_conflict_level) | (ttc_2d[pairs] <= config.ttc_threshold_s)

@@ -149,6 +149,10 @@ class ConflictEvent:
             (``inf`` = no mode collides within the horizon).
         max_p_conflict: maximum over the encounter and behaviours of P(conflict within the horizon).
         distributions: HF-TTC distributions per behaviour at the encounter's most critical step.
+        criterion: which conflict definition flagged the encounter: ``"hfttc"`` (P(HF-TTC <= threshold) above
+            the level at some step), ``"classic_ttc"`` (only the constant-velocity TTC <= its threshold, SSAM's
+            definition) or ``"both"``. The HF-TTC conflict set is ``hfttc`` + ``both``; the classic set
+            ``classic_ttc`` + ``both``.
     """
 
     begin_s: float
@@ -173,6 +177,7 @@ class ConflictEvent:
     min_hfttc_s: Mapping[str, float] = dataclasses.field(default_factory=dict)
     max_p_conflict: float = math.nan
     distributions: Sequence[BehaviourDistribution] = ()
+    criterion: str = "hfttc"
 
 
 #: hfttc.parquet: one row per (analysis time, host, ambient, behaviour, mode). Column -> Arrow type name.

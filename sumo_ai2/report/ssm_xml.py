@@ -109,6 +109,7 @@ def conflict_element(event: ConflictEvent) -> etree._Element:
         el.set("lane", event.lane)
     el.set("lanePos", _f2(event.lane_pos_m))
     el.set("pConflict", _f3(event.max_p_conflict))
+    el.set("criterion", event.criterion)
     for tag, field in _MEASURES:
         el.append(measure_element(tag, getattr(event, field)))
     seen = set()

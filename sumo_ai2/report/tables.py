@@ -41,7 +41,7 @@ CONFLICT_COLUMNS: dict[str, str] = {
     "FirstX": "float64", "FirstY": "float64", "LastX": "float64", "LastY": "float64",
     "encounter_type": "Int64", "speed_min_ttc_mps": "float64",
     "edge": "string", "lane": "string", "lane_pos_m": "float64", "z_m": "float64",
-    "max_p_conflict": "float64",
+    "max_p_conflict": "float64", "criterion": "string",
 }
 
 
@@ -61,7 +61,7 @@ def _row(e: ConflictEvent) -> dict[str, object]:
         "FirstX": e.first_xy_m[0], "FirstY": e.first_xy_m[1], "LastX": e.last_xy_m[0], "LastY": e.last_xy_m[1],
         "encounter_type": e.min_ttc.type_code, "speed_min_ttc_mps": _num(e.min_ttc.speed_mps),
         "edge": e.edge, "lane": e.lane, "lane_pos_m": e.lane_pos_m, "z_m": e.z_m,
-        "max_p_conflict": e.max_p_conflict,
+        "max_p_conflict": e.max_p_conflict, "criterion": e.criterion,
         **{MIN_HFTTC_PREFIX + b: float(v) for b, v in e.min_hfttc_s.items()},
     }
 

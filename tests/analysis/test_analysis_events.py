@@ -83,3 +83,17 @@ def test_extremes_seen_from_the_foe_are_written_from_the_ego():
     assert ev.min_ttc.speed_mps == 10.0  # a's speed there (amb_vel_mps)
     assert ev.min_ttc.type_code == EncounterType.FOLLOWING_FOLLOWER  # a follows b
     assert ev.last_xy_m == (70.0, 0.0)
+
+
+def test_each_event_records_which_definition_flagged_it():
+    """Two pairs: one flagged by P(HF-TTC) only, one by the constant-velocity TTC only (SSAM's set); a third
+    by both over two steps."""
+    from sumo_ai2.analysis.events import EventTracker
+
+    tr = EventTracker(merge_gap_s=1.0, p_level=0.5, ttc_threshold_s=3.0)
+    tr.observe(obs(0.0, "a", "b", p=(0.9, 0.1), ttc=8.0))
+    tr.observe(obs(0.0, "c", "d", p=(0.1, 0.2), ttc=2.0))
+    tr.observe(obs(0.0, "e", "f", p=(0.9, 0.0), ttc=9.0))
+    tr.observe(obs(0.5, "e", "f", p=(0.2, 0.0), ttc=2.5))
+    got = {(e.ego, e.foe) if e.ego < e.foe else (e.foe, e.ego): e.criterion for e in tr.close_all()}
+    assert got == {("a", "b"): "hfttc", ("c", "d"): "classic_ttc", ("e", "f"): "both"}
