@@ -54,8 +54,9 @@ def run(args) -> int:
         atomic_write_bytes(Path(args.plot), plot_reliability(rel))
     write_json(args.out, doc)
     for name, s in doc["scores"].items():
-        auc, p80 = s["auc"], s["precision_at_recall_0.8"]
+        auc, p80, p50 = s["auc"], s["precision_at_recall_0.8"], s["precision_at_recall_0.5"]
         extra = "" if s["ece"] is None else f", Brier {s['brier']:.4f}, ECE {s['ece']:.3f}"
-        print(f"{name:>22}: AUC {auc:.3f}, precision at recall 0.8 {p80:.3f}{extra}", file=sys.stderr)
+        print(f"{name:>22}: AUC {auc:.3f}, precision at recall 0.8 / 0.5 {p80:.3f} / {p50:.3f}{extra}",
+              file=sys.stderr)
     print(f"{doc['pairs']} pairs, {doc['positives']} realized near-misses -> {args.out}", file=sys.stderr)
     return 0

@@ -62,9 +62,12 @@ def precision_at_recall(score: np.ndarray, label: np.ndarray, recall: float = 0.
 
 
 def score_summary(score: np.ndarray, label: np.ndarray, probability: bool) -> dict:
-    """``{"auc", "brier", "ece", "precision_at_recall_0.8"}`` (brier and ece None for non-probabilities)."""
+    """``{"auc", "brier", "ece", "precision_at_recall_0.8", "precision_at_recall_0.5"}`` (brier and ece None
+    for non-probabilities; at recall 0.8 every score may have to take in pairs it gives no risk at all, where
+    precision falls to the base rate, so 0.5 is reported too)."""
     out = {"auc": roc_auc(score, label), "brier": None, "ece": None,
-           "precision_at_recall_0.8": precision_at_recall(score, label, 0.8)}
+           "precision_at_recall_0.8": precision_at_recall(score, label, 0.8),
+           "precision_at_recall_0.5": precision_at_recall(score, label, 0.5)}
     if probability:
         out["brier"] = brier(score, label)
         out["ece"] = reliability(score, label)["ece"]

@@ -11,6 +11,7 @@ def test_perfect_predictor_has_auc_1_and_no_calibration_error():
     p = y.astype(float)
     s = score_summary(p, y, probability=True)
     assert s["auc"] == 1.0 and s["brier"] == 0.0 and s["ece"] == 0.0 and s["precision_at_recall_0.8"] == 1.0
+    assert s["precision_at_recall_0.5"] == 1.0
 
 
 def test_random_scores_have_auc_one_half():

@@ -51,7 +51,8 @@ def test_validate_on_ngsim_writes_every_score(tmp_path):
     doc = json.loads(out.read_text())
     assert doc["pairs"] > 1000 and 0 < doc["positives"] < doc["pairs"]
     for name in ("rule", "classic_ttc_2d", "lane_ttc", "self_prediction", "traditional", "last_step_held_yaw"):
-        assert set(doc["scores"][name]) == {"auc", "brier", "ece", "precision_at_recall_0.8"}
+        assert set(doc["scores"][name]) == {"auc", "brier", "ece", "precision_at_recall_0.8",
+                                            "precision_at_recall_0.5"}
     assert doc["scores"]["classic_ttc_2d"]["brier"] is None and doc["scores"]["rule"]["ece"] is not None
     assert sum(doc["reliability"]["rule"]["count"]) == doc["pairs"]
     assert plot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
