@@ -46,9 +46,10 @@ class AnalysisConfig:
             last_step_held_yaw, average_held_yaw, self_prediction_path.
         extension_s: beyond-horizon extension of predicted modes past the 5 s horizon [s] (default 2).
         hf_ttc_threshold_s: HF-TTC threshold for conflicts [s] (default 3.0, SUMO's TTC default).
-        p_conflict_level: a pair is in conflict while P(HF-TTC <= threshold) exceeds this under any behaviour
-            hypothesis (default 0.5).
-        ttc_threshold_s: ... or while the traditional constant-velocity TTC is under this [s] (default 3.0).
+        p_conflict_level: a pair is an HF-TTC conflict while P(conflict), the mean over the behaviour
+            hypotheses of P(HF-TTC <= threshold) (:mod:`sumo_ai2.analysis.rule`), exceeds this (default 0.5).
+        ttc_threshold_s: a pair is a classic (SSAM) conflict while the constant-velocity TTC is under this [s]
+            (default 3.0); the two sets are told apart by each event's ``criterion``.
         drac_threshold_mps2: DRAC threshold of SUMO's SSM device under ``--compare-sumo-ssm`` [m/s^2]
             (default 3.0, SUMO's default). Our DRAC is reported for every conflict, whatever its value.
         pet_threshold_s: PET threshold of SUMO's SSM device under ``--compare-sumo-ssm`` [s] (default 2.0).

@@ -20,6 +20,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from sumo_ai2.analysis.rule import rule_probability
 from sumo_ai2.report.schema import (BehaviourDistribution, ConflictEvent, EncounterType, MeasurePoint, NA_POINT)
 from sumo_ai2.report.ssam import conflict_angle_deg, ssam_conflict_type
 
@@ -65,7 +66,12 @@ class PairObservation:
 
     @property
     def score(self) -> tuple[float, float]:
-        return float(np.max(self.p_threshold, initial=0.0)), -float(self.ttc_s)
+        return self.p_conflict, -float(self.ttc_s)
+
+    @property
+    def p_conflict(self) -> float:
+        """The conflict rule's P(conflict) (:func:`~sumo_ai2.analysis.rule.rule_probability`)."""
+        return float(rule_probability(self.p_threshold))
 
 
 def encounter_code(angle_deg: float, ambient_ahead: bool) -> int:
@@ -124,7 +130,7 @@ class _Open:
             self.min_pet = (o.pet_s, o)
         for b, row in zip(o.behaviours, o.hfttc_s):
             self.min_hf[b] = min(self.min_hf.get(b, math.inf), float(np.min(row, initial=math.inf)))
-        self.max_p = max(self.max_p, float(np.max(o.p_threshold, initial=0.0)))
+        self.max_p = max(self.max_p, o.p_conflict)
         self.max_speed = max(self.max_speed, float(np.hypot(*o.host_vel_mps)), float(np.hypot(*o.amb_vel_mps)))
         if o.host_accel_mps2 < 0:
             self.first_decel.setdefault(o.host, -o.host_accel_mps2)
@@ -163,8 +169,8 @@ class _Open:
 class EventTracker:
     """Open conflict events keyed by vehicle pair; closes those not seen for more than ``merge_gap_s``.
 
-    An observation counts for the HF-TTC definition when its P(HF-TTC <= threshold) exceeds ``p_level`` under
-    some behaviour, for the classic one when its constant-velocity TTC is at most ``ttc_threshold_s``; each
+    An observation counts for the HF-TTC definition when its P(conflict) (:mod:`~sumo_ai2.analysis.rule`)
+    exceeds ``p_level``, for the classic one when its constant-velocity TTC is at most ``ttc_threshold_s``; each
     event records which (``ConflictEvent.criterion``).
     """
 
@@ -182,7 +188,7 @@ class EventTracker:
         if ev is None:
             ev = self._open[key] = _Open(o.time_s, o.time_s, o, o, o)
         ev.add(o)
-        ev.hf_flagged |= bool(np.max(o.p_threshold, initial=0.0) > self.p_level)
+        ev.hf_flagged |= o.p_conflict > self.p_level
         ev.classic_flagged |= bool(o.ttc_s <= self.ttc_threshold_s)
 
     def close_stale(self, now_s: float, gone: set[str] | frozenset = frozenset()) -> list[ConflictEvent]:

@@ -1,8 +1,9 @@
 """From one step's arrays to records: conflict observations, distribution rows, exposure, snapshots.
 
-Conflict rule (defaults in :class:`~sumo_ai2.analysis.config.AnalysisConfig`): a (host, ambient) pair is in
-conflict at a step when max over behaviours of P(HF-TTC <= ``hf_ttc_threshold_s``) > ``p_conflict_level``, or
-when the constant-velocity TTC <= ``ttc_threshold_s``.
+Conflict rule (defaults in :class:`~sumo_ai2.analysis.config.AnalysisConfig`): a (host, ambient) pair is
+recorded at a step when the rule's P(conflict) (:mod:`sumo_ai2.analysis.rule`: the mean over behaviours of
+P(HF-TTC <= ``hf_ttc_threshold_s``)) > ``p_conflict_level`` (the HF-TTC set), or when the constant-velocity
+TTC <= ``ttc_threshold_s`` (the classic set); each event says which (``ConflictEvent.criterion``).
 
 Exposure per host (network.parquet): TTC* exposure uses the host's constant-velocity TTC to its nearest
 conflicting leader (ambient ahead, in its lane band); expected exposure uses max over ambient vehicles of
@@ -14,13 +15,14 @@ from __future__ import annotations
 import numpy as np
 
 from sumo_ai2.analysis.events import PairObservation
+from sumo_ai2.analysis.rule import rule_probability
 from sumo_ai2.report.schema import CriticalPairSnapshot
 from sumo_ai2.safety import p_conflict
 
 
 def conflict_mask(res, scenes, config) -> np.ndarray:
     """(S, N) bool pairs in conflict at this step."""
-    hf = res.p_threshold.max(axis=1) > config.p_conflict_level
+    hf = rule_probability(res.p_threshold, axis=1) > config.p_conflict_level
     ambient = scenes.batch.agent_mask.copy()
     ambient[:, 0] = False
     return (hf | (res.ttc_s <= config.ttc_threshold_s)) & ambient

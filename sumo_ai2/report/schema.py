@@ -147,7 +147,8 @@ class ConflictEvent:
         z_m: ego elevation at tMinTTC [m].
         min_hfttc_s: behaviour -> smallest mode HF-TTC over all steps of the encounter [s]
             (``inf`` = no mode collides within the horizon).
-        max_p_conflict: maximum over the encounter and behaviours of P(conflict within the horizon).
+        max_p_conflict: maximum over the encounter of the conflict rule's P(conflict) (the mean over behaviours
+            of P(HF-TTC <= threshold), :mod:`sumo_ai2.analysis.rule`).
         distributions: HF-TTC distributions per behaviour at the encounter's most critical step.
         criterion: which conflict definition flagged the encounter: ``"hfttc"`` (P(HF-TTC <= threshold) above
             the level at some step), ``"classic_ttc"`` (only the constant-velocity TTC <= its threshold, SSAM's

@@ -32,7 +32,7 @@ def test_both_views_of_a_pair_make_one_event():
     assert (ev.ego, ev.foe) == ("a", "b")  # host at the most critical step (p = 0.9 at 11.0 s)
     assert ev.min_ttc.value == 1.8 and ev.min_ttc.time_s == 10.5 and ev.min_ttc.x_m == 10.0
     assert ev.max_drac.value == 2.0 and ev.max_drac.time_s == 10.5
-    assert ev.max_p_conflict == 0.9
+    assert ev.max_p_conflict == pytest.approx(0.45)  # the rule's mean over behaviours of (0.9, 0.0) at 11.0 s
     assert ev.distributions[0].time_s == 11.0
     assert ev.min_hfttc_s == {"average": 1.5, "traditional": 2.5}
     assert ev.max_decel_mps2 == 3.0 and ev.initial_decel_mps2 == 3.0
@@ -91,9 +91,9 @@ def test_each_event_records_which_definition_flagged_it():
     from sumo_ai2.analysis.events import EventTracker
 
     tr = EventTracker(merge_gap_s=1.0, p_level=0.5, ttc_threshold_s=3.0)
-    tr.observe(obs(0.0, "a", "b", p=(0.9, 0.1), ttc=8.0))
+    tr.observe(obs(0.0, "a", "b", p=(0.9, 0.3), ttc=8.0))  # P(conflict) = mean 0.6 > 0.5
     tr.observe(obs(0.0, "c", "d", p=(0.1, 0.2), ttc=2.0))
-    tr.observe(obs(0.0, "e", "f", p=(0.9, 0.0), ttc=9.0))
+    tr.observe(obs(0.0, "e", "f", p=(0.9, 0.5), ttc=9.0))
     tr.observe(obs(0.5, "e", "f", p=(0.2, 0.0), ttc=2.5))
     got = {(e.ego, e.foe) if e.ego < e.foe else (e.foe, e.ego): e.criterion for e in tr.close_all()}
     assert got == {("a", "b"): "hfttc", ("c", "d"): "classic_ttc", ("e", "f"): "both"}

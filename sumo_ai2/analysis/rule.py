@@ -1,0 +1,22 @@
+"""The HF-TTC conflict rule: one probability of conflict per pair from the behaviour hypotheses.
+
+    P(conflict) = (1 / B) sum_b P_b(HF-TTC <= hf_ttc_threshold_s)          (B analysed behaviours)
+
+an equal-weight mixture over the host behaviour hypotheses; a pair is in conflict while P(conflict) >
+``p_conflict_level``. Chosen by ``sumo-ai2 validate`` (README, *Validation*): against the realized near-misses of
+NGSIM and two held-out SUMO recordings the mixture ranks pairs as well as the maximum over behaviours (the
+earlier rule: the same ROC AUC to 0.001) and is better calibrated and more precise (Brier 0.0047 against
+0.0089 on NGSIM; precision at recall 0.8 0.95 against 0.60 on the default demand), since the maximum lets the
+worst hypothesis decide. The constant-velocity TTC is not part of it: it makes its own, SSAM-comparable
+conflict set (``ConflictEvent.criterion``).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def rule_probability(p_threshold: np.ndarray, axis: int = -1) -> np.ndarray:
+    """P(conflict) from P(HF-TTC <= threshold) per behaviour along ``axis`` (module docstring)."""
+    p = np.asarray(p_threshold, dtype=float)
+    return p.mean(axis=axis) if p.shape[axis] else np.zeros(np.delete(p.shape, axis))
