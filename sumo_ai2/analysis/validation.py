@@ -17,9 +17,9 @@ margins, so P(HF-TTC <= 3 s) predicts exactly the labelled event and its calibra
 
 Scores per pair (higher = riskier):
 - ``<behaviour>``: P(HF-TTC <= horizon) under that host behaviour;
-- ``rule``: the shipped conflict rule's score, the maximum of those over the default behaviours (its
-  decision, max > ``p_conflict_level`` or constant-velocity TTC <= ``ttc_threshold_s``, is reported as
-  ``rule_decision``); ``rule_mean``: their mean (the mixture with equal behaviour weights), a candidate rule;
+- ``rule``: the shipped conflict rule's P(conflict) over the default behaviours (:mod:`sumo_ai2.analysis.rule`,
+  their mean; its decision, P(conflict) > ``p_conflict_level``, is reported as ``rule_decision``);
+  ``rule_max``: their maximum, the rule before it;
 - ``classic_ttc_2d``: -TTC of the constant-velocity oriented boxes;
 - ``lane_ttc``: -TTC of the lane-based follower TTC (as SUMO's SSM device): only pairs in the same lane at t0,
   gap = |lon| - (L_h + L_a) / 2 along the host heading, closing speed = follower speed - leader speed along it.
@@ -31,6 +31,7 @@ import dataclasses
 
 import numpy as np
 
+from sumo_ai2.analysis.rule import rule_probability
 from sumo_ai2.analysis.scoring import reliability, score_summary
 from sumo_ai2.analysis.step import DT_S, analyse
 from sumo_ai2.safety import default_thresholds, hf_ttc
@@ -118,20 +119,26 @@ def validate(batch, lanes_t0: np.ndarray, predictor, config, behaviours, lane=No
     label = truth <= horizon_s
     rule_b = [i for i, b in enumerate(behaviours) if b in config.behaviours]
     scores = {b: (p[:, i][pairs], True) for i, b in enumerate(behaviours)}
-    rule = p[:, rule_b].max(axis=1)[pairs]
+    rule = rule_probability(p[:, rule_b], axis=1)[pairs]
     scores["rule"] = (rule, True)
-    scores["rule_mean"] = (p[:, rule_b].mean(axis=1)[pairs], True)
+    scores["rule_max"] = (p[:, rule_b].max(axis=1)[pairs], True)
     scores["classic_ttc_2d"] = (-ttc_2d[pairs], False)
     scores["lane_ttc"] = (-lane_ttc(batch, lanes_t0)[pairs], False)
-    decision = (rule > config.p_conflict_level) | (ttc_2d[pairs] <= config.ttc_threshold_s)
+    decision = rule > config.p_conflict_level
     tp = int((decision & label).sum())
+    levels = {}
+    for level in np.round(np.arange(0.1, 1.0, 0.1), 1):  # the rule's decision at other levels
+        flagged = rule > level
+        hits = int((flagged & label).sum())
+        levels[f"{level:.1f}"] = {"flagged": int(flagged.sum()), "precision": hits / max(int(flagged.sum()), 1),
+                                  "recall": hits / max(int(label.sum()), 1)}
     doc = {
         "pairs": int(pairs.sum()), "positives": int(label.sum()), "scenes": int(len(batch)),
         "label": {"margin_long_m": margin_long_m, "margin_lat_m": margin_lat_m, "horizon_s": horizon_s},
         "rule_behaviours": list(config.behaviours),
         "scores": {name: score_summary(s, label, prob) for name, (s, prob) in scores.items()},
         "rule_decision": {"flagged": int(decision.sum()), "precision": tp / max(int(decision.sum()), 1),
-                          "recall": tp / max(int(label.sum()), 1)},
+                          "recall": tp / max(int(label.sum()), 1), "levels": levels},
         "reliability": {"rule": reliability(rule, label), **{b: reliability(p[:, i][pairs], label)
                                                            for i, b in enumerate(behaviours)}},
         "sensitivity": {},
