@@ -48,15 +48,19 @@ class AnalysisConfig:
         hf_ttc_threshold_s: HF-TTC threshold for conflicts [s] (default 3.0, SUMO's TTC default).
         p_conflict_level: a pair is an HF-TTC conflict while P(conflict), the mean over the behaviour
             hypotheses of P(HF-TTC <= threshold) (:mod:`sumo_ai2.analysis.rule`), exceeds this (default 0.5).
-        ttc_threshold_s: a pair is a classic (SSAM) conflict while the constant-velocity TTC is under this [s]
-            (default 3.0); the two sets are told apart by each event's ``criterion``.
-        drac_threshold_mps2: DRAC threshold of SUMO's SSM device under ``--compare-sumo-ssm`` [m/s^2]
-            (default 3.0, SUMO's default). Our DRAC is reported for every conflict, whatever its value.
-        pet_threshold_s: PET threshold of SUMO's SSM device under ``--compare-sumo-ssm`` [s] (default 2.0).
+        ttc_threshold_s: an encounter is a classic conflict (SUMO's SSM device rule, evaluated every 0.1 s,
+            :mod:`~sumo_ai2.analysis.encounters`) while the lane TTC is under this [s] (default 3.0, SUMO's); the
+            HF-TTC and classic sets are told apart by each event's ``criterion``.
+        drac_threshold_mps2: ... or while the DRAC is above this [m/s^2] (default 3.0, SUMO's).
+        pet_threshold_s: ... or when the measured PET is under this [s] (default 2.0, SUMO's). Each measure
+            is reported as an encounter's extreme only where it passed its threshold, as the device does.
+        ssm_range_m: two vehicles within this distance (or leader and follower within this gap) are in an
+            encounter [m] (default 50, SUMO's device range).
         dz_max_m: vehicles more than this apart vertically are on different levels and never conflict [m]
             (default 3.0).
         margin_long_m, margin_lat_m: added to the size-based HF-TTC thresholds [m] (default 0).
-        merge_gap_s: conflict steps of a pair closer than this merge into one event [s] (default 1.0).
+        merge_gap_s: an encounter ends when its pair has been out of range and not in conflict for longer than
+            this [s] (default 1.0).
         time_bin_s: time bin of network.parquet [s] (default 300).
         severity_s: TTC severity bins of network.parquet, SSAM's [s] (default 0.5, 1.0, 1.5).
         checkpoint: predictor checkpoint, a shipped name (highway, ngsim) or a file (default highway).
@@ -77,13 +81,14 @@ class AnalysisConfig:
     extension_s: float = _f(2.0, 0.0, 10.0, "beyond-horizon extension of the modes [s]")
     hf_ttc_threshold_s: float = _f(3.0, 0.1, 10.0, "HF-TTC conflict threshold [s]")
     p_conflict_level: float = _f(0.5, 0.0, 1.0, "P(HF-TTC <= threshold) above which a pair is in conflict")
-    ttc_threshold_s: float = _f(3.0, 0.1, 10.0, "traditional TTC conflict threshold [s]")
-    drac_threshold_mps2: float = _f(3.0, 0.1, 20.0, "SUMO SSM device DRAC threshold [m/s^2]")
-    pet_threshold_s: float = _f(2.0, 0.1, 20.0, "SUMO SSM device PET threshold [s]")
+    ttc_threshold_s: float = _f(3.0, 0.1, 10.0, "lane TTC conflict threshold [s]")
+    drac_threshold_mps2: float = _f(3.0, 0.1, 20.0, "DRAC conflict threshold [m/s^2]")
+    pet_threshold_s: float = _f(2.0, 0.1, 20.0, "PET conflict threshold [s]")
+    ssm_range_m: float = _f(50.0, 5.0, 500.0, "encounter range [m]")
     dz_max_m: float = _f(3.0, 0.1, 50.0, "vertical separation of different levels [m]")
     margin_long_m: float = _f(0.0, 0.0, 10.0, "longitudinal HF-TTC margin [m]")
     margin_lat_m: float = _f(0.0, 0.0, 5.0, "lateral HF-TTC margin [m]")
-    merge_gap_s: float = _f(1.0, 0.0, 60.0, "conflict steps closer than this merge [s]")
+    merge_gap_s: float = _f(1.0, 0.0, 60.0, "encounters end after this long out of range [s]")
     time_bin_s: float = _f(300.0, 1.0, 86400.0, "network.parquet time bin [s]")
     severity_s: tuple[float, ...] = _f((0.5, 1.0, 1.5), doc="TTC severity bins [s]")
     checkpoint: str = _f("highway", doc="predictor checkpoint name or file")

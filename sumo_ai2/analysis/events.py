@@ -1,11 +1,25 @@
-"""Merging conflict steps into conflict events: one record per vehicle pair, no ego/foe duplicates.
+"""Merging conflict observations into conflict events: one record per encounter of a vehicle pair.
 
-A pair observed in conflict at consecutive analysis steps (gaps up to ``merge_gap_s``) is one event. Both
-directions (a as host with b ambient, and b as host with a ambient) feed the same event, keyed by the sorted
-pair. The event's **most critical step** is the one with the highest P(HF-TTC <= threshold) over the behaviour
-hypotheses (ties: the lower constant-velocity TTC); its host becomes the event's ego, and the event keeps the
-HF-TTC distributions of that step. Extremes (minimum TTC, maximum DRAC, minimum PET) keep their own times,
-positions (the ego's centre) and ego speeds, as SUMO's SSM device does.
+Observations come from two sources: the HF-TTC analysis every ``interval_s`` (pairs whose P(conflict) exceeds
+the level) and the classic measures at every simulation step (:mod:`~sumo_ai2.analysis.encounters`: lane TTC,
+DRAC, 2-D TTC and measured PET past their thresholds). Both directions of a pair (a as host with b ambient, and
+b as host with a ambient) feed the same event, keyed by the sorted pair. An event lasts as long as its
+encounter (the pair in range, :meth:`~sumo_ai2.analysis.encounters.ClassicMonitor.span`, or observed); it is
+written when the encounter ends and only if it was flagged: by the HF-TTC rule, or classically (lane TTC <
+``ttc_threshold_s``, DRAC > ``drac_threshold_mps2`` or PET < ``pet_threshold_s``, SUMO's device rule). The
+2-D TTC alone does not flag (see :mod:`~sumo_ai2.analysis.encounters`).
+
+The event's **most critical step** is the one with the highest P(conflict) (ties: the lower lane TTC); its
+host becomes the event's ego, and the event keeps the HF-TTC distributions of that step. Extremes (minimum lane
+TTC, minimum 2-D TTC, maximum DRAC, minimum PET) keep their own times, positions (the ego's centre) and ego
+speeds, as SUMO's SSM device does, and exist only where the measure passed its threshold (``NA`` otherwise).
+
+Conflict type (stored once on the event, SSAM's three classes) from the lanes and headings at the reference
+observation (the minimum lane TTC, else the minimum 2-D TTC, else the most critical step): rear-end when one
+vehicle is the other's leader along its lanes, or both are in the same lane heading within 30 degrees;
+crossing when the headings differ by more than 80 degrees; lane change otherwise (different lanes: a lane
+change or a merge). SSAM types by the angle alone, which calls two cars side by side in adjacent lanes
+"rear-end".
 
 SSAM's per-conflict measures: MaxS (largest speed of either vehicle), DeltaS (|v_ego - v_foe| at tMinTTC),
 DR (the ego's first deceleration), MaxD (its largest deceleration), MaxDeltaV (the larger vehicle speed change
@@ -21,8 +35,9 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from sumo_ai2.analysis.rule import rule_probability
-from sumo_ai2.report.schema import (BehaviourDistribution, ConflictEvent, EncounterType, MeasurePoint, NA_POINT)
-from sumo_ai2.report.ssam import conflict_angle_deg, ssam_conflict_type
+from sumo_ai2.report.schema import (BehaviourDistribution, ConflictEvent, ConflictType, EncounterType, MeasurePoint,
+                                    NA_POINT)
+from sumo_ai2.report.ssam import CROSSING_MIN_DEG, REAR_END_MAX_DEG, conflict_angle_deg
 
 
 @dataclass(frozen=True)
@@ -36,8 +51,13 @@ class PairObservation:
         host_accel_mps2: host acceleration (negative = braking). host_size_m, amb_size_m: (2,) [length, width].
         edge, lane, lane_pos_m: where the host is.
         ambient_ahead: the ambient is ahead of the host along the host heading.
-        ttc_s, drac_mps2, pet_s: constant-velocity measures (inf / 0 / NaN when undefined).
-        behaviours: (B,) names. hfttc_s, prob: (B, M). p_threshold: (B,) P(HF-TTC <= threshold).
+        ttc_s: lane TTC [s] (inf when neither leads the other along its lanes, or opening); drac_mps2 [m/s^2]
+            (0 when undefined); pet_s: measured PET [s] (NaN when undefined); ttc_2d_s: constant-velocity 2-D
+            TTC [s] (inf when undefined). An HF-TTC observation carries none of them (the every-step classic
+            observations do).
+        behaviours: (B,) names. hfttc_s, prob: (B, M). p_threshold: (B,) P(HF-TTC <= threshold); B = 0 for a
+            classic observation.
+        following: one vehicle is the other's leader along its lanes. amb_lane: the ambient's lane.
     """
 
     time_s: float
@@ -59,10 +79,13 @@ class PairObservation:
     ttc_s: float
     drac_mps2: float
     pet_s: float
-    behaviours: tuple[str, ...]
-    hfttc_s: np.ndarray
-    prob: np.ndarray
-    p_threshold: np.ndarray
+    behaviours: tuple[str, ...] = ()
+    hfttc_s: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))
+    prob: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))
+    p_threshold: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    ttc_2d_s: float = math.inf
+    following: bool = False
+    amb_lane: str = ""
 
     @property
     def score(self) -> tuple[float, float]:
@@ -70,13 +93,23 @@ class PairObservation:
 
     @property
     def p_conflict(self) -> float:
-        """The conflict rule's P(conflict) (:func:`~sumo_ai2.analysis.rule.rule_probability`)."""
-        return float(rule_probability(self.p_threshold))
+        """The conflict rule's P(conflict) (:func:`~sumo_ai2.analysis.rule.rule_probability`); 0 for a classic
+        observation."""
+        return float(rule_probability(self.p_threshold)) if len(self.p_threshold) else 0.0
 
 
-def encounter_code(angle_deg: float, ambient_ahead: bool) -> int:
-    """SUMO encounter type of the ego (host) from the SSAM angle class and who leads."""
-    kind = ssam_conflict_type(angle_deg)[()]
+def conflict_type(o: PairObservation) -> str:
+    """SSAM's conflict class of an observation from its lanes and headings (module docstring)."""
+    angle = float(conflict_angle_deg(o.host_heading_rad, o.amb_heading_rad))
+    if o.following or (o.lane and o.lane == o.amb_lane and angle < REAR_END_MAX_DEG):
+        return ConflictType.REAR_END.value
+    if angle > CROSSING_MIN_DEG:
+        return ConflictType.CROSSING.value
+    return ConflictType.LANE_CHANGE.value
+
+
+def encounter_code(kind: str, ambient_ahead: bool) -> int:
+    """SUMO encounter type of the ego (host) from the conflict class and who leads."""
     if kind == "rear-end":
         return int(EncounterType.FOLLOWING_FOLLOWER if ambient_ahead else EncounterType.FOLLOWING_LEADER)
     if kind == "crossing":
@@ -93,10 +126,23 @@ def _ego_view(o: PairObservation, ego: str):
 
 def _point(o: PairObservation, value: float, ego: str) -> MeasurePoint:
     """A measure's extreme as SUMO writes it: the ego's position, encounter type and speed at that time."""
-    angle = float(conflict_angle_deg(o.host_heading_rad, o.amb_heading_rad))
     xyz, speed, foe_ahead = _ego_view(o, ego)
     return MeasurePoint(o.time_s, float(xyz[0]), float(xyz[1]), float(xyz[2]),
-                        encounter_code(angle, foe_ahead), float(value), speed)
+                        encounter_code(conflict_type(o), foe_ahead), float(value), speed)
+
+
+def _ego_lane(o: PairObservation, ego: str) -> str:
+    return o.lane if o.host == ego else o.amb_lane
+
+
+@dataclass(frozen=True)
+class Thresholds:
+    """Where each measure makes a conflict and becomes that encounter's reported extreme (SUMO's defaults)."""
+
+    p_level: float = 0.5
+    ttc_s: float = 3.0
+    drac_mps2: float = 3.0
+    pet_s: float = 2.0
 
 
 @dataclass
@@ -107,6 +153,7 @@ class _Open:
     first: PairObservation
     last: PairObservation
     min_ttc: tuple[float, PairObservation] | None = None
+    min_ttc_2d: tuple[float, PairObservation] | None = None
     max_drac: tuple[float, PairObservation] | None = None
     min_pet: tuple[float, PairObservation] | None = None
     min_hf: dict[str, float] = field(default_factory=dict)
@@ -117,16 +164,20 @@ class _Open:
     hf_flagged: bool = False
     classic_flagged: bool = False
 
-    def add(self, o: PairObservation) -> None:
-        self.last_s = o.time_s
-        self.last = o
+    def add(self, o: PairObservation, thr: Thresholds) -> None:
+        if o.time_s >= self.last_s:
+            self.last_s, self.last = o.time_s, o
+        if o.time_s < self.begin_s:
+            self.begin_s, self.first = o.time_s, o
         if o.score > self.worst.score:
             self.worst = o
-        if math.isfinite(o.ttc_s) and (self.min_ttc is None or o.ttc_s < self.min_ttc[0]):
+        if o.ttc_s < thr.ttc_s and (self.min_ttc is None or o.ttc_s < self.min_ttc[0]):
             self.min_ttc = (o.ttc_s, o)
-        if o.drac_mps2 > 0 and (self.max_drac is None or o.drac_mps2 > self.max_drac[0]):
+        if o.ttc_2d_s < thr.ttc_s and (self.min_ttc_2d is None or o.ttc_2d_s < self.min_ttc_2d[0]):
+            self.min_ttc_2d = (o.ttc_2d_s, o)
+        if o.drac_mps2 > thr.drac_mps2 and (self.max_drac is None or o.drac_mps2 > self.max_drac[0]):
             self.max_drac = (o.drac_mps2, o)
-        if math.isfinite(o.pet_s) and (self.min_pet is None or o.pet_s < self.min_pet[0]):
+        if o.pet_s < thr.pet_s and (self.min_pet is None or o.pet_s < self.min_pet[0]):
             self.min_pet = (o.pet_s, o)
         for b, row in zip(o.behaviours, o.hfttc_s):
             self.min_hf[b] = min(self.min_hf.get(b, math.inf), float(np.min(row, initial=math.inf)))
@@ -135,11 +186,13 @@ class _Open:
         if o.host_accel_mps2 < 0:
             self.first_decel.setdefault(o.host, -o.host_accel_mps2)
             self.max_decel[o.host] = max(self.max_decel.get(o.host, 0.0), -o.host_accel_mps2)
+        self.hf_flagged |= o.p_conflict > thr.p_level
+        self.classic_flagged |= bool(o.ttc_s < thr.ttc_s or o.drac_mps2 > thr.drac_mps2 or o.pet_s < thr.pet_s)
 
-    def event(self) -> ConflictEvent:
+    def event(self, span: tuple[float, float] | None = None) -> ConflictEvent:
         w = self.worst
         ego, foe = w.host, w.ambient
-        ref = self.min_ttc[1] if self.min_ttc else w
+        ref = next((m[1] for m in (self.min_ttc, self.min_ttc_2d) if m is not None), w)
         dv = np.asarray(ref.host_vel_mps) - np.asarray(ref.amb_vel_mps)
         if ref.host != ego:
             dv = -dv
@@ -148,35 +201,48 @@ class _Open:
         max_dv = max(m_a / (m_h + m_a), m_h / (m_h + m_a)) * dv_abs if m_h + m_a > 0 else math.nan
         dists = tuple(BehaviourDistribution(b, w.time_s, w.hfttc_s[k], w.prob[k])
                       for k, b in enumerate(w.behaviours))
+        place = ref if _ego_lane(ref, ego) else w
+        begin, end = self.begin_s, self.last_s
+        if span is not None:
+            begin, end = min(begin, span[0]), max(end, span[1])
+
+        def point(m):
+            return _point(m[1], m[0], ego) if m else NA_POINT
+
         return ConflictEvent(
-            begin_s=self.begin_s, end_s=self.last_s, ego=ego, foe=foe,
-            min_ttc=_point(self.min_ttc[1], self.min_ttc[0], ego) if self.min_ttc else NA_POINT,
-            max_drac=_point(self.max_drac[1], self.max_drac[0], ego) if self.max_drac else NA_POINT,
-            pet=_point(self.min_pet[1], self.min_pet[0], ego) if self.min_pet else NA_POINT,
+            begin_s=begin, end_s=end, ego=ego, foe=foe,
+            min_ttc=point(self.min_ttc), max_drac=point(self.max_drac), pet=point(self.min_pet),
+            min_ttc_2d=point(self.min_ttc_2d),
             max_speed_mps=self.max_speed, delta_speed_mps=dv_abs,
             initial_decel_mps2=self.first_decel.get(ego, 0.0), max_decel_mps2=self.max_decel.get(ego, 0.0),
             max_delta_v_mps=max_dv,
             conflict_angle_deg=float(conflict_angle_deg(ref.host_heading_rad, ref.amb_heading_rad)),
+            conflict_type=conflict_type(ref),
             first_xy_m=tuple(map(float, _ego_view(self.first, ego)[0][:2])),
             last_xy_m=tuple(map(float, _ego_view(self.last, ego)[0][:2])),
-            edge=w.edge, lane=w.lane, lane_pos_m=w.lane_pos_m, z_m=float(w.host_xyz_m[2]),
+            edge=place.edge if place.host == ego else _ego_lane(place, ego).rpartition("_")[0],
+            lane=_ego_lane(place, ego), lane_pos_m=place.lane_pos_m if place.host == ego else math.nan,
+            z_m=float(_ego_view(place, ego)[0][2]),
             min_hfttc_s=dict(self.min_hf), max_p_conflict=self.max_p, distributions=dists,
             criterion="both" if self.hf_flagged and self.classic_flagged else
-            "classic_ttc" if self.classic_flagged else "hfttc",
+            "classic" if self.classic_flagged else "hfttc",
         )
 
 
 class EventTracker:
-    """Open conflict events keyed by vehicle pair; closes those not seen for more than ``merge_gap_s``.
+    """Open conflict events keyed by vehicle pair (module docstring).
 
-    An observation counts for the HF-TTC definition when its P(conflict) (:mod:`~sumo_ai2.analysis.rule`)
-    exceeds ``p_level``, for the classic one when its constant-velocity TTC is at most ``ttc_threshold_s``; each
-    event records which (``ConflictEvent.criterion``).
+    An event ends when its pair has not been observed, nor been in range of the ``encounters`` monitor (a
+    :class:`~sumo_ai2.analysis.encounters.ClassicMonitor`, or None: observations only), for more than
+    ``merge_gap_s``, or when one of its vehicles left. Events flagged by neither definition are dropped.
     """
 
-    def __init__(self, merge_gap_s: float, p_level: float = 0.5, ttc_threshold_s: float = 3.0):
+    def __init__(self, merge_gap_s: float, p_level: float = 0.5, ttc_threshold_s: float = 3.0,
+                 drac_threshold_mps2: float = 3.0, pet_threshold_s: float = 2.0, encounters=None):
         self.merge_gap_s = float(merge_gap_s)
-        self.p_level, self.ttc_threshold_s = float(p_level), float(ttc_threshold_s)
+        self.thresholds = Thresholds(float(p_level), float(ttc_threshold_s), float(drac_threshold_mps2),
+                                     float(pet_threshold_s))
+        self.encounters = encounters
         self._open: dict[tuple[str, str], _Open] = {}
 
     def __len__(self) -> int:
@@ -187,15 +253,32 @@ class EventTracker:
         ev = self._open.get(key)
         if ev is None:
             ev = self._open[key] = _Open(o.time_s, o.time_s, o, o, o)
-        ev.add(o)
-        ev.hf_flagged |= o.p_conflict > self.p_level
-        ev.classic_flagged |= bool(o.ttc_s <= self.ttc_threshold_s)
+        ev.add(o, self.thresholds)
+
+    def tracks(self, a: str, b: str) -> bool:
+        """Whether the pair has an open event (its HF-TTC values are then recorded at every analysis step)."""
+        return ((a, b) if a < b else (b, a)) in self._open
+
+    def _span(self, key) -> tuple[float, float] | None:
+        return None if self.encounters is None else self.encounters.span(*key)
+
+    def _done(self, keys) -> list[ConflictEvent]:
+        out = []
+        for k in sorted(keys):
+            ev = self._open.pop(k)
+            if ev.hf_flagged or ev.classic_flagged:
+                out.append(ev.event(self._span(k)))
+        return out
 
     def close_stale(self, now_s: float, gone: set[str] | frozenset = frozenset()) -> list[ConflictEvent]:
-        """Events last seen more than ``merge_gap_s`` before ``now_s``, or of vehicles that left."""
-        done = [k for k, ev in self._open.items()
-                if now_s - ev.last_s > self.merge_gap_s + 1e-9 or k[0] in gone or k[1] in gone]
-        return [self._open.pop(k).event() for k in sorted(done)]
+        """Events whose encounter ended by ``now_s`` (class docstring), or of vehicles that left."""
+        done = []
+        for k, ev in self._open.items():
+            span = self._span(k)
+            last = ev.last_s if span is None else max(ev.last_s, span[1])
+            if now_s - last > self.merge_gap_s + 1e-9 or k[0] in gone or k[1] in gone:
+                done.append(k)
+        return self._done(done)
 
     def close_all(self) -> list[ConflictEvent]:
-        return [self._open.pop(k).event() for k in sorted(self._open)]
+        return self._done(list(self._open))

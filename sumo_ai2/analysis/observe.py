@@ -1,9 +1,10 @@
 """From one step's arrays to records: conflict observations, distribution rows, exposure, snapshots.
 
 Conflict rule (defaults in :class:`~sumo_ai2.analysis.config.AnalysisConfig`): a (host, ambient) pair is
-recorded at a step when the rule's P(conflict) (:mod:`sumo_ai2.analysis.rule`: the mean over behaviours of
-P(HF-TTC <= ``hf_ttc_threshold_s``)) > ``p_conflict_level`` (the HF-TTC set), or when the constant-velocity
-TTC <= ``ttc_threshold_s`` (the classic set); each event says which (``ConflictEvent.criterion``).
+recorded at an analysis step when the rule's P(conflict) (:mod:`sumo_ai2.analysis.rule`: the mean over
+behaviours of P(HF-TTC <= ``hf_ttc_threshold_s``)) > ``p_conflict_level`` (the HF-TTC set). The classic set
+comes from the every-step measures (:mod:`~sumo_ai2.analysis.encounters`); each event says which flagged it
+(``ConflictEvent.criterion``).
 
 Exposure per host (network.parquet): TTC* exposure uses the host's constant-velocity TTC to its nearest
 conflicting leader (ambient ahead, in its lane band); expected exposure uses max over ambient vehicles of
@@ -25,11 +26,14 @@ def conflict_mask(res, scenes, config) -> np.ndarray:
     hf = rule_probability(res.p_threshold, axis=1) > config.p_conflict_level
     ambient = scenes.batch.agent_mask.copy()
     ambient[:, 0] = False
-    return (hf | (res.ttc_s <= config.ttc_threshold_s)) & ambient
+    return hf & ambient
 
 
-def observations(res, scenes, frame, mask: np.ndarray) -> list[PairObservation]:
-    """PairObservations (world frame) of the pairs in ``mask``."""
+def observations(res, scenes, frame, mask: np.ndarray, leader_of: dict[str, str] | None = None
+                 ) -> list[PairObservation]:
+    """HF-TTC PairObservations (world frame) of the pairs in ``mask``; ``leader_of`` maps a vehicle to its leader
+    along its lanes at this step (the conflict type uses it)."""
+    leader_of = leader_of or {}
     out = []
     heading, speed = frame.heading_rad, frame.speed_mps
     for s, n in zip(*np.nonzero(mask)):
@@ -44,10 +48,10 @@ def observations(res, scenes, frame, mask: np.ndarray) -> list[PairObservation]:
             host_size_m=np.array([frame.length_m[h], frame.width_m[h]]),
             amb_size_m=np.array([frame.length_m[a], frame.width_m[a]]),
             edge=frame.edge_id[h], lane=frame.lane_id[h], lane_pos_m=float(frame.lane_pos_m[h]),
-            ambient_ahead=bool(res.lon_m[s, n] > 0), ttc_s=float(res.ttc_s[s, n]),
-            drac_mps2=float(res.drac_mps2[s, n]), pet_s=float(res.pet_s[s, n]), behaviours=res.behaviours,
-            hfttc_s=res.hfttc_s[s, :, n].copy(), prob=res.prob[s, :, n].copy(),
-            p_threshold=res.p_threshold[s, :, n].copy()))
+            ambient_ahead=bool(res.lon_m[s, n] > 0), ttc_s=np.inf, drac_mps2=0.0, pet_s=np.nan,
+            behaviours=res.behaviours, hfttc_s=res.hfttc_s[s, :, n].copy(), prob=res.prob[s, :, n].copy(),
+            p_threshold=res.p_threshold[s, :, n].copy(), amb_lane=frame.lane_id[a],
+            following=leader_of.get(frame.ids[h]) == frame.ids[a] or leader_of.get(frame.ids[a]) == frame.ids[h]))
     return out
 
 

@@ -50,8 +50,8 @@ class RunOutputs:
 
     def by_criterion(self) -> dict[str, int]:
         """Conflicts of the HF-TTC set and of the classic-TTC (SSAM) set, and of each criterion alone."""
-        n = {c: sum(e.criterion == c for e in self.events) for c in ("hfttc", "classic_ttc", "both")}
-        return {"hfttc_set": n["hfttc"] + n["both"], "classic_ttc_set": n["classic_ttc"] + n["both"], **n}
+        n = {c: sum(e.criterion == c for e in self.events) for c in ("hfttc", "classic", "both")}
+        return {"hfttc_set": n["hfttc"] + n["both"], "classic_set": n["classic"] + n["both"], **n}
 
     def open(self, state) -> None:
         write_summary(self.dir / "summary.json", self.summary(state, 0.0, complete=False))

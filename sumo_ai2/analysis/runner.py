@@ -1,8 +1,9 @@
 """The streaming analysis of one scenario: step SUMO, buffer histories, analyse, write as it goes.
 
 Every SUMO step (0.1 s, forced so histories are 10 Hz) the states of all vehicles go into the bounded history
-buffers. Every ``interval_s`` the hosts are analysed (:mod:`~sumo_ai2.analysis.step`), pairs in conflict feed
-the event tracker, closed events are written to ``ssm.xml`` at once, distributions go to ``hfttc.parquet`` in
+buffers and the classic measures of every close pair are evaluated (:mod:`~sumo_ai2.analysis.encounters`).
+Every ``interval_s`` the hosts are analysed (:mod:`~sumo_ai2.analysis.step`), pairs in conflict feed the event
+tracker, events of ended encounters are written to ``ssm.xml`` at once, distributions go to ``hfttc.parquet`` in
 row groups, exposure to the network accumulator. ``summary.json`` is written at the start with
 ``complete: false`` and rewritten at the end; an interrupted or failed run still closes every file (valid
 XML and Parquet) and keeps ``complete: false``.
@@ -17,6 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from sumo_ai2.analysis import observe
+from sumo_ai2.analysis.encounters import ClassicMonitor
 from sumo_ai2.analysis.events import EventTracker
 from sumo_ai2.analysis.live_scenes import build_live_scenes, frame_leaders, nearest_on_level
 from sumo_ai2.analysis.outputs import RunOutputs
@@ -29,6 +31,7 @@ from sumo_ai2.dynamics.grade import GradeProfile
 from sumo_ai2.interrupt import StopRequest
 from sumo_ai2.sim.grade import GradeMap, grade_ahead_of, routes_ahead
 from sumo_ai2.sim.lane_paths import LanePaths
+from sumo_ai2.sim.leaders import LeaderReader
 from sumo_ai2.sim.history import HistoryBuffer, HistoryField
 from sumo_ai2.sim.session import SumoSession
 from sumo_ai2.sim.state import FramePuller
@@ -96,12 +99,17 @@ def _analysis_step(frame, history, selector, predictor, grade_map, lane_paths, c
     res = analyse(scenes, scenes.history[:, 0, :, HistoryField.SLOPE_RAD], predictor, cfg, grade=grade,
                   lane=lane)
     mask = observe.conflict_mask(res, scenes, cfg)
-    for s, n in zip(*np.nonzero(mask)):
+    flagged = mask.copy()  # the HF-TTC values of pairs with an open event (e.g. a classic one) are recorded too
+    ids = frame.ids
+    for s, n in zip(*np.nonzero(scenes.batch.agent_mask[:, 1:])):
+        if tracker.tracks(ids[scenes.agents[s, 0]], ids[scenes.agents[s, n + 1]]):
+            mask[s, n + 1] = True
+    for s, n in zip(*np.nonzero(flagged)):
         score = (float(res.p_threshold[s, :, n].max()), -float(res.ttc_s[s, n]))
         pair = tuple(sorted((frame.ids[scenes.agents[s, 0]], frame.ids[scenes.agents[s, n]])))
         if critical.would_keep(pair, score):
             critical.push(pair, score, lambda s=s, n=n: observe.snapshot(res, scenes, frame, s, n))
-    for obs in observe.observations(res, scenes, frame, mask):
+    for obs in observe.observations(res, scenes, frame, mask, tracker.encounters.leader_of):
         tracker.observe(obs)
     outputs.write_distributions(frame.time_s, *observe.distribution_rows(
         res, scenes, frame, cfg.write_distributions == "all"))
@@ -116,6 +124,8 @@ def _loop(session, scenario, cfg, grade_map, predictor, selector, tracker, outpu
     history = HistoryBuffer(1024, HISTORY_STEPS)
     lane_paths = LanePaths(grade_map)
     puller = FramePuller()
+    leaders = LeaderReader(cfg.ssm_range_m)
+    monitor = tracker.encounters
     every = max(1, int(round(cfg.interval_s / DT_S)))
     n_steps = int(round((cfg.warmup_s + scenario.duration_s) / DT_S))
     previous: set[str] = set()
@@ -131,10 +141,16 @@ def _loop(session, scenario, cfg, grade_map, predictor, selector, tracker, outpu
             continue
         ids = set(frame.ids)
         state.vehicles.update(ids)
+        for obs in monitor.step(frame, *leaders(frame.ids)):  # classic measures at every step
+            tracker.observe(obs)
         if int(round(t / DT_S)) % every == 0:  # on the interval grid of simulated time
             _analysis_step(frame, history, selector, predictor, grade_map, lane_paths, cfg, tracker, outputs,
                            critical, state, every * DT_S)
-            state.conflicts += outputs.write_events(tracker.close_stale(t, previous - ids))
+            gone = previous - ids
+            for obs in monitor.ended(t, gone):  # measured PET of crossing encounters that ended
+                tracker.observe(obs)
+            state.conflicts += outputs.write_events(tracker.close_stale(t, gone))
+            monitor.prune(t, gone)
             previous = ids
         if session.min_expected_vehicles <= 0 and not frame.ids and t > 1.0:
             break
@@ -159,7 +175,10 @@ def run_scenario(scenario: Scenario, out_dir: Path, predictor, progress=None,
         extra = (*extra, "--scale", repr(scenario.scale))
     session = SumoSession(sumocfg=scenario.sumocfg, seed=scenario.seed, step_length_s=DT_S, extra_args=extra)
     outputs = RunOutputs(out_dir, scenario, cfg)
-    tracker = EventTracker(cfg.merge_gap_s, cfg.p_conflict_level, cfg.ttc_threshold_s)
+    monitor = ClassicMonitor(cfg.ssm_range_m, cfg.dz_max_m, cfg.ttc_threshold_s, cfg.drac_threshold_mps2,
+                             cfg.pet_threshold_s, cfg.merge_gap_s)
+    tracker = EventTracker(cfg.merge_gap_s, cfg.p_conflict_level, cfg.ttc_threshold_s, cfg.drac_threshold_mps2,
+                           cfg.pet_threshold_s, encounters=monitor)
     critical = _Critical(cfg.critical_pairs)
     selector = HostSelector(cfg.hosts, scenario.seed)
     error: BaseException | None = None
@@ -175,6 +194,8 @@ def run_scenario(scenario: Scenario, out_dir: Path, predictor, progress=None,
         except BaseException as exc:  # still close every file below, then re-raise
             state.interrupted = f"failed: {type(exc).__name__}: {exc}"
             error = exc
+    for obs in monitor.ended(float("inf")):
+        tracker.observe(obs)
     state.conflicts += outputs.write_events(tracker.close_all())
     if sumo_ssm_file is not None and error is None:
         try:

@@ -10,8 +10,10 @@ E extension steps:
 4. pair-modes without a breach that can still reach each other are extended past the horizon: the ambient
    modes with their last controls (paper eq. state_space_horizon; on a flat road, a documented
    simplification), the host by its own plan's extension; their HF-TTC is looked for there -> 51 + E samples
-5. classic constant-velocity measures of the same pairs: 2-D TTC of oriented boxes, DRAC along the host heading
-   for pairs in the host's lane band, predicted PET for crossing/merging paths            -> (S, N)
+5. the constant-velocity 2-D TTC of oriented boxes of the same pairs (the classic score of the scenes: critical
+   pairs, exposure, validation)                                                         -> (S, N)
+   The classic measures of the conflict records (lane TTC, DRAC, PET, 2-D TTC) are evaluated at every
+   simulation step instead (:mod:`~sumo_ai2.analysis.encounters`).
 
 Everything is in the scene frame (host at the origin heading +x); nothing here touches SUMO.
 """
@@ -22,9 +24,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from sumo_ai2.arrays import wrap_angle
 from sumo_ai2.dynamics import Behaviour, LaneReference, extend_modes, plan_hosts
-from sumo_ai2.safety import default_thresholds, drac, hf_ttc, p_conflict, pet_from_paths, ttc_rectangles
+from sumo_ai2.safety import default_thresholds, hf_ttc, p_conflict, ttc_rectangles
 
 DT_S = 0.1
 FUTURE_STEPS = 50
@@ -44,8 +45,6 @@ class StepResult:
         p_threshold: (S, B, N) P(HF-TTC <= conflict threshold).
         p_horizon: (S, B, N) P(HF-TTC within the extended horizon).
         ttc_s: (S, N) constant-velocity 2-D TTC [s].
-        drac_mps2: (S, N) DRAC [m/s^2] (0 outside the host's lane band or when opening).
-        pet_s: (S, N) predicted PET [s] (NaN: paths do not cross).
         lon_m, lat_m: (S, N) ambient offsets at t0 in the host frame [m].
     """
 
@@ -58,8 +57,6 @@ class StepResult:
     p_threshold: np.ndarray
     p_horizon: np.ndarray
     ttc_s: np.ndarray
-    drac_mps2: np.ndarray
-    pet_s: np.ndarray
     lon_m: np.ndarray
     lat_m: np.ndarray
 
@@ -72,32 +69,18 @@ def host_plans(host_hist: np.ndarray, host_valid: np.ndarray, slope_hist: np.nda
                       history_grade_rad=np.nan_to_num(slope_hist), valid=host_valid)
 
 
-def classic_measures(batch, lat_band_m: np.ndarray):
-    """Constant-velocity TTC, DRAC and PET of host vs. each slot at t0 (scene frame). Returns 5 (S, N) arrays."""
+def classic_measures(batch) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Constant-velocity 2-D TTC [s] of host vs. each slot at t0 (inf for the host and padding), and the slots'
+    offsets (lon, lat) [m] in the host frame; three (S, N) arrays."""
     pos = batch.hist_xy[:, :, -1].astype(float)  # (S, N, 2)
     head = batch.agent_heading_rad[:, :, -1].astype(float)
     speed = batch.agent_speed_mps[:, :, -1].astype(float)
     vel = speed[..., None] * np.stack([np.cos(head), np.sin(head)], -1)
     size = batch.size_m.astype(float)
     ttc = ttc_rectangles(pos[:, :1], head[:, :1], vel[:, :1], size[:, :1], pos, head, vel, size)
-    lon, lat = pos[..., 0], pos[..., 1]
-    gap = np.abs(lon) - 0.5 * (size[:, :1, 0] + size[..., 0])
-    v_lon = vel[..., 0]
-    closing = np.where(lon >= 0, v_lon[:, :1] - v_lon, v_lon - v_lon[:, :1])
-    in_band = np.abs(lat) <= lat_band_m
-    dr = np.where(in_band, drac(gap, closing), 0.0)
-    t = np.arange(FUTURE_STEPS + 1) * DT_S
-    paths = pos[..., None, :] + vel[..., None, :] * t[:, None]  # (S, N, 51, 2)
-    angle = np.abs(wrap_angle(head - head[:, :1]))
-    crossing = angle > np.radians(30)
-    pet = np.full(ttc.shape, np.nan)
-    if crossing.any():
-        idx = np.nonzero(crossing)
-        pet[idx] = pet_from_paths(paths[idx[0], 0], paths[idx], DT_S, size[idx[0], 0, 0], size[idx][:, 0])
     mask = batch.agent_mask.copy()
     mask[:, 0] = False
-    return (np.where(mask, ttc, np.inf), np.where(mask, dr, 0.0), np.where(mask, pet, np.nan),
-            lon, lat)
+    return np.where(mask, ttc, np.inf), pos[..., 0], pos[..., 1]
 
 
 def analyse(scenes, slope_hist: np.ndarray, predictor, config, grade=None,
@@ -138,9 +121,8 @@ def analyse(scenes, slope_hist: np.ndarray, predictor, config, grade=None,
         _extend_breaches(ttc, host_path, modes, r_long, r_lat, n_ext, valid)
     p_thr = p_conflict(ttc, prob, config.hf_ttc_threshold_s)
     p_hor = p_conflict(ttc, prob, np.inf)
-    cv_ttc, dr, pet, lon, lat = classic_measures(batch, r_lat)
-    return StepResult(behaviours, plans, modes, prob, pred.incidence, ttc, p_thr,
-                      p_hor, cv_ttc, dr, pet, lon, lat)
+    cv_ttc, lon, lat = classic_measures(batch)
+    return StepResult(behaviours, plans, modes, prob, pred.incidence, ttc, p_thr, p_hor, cv_ttc, lon, lat)
 
 
 def _extend_breaches(ttc, host_path, modes, r_long, r_lat, n_ext: int, valid: np.ndarray) -> None:

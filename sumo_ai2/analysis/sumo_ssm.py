@@ -8,9 +8,10 @@ same time** (nearest step within 0.15 s, where defined) is compared with ours. R
 the median and median absolute difference (ours - SUMO's) [s]; also SUMO's following conflicts with a defined
 minimum TTC that no event of ours overlaps.
 
-SUMO's TTC is gap/dv along the lanes; ours is the 2-D constant-velocity TTC of oriented boxes: on a straight
-lane they are the same quantity. Comparing at the same time (rather than minimum against minimum) keeps the
-analysis interval out of the comparison: SUMO evaluates every 0.1 s step, we every ``interval_s``.
+Both TTCs are gap/dv along the lanes, evaluated every 0.1 s step (ours: :mod:`~sumo_ai2.analysis.encounters`,
+with SUMO's own leader search), so the encounter minima are compared too: ``min_matched`` of our following
+conflicts have a SUMO conflict of the same pair overlapping in time whose ``minTTC`` is defined, and
+``median_abs_min_diff_s`` is the median of |our minTTC - SUMO's minTTC| over them.
 """
 
 from __future__ import annotations
@@ -62,7 +63,13 @@ def compare_following(path: Path, events, tolerance_s: float = 0.15) -> dict:
         return {"error": f"{path}: SUMO wrote no SSM file"}
     sumo = read_sumo_conflicts(path)
     ours = [e for e in events if e.min_ttc.defined and e.min_ttc.type_code in FOLLOWING_TYPES]
-    diffs = []
+    diffs, min_diffs = [], []
+    for e in ours:
+        key = (e.ego, e.foe) if e.ego < e.foe else (e.foe, e.ego)
+        near = [c["min_ttc"] for c in sumo.get(key, ()) if math.isfinite(c["min_ttc"])
+                and c["begin"] - 0.15 <= e.end_s and e.begin_s <= c["end"] + 0.15]
+        if near:
+            min_diffs.append(min(abs(e.min_ttc.value - v) for v in near))
     for e in ours:
         key = (e.ego, e.foe) if e.ego < e.foe else (e.foe, e.ego)
         t = e.min_ttc.time_s
@@ -79,7 +86,9 @@ def compare_following(path: Path, events, tolerance_s: float = 0.15) -> dict:
     unmatched = sum(1 for key, c in following
                     if not any(k == key and b - 0.5 <= c["end"] and c["begin"] <= en + 0.5 for k, b, en in covered))
     d = np.asarray(diffs)
+    md = np.asarray(min_diffs)
     return {
+        "min_matched": len(min_diffs), "median_abs_min_diff_s": float(np.median(md)) if md.size else math.nan,
         "sumo_following_conflicts": len(following), "our_following_conflicts": len(ours), "matched": len(diffs),
         "sumo_without_our_event": unmatched,
         "median_diff_s": float(np.median(d)) if d.size else math.nan,

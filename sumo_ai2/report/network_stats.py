@@ -27,7 +27,7 @@ import pandas as pd
 
 from sumo_ai2.report.schema import ConflictEvent, ConflictType
 from sumo_ai2.safety import exposure
-from sumo_ai2.report.ssam import SEVERITY_TTC_S, ssam_conflict_type
+from sumo_ai2.report.ssam import SEVERITY_TTC_S, event_conflict_type
 
 #: Column per conflict type.
 TYPE_COLUMNS = {t.value: "conflicts_" + t.value.replace("-", "_") for t in ConflictType}
@@ -140,7 +140,7 @@ class NetworkStats:
             t = e.min_ttc.time_s if e.min_ttc.defined else e.begin_s
             counts = self._conflicts[(e.edge, e.lane, self._bin(t))]
             counts["conflicts"] += 1
-            kind = ssam_conflict_type(e.conflict_angle_deg).item()
+            kind = event_conflict_type(e)
             if kind is not None:
                 counts[TYPE_COLUMNS[kind]] += 1
             ttc = e.min_ttc.value if e.min_ttc.defined else math.inf

@@ -131,9 +131,12 @@ class ConflictEvent:
     Attributes:
         begin_s, end_s: first and last time of the encounter [s].
         ego, foe: vehicle ids (host, ambient).
-        min_ttc: minimum TTC (SUMO ``minTTC``; SSAM ``tMinTTC``/``TTC``).
-        max_drac: maximum deceleration rate to avoid the crash (SUMO ``maxDRAC``) [m/s^2].
-        pet: post-encroachment time (SUMO ``PET``) [s].
+        min_ttc: minimum lane TTC below the TTC threshold, every 0.1 s (SUMO ``minTTC``: follower to its leader
+            along the lanes; SSAM ``tMinTTC``/``TTC``).
+        max_drac: maximum DRAC above its threshold (SUMO ``maxDRAC``) [m/s^2].
+        pet: measured post-encroachment time below its threshold (SUMO ``PET``) [s].
+        min_ttc_2d: minimum constant-velocity 2-D TTC of the oriented boxes below the TTC threshold (ours,
+            ``minTTC2D``; it does not flag a conflict by itself).
         max_speed_mps: SSAM MaxS, the larger of both vehicles' maximum speeds during the encounter [m/s].
         delta_speed_mps: SSAM DeltaS, magnitude of the velocity difference at tMinTTC [m/s].
         initial_decel_mps2: SSAM DR, the ego's deceleration at the first step it braked (>= 0) [m/s^2].
@@ -141,6 +144,8 @@ class ConflictEvent:
         max_delta_v_mps: SSAM MaxDeltaV, the larger vehicle's speed change in a hypothetical inelastic
             collision at tMinTTC [m/s].
         conflict_angle_deg: angle between both headings at tMinTTC, in [0, 180] [deg].
+        conflict_type: SSAM class (:class:`ConflictType` value) from the lanes and headings at tMinTTC
+            (:func:`sumo_ai2.analysis.events.conflict_type`); "" when unknown.
         first_xy_m, last_xy_m: ego centre at ``begin_s`` and ``end_s`` (SSAM FirstX/Y, LastX/Y) [m].
         edge, lane: SUMO edge and lane of the ego at tMinTTC.
         lane_pos_m: ego position along that lane at tMinTTC [m].
@@ -150,10 +155,10 @@ class ConflictEvent:
         max_p_conflict: maximum over the encounter of the conflict rule's P(conflict) (the mean over behaviours
             of P(HF-TTC <= threshold), :mod:`sumo_ai2.analysis.rule`).
         distributions: HF-TTC distributions per behaviour at the encounter's most critical step.
-        criterion: which conflict definition flagged the encounter: ``"hfttc"`` (P(HF-TTC <= threshold) above
-            the level at some step), ``"classic_ttc"`` (only the constant-velocity TTC <= its threshold, SSAM's
-            definition) or ``"both"``. The HF-TTC conflict set is ``hfttc`` + ``both``; the classic set
-            ``classic_ttc`` + ``both``.
+        criterion: which conflict definition flagged the encounter: ``"hfttc"`` (P(conflict) above the level
+            at some analysis step), ``"classic"`` (only SUMO's device rule: lane TTC, DRAC or PET past its
+            threshold at some 0.1 s step) or ``"both"``. The HF-TTC conflict set is ``hfttc`` + ``both``; the
+            classic set ``classic`` + ``both``.
     """
 
     begin_s: float
@@ -163,12 +168,14 @@ class ConflictEvent:
     min_ttc: MeasurePoint = NA_POINT
     max_drac: MeasurePoint = NA_POINT
     pet: MeasurePoint = NA_POINT
+    min_ttc_2d: MeasurePoint = NA_POINT
     max_speed_mps: float = math.nan
     delta_speed_mps: float = math.nan
     initial_decel_mps2: float = math.nan
     max_decel_mps2: float = math.nan
     max_delta_v_mps: float = math.nan
     conflict_angle_deg: float = math.nan
+    conflict_type: str = ""
     first_xy_m: tuple[float, float] = (math.nan, math.nan)
     last_xy_m: tuple[float, float] = (math.nan, math.nan)
     edge: str = ""

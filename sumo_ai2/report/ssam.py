@@ -45,3 +45,9 @@ def ssam_conflict_type(
     out[a > crossing_min_deg] = ConflictType.CROSSING.value
     out[np.isnan(a)] = None
     return out
+
+
+def event_conflict_type(event) -> str | None:
+    """The conflict type stored on a :class:`~sumo_ai2.report.schema.ConflictEvent` (typed by lanes and headings
+    when it was made), or SSAM's angle class for an event that has none."""
+    return event.conflict_type or ssam_conflict_type(event.conflict_angle_deg).item()

@@ -7,6 +7,7 @@ A script written for SUMO's file reads ours unchanged::
             <minTTC time="24.20" position="537.61,-4.80,16.13" type="2" value="1.97" speed="12.40"/>
             <maxDRAC time="24.20" position="..." type="2" value="2.67" speed="12.40"/>
             <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+            <minTTC2D time="24.10" position="..." type="2" value="1.90" speed="12.40"/>
             <hfttc behaviour="average" time="24.00" pConflict="0.620" minHFTTC="1.800">
                 <mode index="0" probability="0.400" value="1.800" ittc="0.556"/>
                 ...
@@ -18,6 +19,12 @@ A script written for SUMO's file reads ours unchanged::
 ``sumolib.xml.parse_fast`` works too. Our additions (attributes after ``foe``, ``<hfttc>`` children) are
 ignored by readers that look only for SUMO's names. SUMO's measures are formatted like SUMO (two decimals,
 ``NA`` when undefined); HF-TTC ``inf`` is written ``INF``.
+
+The measures mean what the device's mean (:mod:`sumo_ai2.analysis.encounters`): ``minTTC`` is the lane TTC
+(follower to leader along the lanes) and ``maxDRAC`` its DRAC, ``PET`` the measured post-encroachment time,
+each the extreme over the encounter at 0.1 s resolution and only where it passed its threshold (3 s, 3 m/s^2,
+2 s by default; ``NA`` otherwise); ``minTTC2D`` (ours) is the constant-velocity 2-D TTC of the oriented boxes.
+``begin``/``end`` span the encounter (the pair within 50 m on one level), as the device's do.
 
 A path ending in ``.gz`` is written gzip-compressed (as SUMO does for its own outputs); every conflict is
 flushed with a zlib sync flush, so a killed run leaves a file that ``zcat`` still reads up to its last
@@ -40,13 +47,13 @@ from lxml import etree
 from sumo_ai2 import __version__
 from sumo_ai2.atomic import temp_path_for
 from sumo_ai2.report.schema import BehaviourDistribution, ConflictEvent, MeasurePoint
-from sumo_ai2.report.ssam import ssam_conflict_type
+from sumo_ai2.report.ssam import event_conflict_type
 from sumo_ai2.safety import distributions
 
 NA = "NA"
 
-#: SUMO's element names for the three measure extremes.
-_MEASURES = (("minTTC", "min_ttc"), ("maxDRAC", "max_drac"), ("PET", "pet"))
+#: SUMO's element names for the three measure extremes, then ours (the 2-D TTC).
+_MEASURES = (("minTTC", "min_ttc"), ("maxDRAC", "max_drac"), ("PET", "pet"), ("minTTC2D", "min_ttc_2d"))
 
 
 def _f2(x: float | None) -> str:
@@ -99,7 +106,7 @@ def _hfttc_element(d: BehaviourDistribution, min_hfttc_s: float | None) -> etree
 def conflict_element(event: ConflictEvent) -> etree._Element:
     """Build one ``<conflict>`` element (SUMO's attributes first, then ours)."""
     el = etree.Element("conflict", begin=_f2(event.begin_s), end=_f2(event.end_s), ego=event.ego, foe=event.foe)
-    kind = ssam_conflict_type(event.conflict_angle_deg).item()
+    kind = event_conflict_type(event)
     if kind is not None:
         el.set("conflictType", kind)
         el.set("angle", _f2(event.conflict_angle_deg))

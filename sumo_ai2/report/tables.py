@@ -2,7 +2,9 @@
 
 One row per conflict event. SSAM's column names are kept as SSAM spells them (so an SSAM user finds
 ``tMinTTC``, ``TTC``, ``PET``, ``MaxS``, ``DeltaS``, ``DR``, ``MaxD``, ``MaxDeltaV``, ``ConflictAngle``,
-``ConflictType``, ``FirstX/Y``, ``LastX/Y``); our additions are snake_case with units. One
+``ConflictType``, ``FirstX/Y``, ``LastX/Y``); our additions are snake_case with units, apart from ``TTC2D``
+and ``tMinTTC2D`` (the minimum constant-velocity 2-D TTC of the oriented boxes, beside ``TTC``, which is the
+lane TTC of SUMO's device; both only where below the TTC threshold, evaluated every 0.1 s). One
 ``min_hfttc_s_<behaviour>`` column per host behaviour. Undefined values are NaN (``NA`` in the CSV); an
 HF-TTC without a collision within the horizon is ``inf``.
 
@@ -25,7 +27,7 @@ import pyarrow.parquet as pq
 from sumo_ai2.atomic import atomic_path
 from sumo_ai2.errors import UserError
 from sumo_ai2.report.schema import CONFLICTS_FORMAT, FORMAT_KEY, ConflictEvent, ConflictType
-from sumo_ai2.report.ssam import SEVERITY_TTC_S, ssam_conflict_type
+from sumo_ai2.report.ssam import SEVERITY_TTC_S, event_conflict_type
 
 #: Prefix of the per-behaviour minimum HF-TTC columns.
 MIN_HFTTC_PREFIX = "min_hfttc_s_"
@@ -35,6 +37,7 @@ SSAM_MEASURES = ("TTC", "PET", "MaxS", "DeltaS", "DR", "MaxD", "MaxDeltaV")
 CONFLICT_COLUMNS: dict[str, str] = {
     "ego": "string", "foe": "string", "begin_s": "float64", "end_s": "float64",
     "tMinTTC": "float64", "xMinTTC": "float64", "yMinTTC": "float64", "TTC": "float64",
+    "tMinTTC2D": "float64", "TTC2D": "float64",
     "tPET": "float64", "PET": "float64", "MaxDRAC": "float64",
     "MaxS": "float64", "DeltaS": "float64", "DR": "float64", "MaxD": "float64", "MaxDeltaV": "float64",
     "ConflictAngle": "float64", "ConflictType": "string",
@@ -53,11 +56,12 @@ def _row(e: ConflictEvent) -> dict[str, object]:
     return {
         "ego": e.ego, "foe": e.foe, "begin_s": e.begin_s, "end_s": e.end_s,
         "tMinTTC": _num(e.min_ttc.time_s), "xMinTTC": _num(e.min_ttc.x_m), "yMinTTC": _num(e.min_ttc.y_m),
-        "TTC": _num(e.min_ttc.value), "tPET": _num(e.pet.time_s), "PET": _num(e.pet.value),
+        "TTC": _num(e.min_ttc.value),
+        "tMinTTC2D": _num(e.min_ttc_2d.time_s), "TTC2D": _num(e.min_ttc_2d.value), "tPET": _num(e.pet.time_s), "PET": _num(e.pet.value),
         "MaxDRAC": _num(e.max_drac.value),
         "MaxS": e.max_speed_mps, "DeltaS": e.delta_speed_mps, "DR": e.initial_decel_mps2,
         "MaxD": e.max_decel_mps2, "MaxDeltaV": e.max_delta_v_mps,
-        "ConflictAngle": e.conflict_angle_deg, "ConflictType": ssam_conflict_type(e.conflict_angle_deg).item(),
+        "ConflictAngle": e.conflict_angle_deg, "ConflictType": event_conflict_type(e),
         "FirstX": e.first_xy_m[0], "FirstY": e.first_xy_m[1], "LastX": e.last_xy_m[0], "LastY": e.last_xy_m[1],
         "encounter_type": e.min_ttc.type_code, "speed_min_ttc_mps": _num(e.min_ttc.speed_mps),
         "edge": e.edge, "lane": e.lane, "lane_pos_m": e.lane_pos_m, "z_m": e.z_m,

@@ -17,21 +17,21 @@ def obs(t, host="a", amb="b", ttc=2.0, p=(0.6, 0.2), drac=1.0, heading_amb=0.0, 
         host_accel_mps2=accel, host_size_m=np.array([4.5, 1.8]), amb_size_m=np.array([4.5, 1.8]),
         edge="e", lane="e_0", lane_pos_m=x, ambient_ahead=ahead, ttc_s=ttc, drac_mps2=drac, pet_s=math.nan,
         behaviours=("average", "traditional"), hfttc_s=np.array([[1.5, np.inf], [2.5, 4.0]]),
-        prob=np.array([[0.6, 0.4], [0.5, 0.5]]), p_threshold=np.array(p))
+        prob=np.array([[0.6, 0.4], [0.5, 0.5]]), p_threshold=np.array(p), amb_lane="e_0")
 
 
 def test_both_views_of_a_pair_make_one_event():
     tr = EventTracker(merge_gap_s=1.0)
     tr.observe(obs(10.0, ttc=2.5))
     tr.observe(obs(10.0, host="b", amb="a", ttc=2.4, p=(0.3, 0.1)))
-    tr.observe(obs(10.5, ttc=1.8, drac=2.0, x=10.0))
-    tr.observe(obs(11.0, ttc=2.2, p=(0.9, 0.0), drac=1.5, x=20.0, accel=-3.0))
+    tr.observe(obs(10.5, ttc=1.8, drac=4.0, x=10.0))
+    tr.observe(obs(11.0, ttc=2.2, p=(0.9, 0.0), drac=3.5, x=20.0, accel=-3.0))
     assert len(tr) == 1
     (ev,) = tr.close_all()
     assert (ev.begin_s, ev.end_s) == (10.0, 11.0)
     assert (ev.ego, ev.foe) == ("a", "b")  # host at the most critical step (p = 0.9 at 11.0 s)
     assert ev.min_ttc.value == 1.8 and ev.min_ttc.time_s == 10.5 and ev.min_ttc.x_m == 10.0
-    assert ev.max_drac.value == 2.0 and ev.max_drac.time_s == 10.5
+    assert ev.max_drac.value == 4.0 and ev.max_drac.time_s == 10.5
     assert ev.max_p_conflict == pytest.approx(0.45)  # the rule's mean over behaviours of (0.9, 0.0) at 11.0 s
     assert ev.distributions[0].time_s == 11.0
     assert ev.min_hfttc_s == {"average": 1.5, "traditional": 2.5}
@@ -52,12 +52,27 @@ def test_a_gap_longer_than_merge_gap_splits_events():
     assert len(tr.close_stale(12.0, gone={"b"})) == 1  # a vehicle that left closes its events
 
 
-@pytest.mark.parametrize("angle,ahead,code", [
-    (10, True, EncounterType.FOLLOWING_FOLLOWER), (10, False, EncounterType.FOLLOWING_LEADER),
-    (45, True, EncounterType.MERGING_FOLLOWER), (90, False, EncounterType.CROSSING_LEADER),
+@pytest.mark.parametrize("kind,ahead,code", [
+    ("rear-end", True, EncounterType.FOLLOWING_FOLLOWER), ("rear-end", False, EncounterType.FOLLOWING_LEADER),
+    ("lane-change", True, EncounterType.MERGING_FOLLOWER), ("crossing", False, EncounterType.CROSSING_LEADER),
 ])
-def test_encounter_codes(angle, ahead, code):
-    assert encounter_code(angle, ahead) == code
+def test_encounter_codes(kind, ahead, code):
+    assert encounter_code(kind, ahead) == code
+
+
+@pytest.mark.parametrize("heading,lane,following,kind", [
+    (0.0, "e_0", False, "rear-end"),  # same lane, parallel
+    (0.0, "e_1", False, "lane-change"),  # adjacent lanes side by side: SSAM's angle rule says rear-end
+    (0.0, "e_1", True, "rear-end"),  # the other lane's vehicle is the leader along the lanes (a merge done)
+    (math.radians(50), "e_0", False, "lane-change"),
+    (math.radians(90), "f_0", False, "crossing"),
+])
+def test_conflict_type_by_lanes_and_headings(heading, lane, following, kind):
+    from dataclasses import replace
+
+    from sumo_ai2.analysis.events import conflict_type
+
+    assert conflict_type(replace(obs(0.0, heading_amb=heading), amb_lane=lane, following=following)) == kind
 
 
 def test_critical_pairs_keep_one_snapshot_per_pair():
@@ -86,8 +101,8 @@ def test_extremes_seen_from_the_foe_are_written_from_the_ego():
 
 
 def test_each_event_records_which_definition_flagged_it():
-    """Two pairs: one flagged by P(HF-TTC) only, one by the constant-velocity TTC only (SSAM's set); a third
-    by both over two steps."""
+    """Two pairs: one flagged by P(HF-TTC) only, one by the lane TTC only (SUMO's device set); a third by both
+    over two steps. A pair past no threshold makes no event."""
     from sumo_ai2.analysis.events import EventTracker
 
     tr = EventTracker(merge_gap_s=1.0, p_level=0.5, ttc_threshold_s=3.0)
@@ -95,5 +110,6 @@ def test_each_event_records_which_definition_flagged_it():
     tr.observe(obs(0.0, "c", "d", p=(0.1, 0.2), ttc=2.0))
     tr.observe(obs(0.0, "e", "f", p=(0.9, 0.5), ttc=9.0))
     tr.observe(obs(0.5, "e", "f", p=(0.2, 0.0), ttc=2.5))
+    tr.observe(obs(0.5, "g", "h", p=(0.2, 0.0), ttc=3.5, drac=2.0))
     got = {(e.ego, e.foe) if e.ego < e.foe else (e.foe, e.ego): e.criterion for e in tr.close_all()}
-    assert got == {("a", "b"): "hfttc", ("c", "d"): "classic_ttc", ("e", "f"): "both"}
+    assert got == {("a", "b"): "hfttc", ("c", "d"): "classic", ("e", "f"): "both"}

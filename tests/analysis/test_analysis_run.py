@@ -88,6 +88,9 @@ def test_traditional_ttc_agrees_with_sumo_on_following_conflicts(incident_run):
     comparison = json.loads((incident_run / "summary.json").read_text())["extra"]["sumo_ssm_comparison"]
     assert comparison["matched"] >= 1
     assert comparison["median_abs_diff_s"] < 0.05  # the same quantity at the same time
+    # both evaluate every 0.1 s step with SUMO's leader: the encounter minima agree as well
+    assert comparison["min_matched"] == comparison["our_following_conflicts"] >= 1
+    assert comparison["median_abs_min_diff_s"] < 0.01
     assert "Agreement with SUMO" in (incident_run / "report.html").read_text()
 
 
