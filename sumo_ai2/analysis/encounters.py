@@ -19,8 +19,8 @@ Measures at each step, each reported only where it passes its threshold (as the 
   range. Reported (``minTTC2D``) when < ``ttc_threshold_s`` but it does **not** make a conflict by itself:
   extrapolating a lane-keeping sway along the heading crosses into the next lane (issue 18's incident
   measurement: 51 of 53 such adjacent-lane pairs never entered each other's lane);
-- **PET** (measured, as SUMO's and SSAM's PET): for pairs whose headings differ by more than 30 degrees at some
-  step (crossing paths), the recorded centre paths of the encounter are kept and, when it ends, PET is computed
+- **PET** (measured, as SUMO's and SSAM's PET): for pairs whose headings differ by 30 to 150 degrees at some
+  step (crossing paths; oncoming traffic runs on parallel paths), the recorded centre paths of the encounter are kept and, when it ends, PET is computed
   on them (:func:`~sumo_ai2.safety.pet_from_paths`: the second vehicle's front reaching the first crossing
   point of the two paths minus the first vehicle's rear leaving it); conflict while < ``pet_threshold_s``.
   Converging lanes at smaller angles (on-ramp merges) are covered by the lane TTC once the vehicles share a
@@ -44,7 +44,9 @@ from sumo_ai2.safety import drac, pet_from_paths, ttc_1d, ttc_rectangles
 
 DT_S = 0.1
 CROSSING_MIN_DEG = 30.0
-"""Pairs whose headings differ by more than this at some step keep their paths for the measured PET."""
+CROSSING_MAX_DEG = 150.0
+"""Pairs whose headings differ by more than ``CROSSING_MIN_DEG`` and less than this at some step keep their paths
+for the measured PET (near-opposite headings are oncoming traffic on parallel paths)."""
 
 _SHIFT = np.int64(1 << 32)
 
@@ -139,9 +141,15 @@ class ClassicMonitor:
         vel = speed[:, None] * np.column_stack([np.cos(heading), np.sin(heading)])
         size = np.column_stack([frame.length_m, frame.width_m])
         i, j = pairs[:, 0], pairs[:, 1]
-        ttc2 = ttc_rectangles(xyz[i, :2], heading[i], vel[i], size[i], xyz[j, :2], heading[j], vel[j], size[j])
-        ttc2_of = {(int(a), int(b)): float(v) for a, b, v in zip(i[ttc2 < np.inf], j[ttc2 < np.inf],
-                                                                   ttc2[ttc2 < np.inf])}
+        # 2-D TTC only where it can be finite: centres closing, or boxes within reach of touching now
+        rel = xyz[j, :2] - xyz[i, :2]
+        reach = 0.5 * (np.hypot(size[i, 0], size[i, 1]) + np.hypot(size[j, 0], size[j, 1]))
+        live = (np.einsum("ij,ij->i", rel, vel[j] - vel[i]) < 0) | (np.einsum("ij,ij->i", rel, rel) <= reach**2)
+        ci, cj = i[live], j[live]
+        ttc2 = ttc_rectangles(xyz[ci, :2], heading[ci], vel[ci], size[ci], xyz[cj, :2], heading[cj], vel[cj],
+                              size[cj])
+        fin = ttc2 < np.inf
+        ttc2_of = {(int(a), int(b)): float(v) for a, b, v in zip(ci[fin], cj[fin], ttc2[fin])}
         dv = speed[fol] - speed[lead]
         lane_ttc = ttc_1d(gap_m[fol], dv)
         lane_drac = np.where(gap_m[fol] > 0, drac(gap_m[fol], dv), np.where(dv > 0, np.inf, 0.0))
@@ -179,7 +187,7 @@ class ClassicMonitor:
         ui, uj = uid[i], uid[j]
         keys = np.minimum(ui, uj) * _SHIFT + np.maximum(ui, uj)
         runs = self._runs
-        crossing = angle > CROSSING_MIN_DEG
+        crossing = (angle > CROSSING_MIN_DEG) & (angle < CROSSING_MAX_DEG)
         known = np.fromiter((k in runs for k in keys.tolist()), bool, keys.size) if runs else np.zeros(keys.size, bool)
         xyz, h, v = frame.xyz_m, frame.heading_rad, frame.speed_mps
         for k in np.nonzero(crossing | known)[0]:
@@ -201,7 +209,8 @@ class ClassicMonitor:
     def ended(self, now_s: float, gone=frozenset()) -> list[PairObservation]:
         """PET observations (< ``pet_threshold_s``) of the crossing encounters that have ended by ``now_s``."""
         out = []
-        for key in self._stale(now_s, gone):
+        self._ended = (now_s, frozenset(gone), self._stale(now_s, gone))
+        for key in self._ended[2]:
             for run in self._runs.get(key, ()):
                 obs = self._pet(key, run)
                 if obs is not None:
@@ -210,7 +219,10 @@ class ClassicMonitor:
 
     def prune(self, now_s: float, gone=frozenset()) -> None:
         """Forget the encounters that have ended and the vehicles that left."""
-        for key in self._stale(now_s, gone):
+        cached = getattr(self, "_ended", None)
+        stale = cached[2] if cached and cached[:2] == (now_s, frozenset(gone)) else self._stale(now_s, gone)
+        self._ended = None
+        for key in stale:
             for d in (self._begin, self._last, self._runs):
                 d.pop(key, None)
         for vid in gone:
