@@ -47,7 +47,8 @@ def run(args: argparse.Namespace) -> int:
 
     predictor = Predictor.load(scenario.analysis.checkpoint, num_threads=scenario.analysis.num_threads)
     with run_dir(args.out, prefix=scenario.name, overwrite=args.overwrite) as work:
-        bar = tqdm(total=scenario.analysis.warmup_s + scenario.duration_s, unit="sim s", disable=args.no_progress, file=sys.stderr,
+        total = None if scenario.auto_warmup else scenario.analysis.warmup_s + scenario.duration_s
+        bar = tqdm(total=total, unit="sim s", disable=args.no_progress, file=sys.stderr,
                    bar_format="{l_bar}{bar}| {n:.1f}/{total:.0f} sim s [{elapsed}<{remaining}]")
 
         def progress(t: float) -> None:

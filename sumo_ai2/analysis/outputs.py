@@ -43,6 +43,9 @@ class RunOutputs:
                  "conflicts_by_criterion": self.by_criterion(), **self.extra}
         if state.interrupted:
             extra["stopped"] = state.interrupted
+        if self.scenario.auto_warmup:
+            extra["warmup"] = {"chosen_s": getattr(state, "warmup_s", None), "rule": "automatic: the vehicle "
+                               "count grew by at most 2 % over 60 s (bounded at 900 s)"}
         return RunSummary(scenario=self.scenario.name, seed=self.scenario.seed, versions=collect_versions(),
                           simulated_s=state.simulated_s, wall_s=wall_s, vehicles=len(state.vehicles),
                           analysis_steps=state.analysis_steps, conflicts=state.conflicts, complete=complete,

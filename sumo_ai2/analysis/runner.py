@@ -11,6 +11,7 @@ XML and Parquet) and keeps ``complete: false``.
 
 from __future__ import annotations
 
+import sys
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -35,10 +36,26 @@ from sumo_ai2.sim.leaders import LeaderReader
 from sumo_ai2.sim.history import HistoryBuffer, HistoryField
 from sumo_ai2.sim.session import SumoSession
 from sumo_ai2.sim.state import FramePuller
+from sumo_ai2.sim.sumocfg import read_sumocfg
+
+WARMUP_MIN_S, WARMUP_MAX_S, WARMUP_GROWTH = 60.0, 900.0, 0.02
 
 HISTORY_STEPS = 30
 MIN_HISTORY_STEPS = 5
 """Hosts need this many buffered samples (0.5 s) before they are analysed."""
+
+
+def warmup_done(counts: dict[int, int], t: float, vehicles: int) -> bool:
+    """The automatic warm-up's rule (a bare ``.sumocfg`` without ``warmup_s``): every 10 s of simulated time the
+    vehicle count is noted; the warm-up ends at the first such time t >= 60 s at which the network holds
+    vehicles and at most 2 % more than 60 s before (the count stopped growing), and at 900 s at the latest."""
+    if abs(t / 10.0 - round(t / 10.0)) > 1e-6:
+        return t >= WARMUP_MAX_S
+    counts[int(round(t))] = vehicles
+    before = counts.get(int(round(t)) - 60)
+    if t >= WARMUP_MAX_S:
+        return True
+    return t >= WARMUP_MIN_S and before is not None and vehicles > 0 and vehicles <= (1 + WARMUP_GROWTH) * before
 
 
 @dataclass
@@ -50,6 +67,7 @@ class RunState:
     conflicts: int = 0
     vehicles: set = field(default_factory=set)
     interrupted: str | None = None
+    warmup_s: float | None = None
 
 
 class _Critical:
@@ -127,9 +145,14 @@ def _loop(session, scenario, cfg, grade_map, predictor, selector, tracker, outpu
     leaders = LeaderReader(cfg.ssm_range_m)
     monitor = tracker.encounters
     every = max(1, int(round(cfg.interval_s / DT_S)))
-    n_steps = int(round((cfg.warmup_s + scenario.duration_s) / DT_S))
+    duration_steps = int(round(scenario.duration_s / DT_S))
+    warmup_s = None if scenario.auto_warmup else cfg.warmup_s
+    n_steps = None if warmup_s is None else int(round(warmup_s / DT_S)) + duration_steps
+    counts: dict[int, int] = {}  # vehicles every 10 s of the warm-up (auto warm-up)
     previous: set[str] = set()
-    for _ in range(n_steps):
+    k = 0
+    while n_steps is None or k < n_steps:
+        k += 1
         stop.check()  # a Ctrl-C stops here, between steps, never inside SUMO, torch or a file write
         t = session.step()
         frame = puller()
@@ -137,7 +160,15 @@ def _loop(session, scenario, cfg, grade_map, predictor, selector, tracker, outpu
         state.simulated_s = t
         if progress is not None:
             progress(t)
-        if t < cfg.warmup_s - 1e-9:
+        if warmup_s is None:
+            if warmup_done(counts, t, len(frame.ids)):
+                warmup_s, n_steps = t, k - 1 + duration_steps
+                state.warmup_s = t
+                print(f"warm-up: {t:.0f} s chosen ({len(frame.ids)} vehicles; the count stopped growing"
+                      f"{' or the bound was reached' if t >= WARMUP_MAX_S else ''})", file=sys.stderr)
+            else:
+                continue
+        if t < warmup_s - 1e-9:
             continue
         ids = set(frame.ids)
         state.vehicles.update(ids)
@@ -154,6 +185,19 @@ def _loop(session, scenario, cfg, grade_map, predictor, selector, tracker, outpu
             previous = ids
         if session.min_expected_vehicles <= 0 and not frame.ids and t > 1.0:
             break
+
+
+def _adapted(scenario: Scenario, settings) -> dict:
+    """What the run took from, and changed in, the user's configuration (summary.json ``extra``)."""
+    doc = {"seed": scenario.seed, "seed_source": scenario.seed_source,
+           "outputs_redirected": [o for o, _ in settings.outputs if o != "output-prefix"]}
+    if settings.step_length_s is not None and abs(settings.step_length_s - DT_S) > 1e-9:
+        doc["step_length_s_configured"] = settings.step_length_s
+        print(f"{scenario.sumocfg}: step-length {settings.step_length_s} s replaced by {DT_S} s (the analysis "
+              "needs 10 Hz histories)", file=sys.stderr)
+    if settings.random_seed:
+        doc["random_seed_replaced"] = True
+    return doc
 
 
 def run_scenario(scenario: Scenario, out_dir: Path, predictor, progress=None,
@@ -173,6 +217,8 @@ def run_scenario(scenario: Scenario, out_dir: Path, predictor, progress=None,
     extra = ssm_device_args(sumo_ssm_file, cfg) if sumo_ssm_file is not None else ()
     if scenario.scale != 1.0:
         extra = (*extra, "--scale", repr(scenario.scale))
+    settings = read_sumocfg(scenario.sumocfg)
+    extra = (*settings.redirected_outputs(Path(out_dir)), *extra)  # SUMO's own outputs land in the run folder
     session = SumoSession(sumocfg=scenario.sumocfg, seed=scenario.seed, step_length_s=DT_S, extra_args=extra)
     outputs = RunOutputs(out_dir, scenario, cfg)
     monitor = ClassicMonitor(cfg.ssm_range_m, cfg.dz_max_m, cfg.ttc_threshold_s, cfg.drac_threshold_mps2,
@@ -185,6 +231,7 @@ def run_scenario(scenario: Scenario, out_dir: Path, predictor, progress=None,
     with StopRequest() as stop, session:  # a SUMO input error raises here, before any output file exists
         grade_map = GradeMap(session.net_file)
         outputs.set_network(session.net_file)
+        outputs.extra["sumo_configuration"] = _adapted(scenario, settings)
         outputs.open(state)
         try:
             _loop(session, scenario, cfg, grade_map, predictor, selector, tracker, outputs, critical, state,

@@ -48,6 +48,10 @@ class Scenario:
         scale: demand factor, SUMO's ``--scale`` (vehicles are dropped or duplicated at random; default 1).
         analysis: the analysis parameters.
         source: the TOML file it came from (None for a bare .sumocfg).
+        auto_warmup: choose the warm-up from the run (:func:`~sumo_ai2.analysis.runner.warmup_done`) instead of
+            ``analysis.warmup_s``: the default for a bare ``.sumocfg`` unless ``warmup_s`` is set.
+        seed_source: where ``seed`` came from: "scenario" (a TOML file or ``--seed``), "configuration" (the
+            ``.sumocfg``'s own ``<seed>``) or "default" (42).
     """
 
     name: str
@@ -57,6 +61,8 @@ class Scenario:
     scale: float = 1.0
     analysis: AnalysisConfig = dataclasses.field(default_factory=AnalysisConfig)
     source: Path | None = None
+    auto_warmup: bool = False
+    seed_source: str = "scenario"
 
 
 _SCENARIO_KEYS = {"name": str, "sumocfg": str, "duration_s": float, "seed": int, "scale": float}
@@ -185,10 +191,7 @@ def load_scenario(spec: str | None, overrides: list[str] = ()) -> Scenario:
     spec = spec or "default"
     path = Path(spec)
     if path.suffix == ".sumocfg":
-        if not path.is_file():
-            raise UserError(f"{spec}: SUMO configuration not found")
-        data = apply_overrides({"scenario": {"sumocfg": str(path.resolve()), "name": path.stem}}, list(overrides))
-        return scenario_from_table(data, spec, path.resolve().parent, path.stem)
+        return _bare_sumocfg(path, list(overrides))
     if path.suffix != ".toml":
         path = analyzer_dir() / f"{spec}.toml"
         if not path.is_file():
@@ -200,3 +203,28 @@ def load_scenario(spec: str | None, overrides: list[str] = ()) -> Scenario:
     data = apply_overrides(data, list(overrides))
     scenario = scenario_from_table(data, str(path), path.resolve().parent, path.stem)
     return dataclasses.replace(scenario, source=path.resolve())
+
+
+#: ``.sumocfg`` stems too generic to name a scenario: the folder's name is used instead.
+GENERIC_STEMS = frozenset({"run", "sim", "simulation", "scenario", "config", "sumo", "osm", "main", "test"})
+
+
+def _bare_sumocfg(path: Path, overrides: list[str]) -> Scenario:
+    """A user's ``.sumocfg`` with its own seed (unless ``--seed``), a warm-up chosen from the run (unless
+    ``warmup_s`` is set) and its folder's name when the file's is generic (``run.sumocfg``)."""
+    from sumo_ai2.sim.sumocfg import read_sumocfg
+
+    if not path.is_file():
+        raise UserError(f"{path}: SUMO configuration not found")
+    name = path.resolve().parent.name if path.stem.lower() in GENERIC_STEMS else path.stem
+    settings = read_sumocfg(path)
+    table: dict = {"scenario": {"sumocfg": str(path.resolve()), "name": name}}
+    source = "default"
+    if settings.seed is not None:
+        table["scenario"]["seed"], source = settings.seed, "configuration"
+    data = apply_overrides(table, overrides)
+    if any(o.split("=", 1)[0].strip() in ("scenario.seed", "seed") for o in overrides):
+        source = "scenario"  # --seed
+    scenario = scenario_from_table(data, str(path), path.resolve().parent, name)
+    auto = "warmup_s" not in data.get("analysis", {})
+    return dataclasses.replace(scenario, auto_warmup=auto, seed_source=source)

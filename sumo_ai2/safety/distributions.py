@@ -61,9 +61,10 @@ def pmf(values, prob, edges) -> np.ndarray:
 
 
 def p_conflict(ttc_s, prob, horizon_s: float) -> np.ndarray:
-    """P(HF-TTC <= horizon) = sum of the probabilities of breaching modes (...)."""
+    """P(HF-TTC <= horizon) = sum of the probabilities of breaching modes (...). A mode without a breach
+    (HF-TTC inf) never counts, also for ``horizon_s = inf`` (then: P(any breach within the extended horizon))."""
     ttc, p = _checked(ttc_s, prob)
-    return (p * (ttc <= horizon_s)).sum(axis=-1)
+    return (p * ((ttc <= horizon_s) & np.isfinite(ttc))).sum(axis=-1)
 
 
 def atoms(values, prob):

@@ -103,7 +103,10 @@ def test_same_seed_same_outputs(tmp_path):
         outs.append(out)
     for name in ("hfttc.parquet", "conflicts.parquet", "network.parquet"):
         pd.testing.assert_frame_equal(pd.read_parquet(outs[0] / name), pd.read_parquet(outs[1] / name))
-    assert len(pd.read_parquet(outs[0] / "hfttc.parquet")) > 0
+    h = pd.read_parquet(outs[0] / "hfttc.parquet")
+    assert len(h) > 0
+    # write_distributions = "breach" (default): only pairs with a mode that breaches (a finite HF-TTC)
+    assert h.groupby(["time_s", "host", "ambient"])["hfttc_s"].apply(lambda v: np.isfinite(v).any()).all()
     assert not (outs[1] / "ssm.xml").exists()
     assert (outs[0] / "ssm.xml").read_bytes() == gzip.decompress((outs[1] / "ssm.xml.gz").read_bytes())
 

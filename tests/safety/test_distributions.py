@@ -23,6 +23,7 @@ def test_pmf_bins_and_p_conflict():
     np.testing.assert_allclose(pmf(TTC, P, [0.0, 1.0, 2.0, 3.0, 4.0]), [0.0, 0.3, 0.0, 0.3])
     assert p_conflict(TTC, P, 5.0) == pytest.approx(0.6)
     assert p_conflict(TTC, P, 2.0) == pytest.approx(0.3)
+    assert p_conflict(TTC, P, np.inf) == pytest.approx(0.6)  # the mode without a breach (0.4) never counts
 
 
 def test_atoms_merge_equal_values():
