@@ -25,6 +25,9 @@ def add_arguments(parser) -> None:
     parser.add_argument("--horizon", type=float, default=3.0, metavar="S",
                         help="a near-miss is a breach of the envelope within S seconds (default 3)")
     parser.add_argument("--plot", metavar="FILE.png", help="also write the reliability diagram")
+    parser.add_argument("--card", metavar="FILE", help="also add this validation to a checkpoint's validation "
+                        "card (e.g. sumo_ai2/checkpoints/highway.validation.json; shown in report.html)")
+    parser.add_argument("--card-label", metavar="TEXT", help="the card entry's label (default: --data)")
     parser.add_argument("--out", required=True, help="validation JSON file to write")
 
 
@@ -53,6 +56,10 @@ def run(args) -> int:
         rel = {k: doc["reliability"][k] for k in ("rule", "traditional") if k in doc["reliability"]}
         atomic_write_bytes(Path(args.plot), plot_reliability(rel))
     write_json(args.out, doc)
+    if args.card:
+        from sumo_ai2.predict.model_card import add_to_card
+
+        add_to_card(Path(args.card), str(rec.checkpoint), doc, args.card_label or args.data)
     for name, s in doc["scores"].items():
         auc, p80, p50 = s["auc"], s["precision_at_recall_0.8"], s["precision_at_recall_0.5"]
         extra = "" if s["ece"] is None else f", Brier {s['brier']:.4f}, ECE {s['ece']:.3f}"

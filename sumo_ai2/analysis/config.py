@@ -39,6 +39,9 @@ class AnalysisConfig:
             before are not counted) [s] (default 0).
         radius_m: ambient vehicles within this distance of the host are analysed [m] (default 60).
         max_ambient: at most this many nearest ambient vehicles per host (default 8).
+        candidates: which vehicles within ``radius_m`` can be ambient vehicles: "network" (default: only those
+            whose edges are related in the road network, :mod:`sumo_ai2.sim.candidates`: not the opposite
+            carriageway) or "radius" (every vehicle on the host's level).
         behaviours: host behaviour hypotheses (default self_prediction and traditional: the dynamics-based
             behaviours whose plans beat constant velocity on both NGSIM and simulated recordings, plus the
             constant-velocity baseline; ``sumo-ai2 host-plans``). Any of :class:`~sumo_ai2.dynamics.Behaviour`:
@@ -76,6 +79,7 @@ class AnalysisConfig:
     warmup_s: float = _f(0.0, 0.0, 86400.0, "simulated time before the first analysis step [s]")
     radius_m: float = _f(60.0, 1.0, 500.0, "ambient vehicles within this distance [m]")
     max_ambient: int = _f(8, 1, 64, "nearest ambient vehicles per host")
+    candidates: str = _f("network", doc='"network" or "radius"')
     behaviours: tuple[str, ...] = _f(("self_prediction", "traditional"),
                                      doc="host behaviour hypotheses")
     extension_s: float = _f(2.0, 0.0, 10.0, "beyond-horizon extension of the modes [s]")
@@ -105,6 +109,8 @@ class AnalysisConfig:
             raise ValueError(f"behaviours must be a non-empty list without repeats, got {list(self.behaviours)}")
         for b in self.behaviours:
             Behaviour(b)  # ValueError names the bad value; the scenario loader turns it into a UserError
+        if self.candidates not in ("network", "radius"):
+            raise ValueError(f"candidates must be 'network' or 'radius', got {self.candidates!r}")
         if self.write_distributions not in ("breach", "all"):
             raise ValueError(f"write_distributions must be 'breach' or 'all', got {self.write_distributions!r}")
 

@@ -36,11 +36,16 @@ class LiveScenes:
 
 
 def nearest_on_level(xyz_m: np.ndarray, hosts: np.ndarray, radius_m: float, dz_max_m: float,
-                     max_ambient: int) -> np.ndarray:
-    """(S, 1 + max_ambient) vehicle indices: the host, then its nearest same-level neighbours (-1 padded)."""
+                     max_ambient: int, can_meet=None) -> np.ndarray:
+    """(S, 1 + max_ambient) vehicle indices: the host, then its nearest same-level neighbours (-1 padded).
+
+    ``can_meet(host_rows (P,), other_rows (P,)) -> (P,) bool`` (frame rows), when given, drops the pairs that
+    cannot meet (:class:`~sumo_ai2.sim.candidates.EdgeRelations`) before the nearest are chosen."""
     nb = neighbours_within(xyz_m, hosts, radius_m)
     query = np.repeat(np.arange(len(hosts)), np.diff(nb.indptr))
     keep = np.abs(nb.dz_m) <= dz_max_m
+    if can_meet is not None and keep.any():
+        keep[keep] = can_meet(np.asarray(hosts)[query[keep]], nb.indices[keep])
     query, other, dist = query[keep], nb.indices[keep], nb.distance_m[keep]
     order = np.lexsort((dist, query))
     query, other = query[order], other[order]

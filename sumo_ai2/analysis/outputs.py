@@ -10,6 +10,9 @@ from __future__ import annotations
 import dataclasses
 from pathlib import Path
 
+from sumo_ai2.errors import UserError
+from sumo_ai2.predict.checkpoint import resolve
+from sumo_ai2.predict.model_card import card_path, load_card
 from sumo_ai2.report.hfttc_parquet import HfttcParquetWriter
 from sumo_ai2.report.html_report import write_report
 from sumo_ai2.report.network_stats import NetworkStats, NetworkStatsConfig
@@ -75,6 +78,13 @@ class RunOutputs:
         self.network.add_conflicts(events)
         return len(events)
 
+    def _card(self) -> dict | None:
+        """The validation card of the run's checkpoint (None when it has none or it cannot be read)."""
+        try:
+            return load_card(card_path(resolve(self.cfg.checkpoint)))
+        except UserError:
+            return None
+
     def close(self, state, wall_s: float, snapshots, complete: bool) -> None:
         """Close the streams, write the tables, the report and the final summary."""
         self.ssm.close(interrupted=None if complete else KeyboardInterrupt())
@@ -84,5 +94,5 @@ class RunOutputs:
         write_parquet(self.dir / "network.parquet", network, NETWORK_FORMAT)
         summary = self.summary(state, wall_s, complete)
         write_report(self.dir / "report.html", summary, conflicts, network, self.network.timeline_frame(),
-                     self._lanes, snapshots)
+                     self._lanes, snapshots, validation_card=self._card())
         write_summary(self.dir / "summary.json", summary)

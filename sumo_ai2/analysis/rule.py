@@ -7,8 +7,9 @@ an equal-weight mixture over the host behaviour hypotheses; a pair is in conflic
 NGSIM and two held-out SUMO recordings the mixture ranks pairs as well as the maximum over behaviours (the
 earlier rule: the same ROC AUC to 0.001) and is better calibrated and more precise (Brier 0.0047 against
 0.0089 on NGSIM; precision at recall 0.8 0.95 against 0.60 on the default demand), since the maximum lets the
-worst hypothesis decide. The constant-velocity TTC is not part of it: it makes its own, SSAM-comparable
-conflict set (``ConflictEvent.criterion``).
+worst hypothesis decide. The classic measures are not part of it: evaluated every simulation step, they make
+their own, SUMO-device-comparable conflict set (:mod:`~sumo_ai2.analysis.encounters`,
+``ConflictEvent.criterion``).
 """
 
 from __future__ import annotations

@@ -24,8 +24,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from sumo_ai2.dynamics import Behaviour, LaneReference, extend_modes, plan_hosts
+from sumo_ai2.dynamics import Behaviour, LaneReference, plan_hosts
+from sumo_ai2.dynamics.extend import extension
 from sumo_ai2.safety import default_thresholds, hf_ttc, p_conflict, ttc_rectangles
+from sumo_ai2.safety.hfttc import hf_ttc_rows
 
 DT_S = 0.1
 FUTURE_STEPS = 50
@@ -136,8 +138,10 @@ def _extend_breaches(ttc, host_path, modes, r_long, r_lat, n_ext: int, valid: np
 
         min((|v_h| + |v_a|) t + 5 t^2,  |v_a - v_h| t + 10.82 t^2)      (+ 0.5 m/s of slack on the speeds)
 
-    The others cannot breach, so they keep inf without being integrated. ``valid`` (S, N) marks real ambient
-    slots (not the host, not padding).
+    The others cannot breach, so they keep inf without being integrated. Only the pair-modes to extend are
+    gathered and extended (:func:`~sumo_ai2.dynamics.extend.extension`), and only the extension is scanned
+    (:func:`~sumo_ai2.safety.hfttc.hf_ttc_rows`). ``valid`` (S, N) marks real ambient slots (not the host, not
+    padding).
     """
     t_ext = n_ext * DT_S
     t_end = modes.shape[-2] - 1
@@ -151,13 +155,13 @@ def _extend_breaches(ttc, host_path, modes, r_long, r_lat, n_ext: int, valid: np
     reach = np.minimum(reach_abs, reach_rel)
     gap = np.linalg.norm(modes[..., -1, :] - end_host, axis=-1)
     near = np.isinf(ttc) & (gap - reach < (r_long + r_lat)[:, None, :, None]) & valid[:, None, :, None]
-    rows = np.nonzero(near.any(axis=(1, 2, 3)))[0]  # scenes with a pair-mode to extend
-    if not rows.size:
+    idx = np.nonzero(near)  # (s, b, n, m) of the pair-modes to extend
+    if not idx[0].size:
         return
-    # Whole scenes, not gathered pair-modes: the host frame's cos/sin are then computed once per host path.
-    extended = extend_modes(modes[rows], DT_S, n_ext)  # (R, B, N, M, 51 + E, 2)
-    ttc_ext = hf_ttc(host_path[rows][:, :, None], extended, DT_S, r_long[rows][:, None, :, None],
-                     r_lat[rows][:, None, :, None])
-    part = ttc[rows]
-    part[near[rows]] = ttc_ext[near[rows]]
-    ttc[rows] = part
+    s_, b_ = ttc.shape[:2]
+    last = modes[idx[0], idx[1], idx[2], idx[3], -3:]  # (K, 3, 2)
+    # only the extension is scanned: the horizon had no breach (the interval ending at its last sample included)
+    amb = np.concatenate([last[:, None, -1:], extension(last[:, None], DT_S, n_ext)], axis=2)[:, 0]  # (K, E+1, 2)
+    host_tail = host_path[:, :, t_end:t_end + n_ext + 1].reshape(s_ * b_, n_ext + 1, 3)
+    tail = hf_ttc_rows(host_tail, idx[0] * b_ + idx[1], amb, r_long[idx[0], idx[2]], r_lat[idx[0], idx[2]], DT_S)
+    ttc[idx] = t_end * DT_S + tail

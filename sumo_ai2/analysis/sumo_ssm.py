@@ -2,7 +2,7 @@
 
 The device is equipped on every vehicle with the same thresholds (TTC, DRAC, PET), a 50 m range and its
 per-step trajectories (``timeSpan``/``TTCSpan``). After the run, each of our conflict events whose minimum
-constant-velocity TTC is defined and of following type (SUMO encounter types 2 and 3) is matched with SUMO's
+lane TTC is defined and of following type (SUMO encounter types 2 and 3) is matched with SUMO's
 conflicts of the same vehicle pair (either view) whose time span contains our tMinTTC; SUMO's TTC **at that
 same time** (nearest step within 0.15 s, where defined) is compared with ours. Reported: counts, matches, and
 the median and median absolute difference (ours - SUMO's) [s]; also SUMO's following conflicts with a defined
@@ -58,7 +58,7 @@ def read_sumo_conflicts(path: Path) -> dict[tuple[str, str], list[dict]]:
 
 
 def compare_following(path: Path, events, tolerance_s: float = 0.15) -> dict:
-    """Agreement of our traditional TTC with SUMO's on following conflicts (see module docstring)."""
+    """Agreement of our lane TTC with SUMO's on following conflicts (see module docstring)."""
     if not Path(path).is_file():
         return {"error": f"{path}: SUMO wrote no SSM file"}
     sumo = read_sumo_conflicts(path)

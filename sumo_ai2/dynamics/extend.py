@@ -44,7 +44,15 @@ def extend_modes(modes_xy: np.ndarray, dt_s: float, n_extra: int, grade: GradeLi
         raise ValueError(f"modes_xy: need at least 2 samples per mode, got shape {xy.shape}")
     if n_extra <= 0:
         return xy.copy()
-    seg = np.diff(xy[..., -3:, :], axis=-2)  # (..., M, 2 or 1, 2)
+    return np.concatenate([xy, extension(xy[..., -3:, :], dt_s, n_extra, grade, limits)], axis=-2)
+
+
+def extension(last_xy: np.ndarray, dt_s: float, n_extra: int, grade: GradeLike = None,
+              limits: ControlLimits = DEFAULT_LIMITS) -> np.ndarray:
+    """The ``n_extra`` positions past the horizon end only (module docstring), from each mode's last two or
+    three positions ``last_xy`` (..., M, 2 or 3, 2) -> (..., M, n_extra, 2). :func:`extend_modes` appends
+    them; the analysis step extends only the pair-modes that need it from a gathered (K, 1, 3, 2) array."""
+    seg = np.diff(last_xy[..., -3:, :], axis=-2)  # (..., M, 2 or 1, 2)
     speed = np.linalg.norm(seg, axis=-1) / dt_s
     heading = np.arctan2(seg[..., 1], seg[..., 0])
     if seg.shape[-2] == 2:
@@ -56,14 +64,12 @@ def extend_modes(modes_xy: np.ndarray, dt_s: float, n_extra: int, grade: GradeLi
         omega = np.zeros(speed.shape[:-1])
     v_end = np.maximum(speed[..., -1] + 0.5 * accel * dt_s, 0.0)
     psi_end = heading[..., -1] + 0.5 * omega * dt_s
+    x0 = np.stack([last_xy[..., -1, 0], last_xy[..., -1, 1], psi_end, v_end], axis=-1)
     if grade is None:
-        x0 = np.stack([xy[..., -1, 0], xy[..., -1, 1], psi_end, v_end], axis=-1)
         u = clip_controls(np.stack([accel, omega], axis=-1), v_end, limits)
-        extra = constant_control_positions(x0, u, np.arange(1, n_extra + 1) * dt_s)
-        return np.concatenate([xy, extra], axis=-2)
+        return constant_control_positions(x0, u, np.arange(1, n_extra + 1) * dt_s)
     grade_fn = as_grade_fn(grade)
     accel_cmd = accel + G_MPS2 * np.sin(grade_fn(np.zeros_like(accel)))
     u = clip_controls(np.stack([accel_cmd, omega], axis=-1), v_end, limits)
-    x0 = np.stack([xy[..., -1, 0], xy[..., -1, 1], psi_end, v_end], axis=-1)
     states = rollout(x0, np.broadcast_to(u[..., None, :], u.shape[:-1] + (n_extra, 2)), dt_s, grade=grade)
-    return np.concatenate([xy, states[..., 1:, :2]], axis=-2)
+    return states[..., 1:, :2]

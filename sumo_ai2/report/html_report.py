@@ -1,6 +1,7 @@
 """``report.html``: one self-contained page (inline CSS, PNG images as base64 data URIs, no scripts, no URLs).
 
-Sections: run summary; SSAM-style summary (measures and counts by type and severity); network map with
+Sections: run summary; SSAM-style summary (measures and counts by type and severity); how far to trust
+P(conflict) (the checkpoint's validation card: scores and reliability on held-out data); network map with
 conflict locations and heat by edge; edges ranked by conflicts; vehicles and conflicts over time; the most
 critical conflicts; per critical pair the paper's plots (trajectories with modes, incidence matrix, HF-TTC
 and HF-ITTC PMF/CDF).
@@ -73,6 +74,34 @@ def _summary_section(summary: RunSummary) -> str:
     return out
 
 
+def _trust_section(card: dict | None) -> str:
+    """The checkpoint's validation card (:mod:`sumo_ai2.predict.model_card`): scores against realized near-misses
+    on held-out data, and the reliability diagram of the conflict rule's P(conflict)."""
+    if not card or not card.get("validations"):
+        return ("<h2>How far to trust P(conflict)</h2><p>This checkpoint has no validation card: nothing says how "
+                "its P(conflict) compares with what really happened (see <code>sumo-ai2 validate</code>).</p>")
+    rows = []
+    for v in card["validations"]:
+        sc = v["scores"]
+
+        def get(name, key):
+            return sc.get(name, {}).get(key)
+        rows.append({"held-out data": v["label"], "pairs": v["pairs"], "near-misses": v["positives"],
+                     "AUC rule": get("rule", "auc"), "AUC 2-D TTC": get("classic_ttc_2d", "auc"),
+                     "AUC lane TTC": get("lane_ttc", "auc"),
+                     "precision at recall 0.5, rule": get("rule", "precision_at_recall_0.5"),
+                     "... 2-D TTC": get("classic_ttc_2d", "precision_at_recall_0.5"),
+                     "ECE rule": get("rule", "ece")})
+    rel = {f"{k + 1}: {v['label'][:40]}": v["reliability"]["rule"] for k, v in enumerate(card["validations"])}
+    env = card["validations"][0]["near_miss"]
+    return (f"<h2>How far to trust P(conflict) (checkpoint {html.escape(str(card.get('checkpoint')))})</h2>"
+            "<p>Each held-out pair's score against what its recorded future did: a realized near-miss is a breach "
+            f"of the envelope (bumper gap under {env['margin_long_m']:g} m, boxes overlapping sideways) within "
+            f"{env['horizon_s']:g} s on the recorded paths (<code>sumo-ai2 validate</code>). AUC 0.5 is chance; "
+            "ECE is the expected calibration error of P(conflict) over 10 bins.</p>"
+            f"{_table(pd.DataFrame(rows))}" + img_tag(plots.plot_reliability(rel), "reliability diagram"))
+
+
 def _ssam_section(conflicts: pd.DataFrame) -> str:
     measures, counts = ssam_summary(conflicts)
     return ("<h2>Conflict summary (SSAM style)</h2><div class='grid'>"
@@ -125,6 +154,7 @@ def render_report(
     lanes: Sequence[plots.Lane] = (),
     snapshots: Sequence[CriticalPairSnapshot] = (),
     title: str | None = None,
+    validation_card: dict | None = None,
 ) -> str:
     """The report page as a string.
 
@@ -136,10 +166,11 @@ def render_report(
         lanes: ``(edge_id, lane_id, xy (K, 2))`` lane shapes for the map.
         snapshots: the most critical pairs, most critical first.
         title: page title (default: "sumo-ai2 report: <scenario>").
+        validation_card: the checkpoint's validation card (:mod:`sumo_ai2.predict.model_card`), or None.
     """
     title = title or f"sumo-ai2 report: {summary.scenario}"
     body = [f"<h1>{html.escape(title)}</h1><p>Generated {utc_now_iso()}.</p>", _summary_section(summary),
-            _ssam_section(conflicts), "<h2>Network</h2>"]
+            _ssam_section(conflicts), _trust_section(validation_card), "<h2>Network</h2>"]
     if lanes:
         body.append(img_tag(plots.plot_network_map(lanes, conflicts), "network map"))
     body.append(_edges_section(network))

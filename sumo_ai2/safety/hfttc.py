@@ -130,6 +130,37 @@ def _row_map(lead_of: tuple, lead: tuple) -> np.ndarray:
     return np.ascontiguousarray(np.broadcast_to(rows.reshape(pad + rows.shape), lead).reshape(-1))
 
 
+def _host_frames(host: np.ndarray) -> np.ndarray:
+    """(H, T, 4) [x, y, cos psi, sin psi] of host paths (..., T, 3), the leading dims flattened."""
+    frame = np.concatenate([host[..., :2], np.cos(host[..., 2:]), np.sin(host[..., 2:])], axis=-1)
+    return np.ascontiguousarray(frame.reshape(-1, host.shape[-2], 4))
+
+
+def hf_ttc_rows(host: np.ndarray, host_row: np.ndarray, ambient: np.ndarray, r_long_m, r_lat_m,
+                dt_s: float) -> np.ndarray:
+    """HF-TTC of P gathered pair-modes against shared host paths, on one level.
+
+    Args:
+        host: (H, T, 3) host paths [x_m, y_m, heading_rad]. host_row: (P,) int, the host path of each pair-mode.
+        ambient: (P, T, 2) ambient positions. r_long_m, r_lat_m: (P,) thresholds [m]. dt_s: spacing [s].
+
+    Returns:
+        (P,) HF-TTC [s] from the first sample (inf: no breach), as :func:`hf_ttc`.
+    """
+    host = check_array("host", host, trailing=(None, 3))
+    amb = check_array("ambient", ambient, trailing=(None, 2))
+    p, n_t = amb.shape[0], amb.shape[1]
+    if host.ndim != 3 or host.shape[1] != n_t:
+        raise ValueError(f"host: expected (H, {n_t}, 3), got {host.shape}")
+    rows = np.ascontiguousarray(np.asarray(host_row, dtype=np.int64).reshape(p))
+    r_long = np.ascontiguousarray(np.broadcast_to(np.asarray(r_long_m, float), (p,)).reshape(p, 1))
+    r_lat = np.ascontiguousarray(np.broadcast_to(np.asarray(r_lat_m, float), (p,)).reshape(p, 1))
+    out = np.empty((p, 1))
+    _first_breach(_host_frames(host), rows, np.ascontiguousarray(amb.reshape(p, 1, n_t, 2)), np.arange(p),
+                  r_long, r_lat, np.zeros((0, 0, 0), dtype=np.bool_), float(dt_s), out)
+    return out[:, 0]
+
+
 def hf_ttc(host: np.ndarray, ambient: np.ndarray, dt_s: float, r_long_m, r_lat_m,
            dz_m=None, dz_max_m: float = DEFAULT_DZ_MAX_M) -> np.ndarray:
     """HF-TTC of every host-ambient pair and mode.
@@ -158,8 +189,7 @@ def hf_ttc(host: np.ndarray, ambient: np.ndarray, dt_s: float, r_long_m, r_lat_m
     out_shape = broadcast_lead(("host/ambient", "r_long_m", "r_lat_m"), (lead + (n_m,), r_long.shape, r_lat.shape))
     lead = out_shape[:-1]
     # cos/sin once per host sample; broadcasting over ambient vehicles is done by row maps, not copies
-    frame = np.concatenate([host[..., :2], np.cos(host[..., 2:]), np.sin(host[..., 2:])], axis=-1)
-    frame = np.ascontiguousarray(frame.reshape(-1, n_t, 4))
+    frame = _host_frames(host)
     frame_row = _row_map(host.shape[:-2], lead)
     amb = np.ascontiguousarray(ambient.reshape(-1, n_m, n_t, 2))
     amb_row = _row_map(ambient.shape[:-3], lead)

@@ -76,9 +76,9 @@ def test_conflict_type_by_lanes_and_headings(heading, lane, following, kind):
 
 
 def test_critical_pairs_keep_one_snapshot_per_pair():
-    from sumo_ai2.analysis.runner import _Critical
+    from sumo_ai2.analysis.analyzer import CriticalPairs
 
-    c = _Critical(2)
+    c = CriticalPairs(2)
     for score, pair in [((0.9, -1.0), ("a", "b")), ((0.95, -1.0), ("a", "b")), ((0.5, -2.0), ("c", "d")),
                         ((0.7, -2.0), ("e", "f")), ((0.6, -1.0), ("c", "d"))]:
         if c.would_keep(pair, score):

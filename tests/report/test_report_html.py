@@ -56,8 +56,29 @@ def report(tmp_path_factory, events, lane_shapes, make_snapshot) -> Path:
                          vehicles=19, analysis_steps=600, conflicts=len(events), complete=True)
     path = tmp_path_factory.mktemp("report") / "report.html"
     write_report(path, summary, conflicts_frame(events), stats.to_frame(), stats.timeline_frame(), lane_shapes,
-                 [make_snapshot(12.0), make_snapshot(40.0, host_speed=28.0)])
+                 [make_snapshot(12.0), make_snapshot(40.0, host_speed=28.0)], validation_card=shipped_card())
     return path
+
+
+def shipped_card():
+    from sumo_ai2.predict.checkpoint import resolve
+    from sumo_ai2.predict.model_card import card_path, load_card
+
+    return load_card(card_path(resolve("highway")))
+
+
+def test_the_report_says_how_far_to_trust_p_conflict(report):
+    """The shipped checkpoint's validation card: one row per held-out data set, AUCs as in the card."""
+    doc = lxml_html.fromstring(report.read_text())
+    (h2,) = [h for h in doc.iter("h2") if h.text_content().startswith("How far to trust")]
+    table = h2.getnext().getnext()
+    rows = [[td.text_content() for td in tr.iter("td")] for tr in table.iter("tr")][1:]
+    card = shipped_card()["validations"]
+    assert len(rows) == len(card) >= 2
+    for row, entry in zip(rows, card):
+        assert row[0] == entry["label"] and int(row[1]) == entry["pairs"]
+        assert float(row[3]) == pytest.approx(entry["scores"]["rule"]["auc"], rel=1e-3)
+        assert float(row[3]) > float(row[4])  # the rule ranks near-misses better than the 2-D TTC
 
 
 def test_self_contained(report):
@@ -66,7 +87,7 @@ def test_self_contained(report):
     assert re.search(r"""(src|href)=["'](?!data:)""", text) is None
     doc = lxml_html.fromstring(text)
     srcs = [img.get("src") for img in doc.iter("img")]
-    assert len(srcs) == 2 + 2 * 3  # map, time series; per pair trajectories, incidence, distributions
+    assert len(srcs) == 3 + 2 * 3  # reliability, map, time series; per pair trajectories, incidence, distributions
     assert all(s.startswith("data:image/png;base64,") for s in srcs)
     assert "Conflict summary (SSAM style)" in text and "crossing" in text
 
@@ -78,8 +99,8 @@ def test_renders_in_chromium_with_all_images(report, tmp_path):
     dom = _chromium(tmp_path, "--dump-dom", checked.as_uri()).stdout
     doc = lxml_html.fromstring(dom)
     imgs = list(doc.iter("img"))
-    assert doc.body.get("data-images") == "8" and len(imgs) == 8
-    assert [img.get("data-ok") for img in imgs] == ["true"] * 8
+    assert doc.body.get("data-images") == "9" and len(imgs) == 9
+    assert [img.get("data-ok") for img in imgs] == ["true"] * 9
     shot = tmp_path / "report.png"
     _chromium(tmp_path, f"--screenshot={shot}", "--window-size=1200,3000", report.as_uri())
     import matplotlib.image
@@ -94,5 +115,5 @@ def test_renders_in_chromium_with_all_images(report, tmp_path):
 def test_empty_run_renders(lane_shapes):
     summary = RunSummary("empty", 0, {}, complete=False)
     text = render_report(summary, conflicts_frame([]), lanes=lane_shapes)
-    assert "did not complete" in text and "No conflicts." in text
+    assert "did not complete" in text and "No conflicts." in text and "has no validation card" in text
     assert text.count("<img") == 1

@@ -191,3 +191,22 @@ def test_invariant_under_translation_and_rotation(dx, dy, theta, seed):
     finite = np.isfinite(base)
     np.testing.assert_array_equal(finite, np.isfinite(moved))
     np.testing.assert_allclose(moved[finite], base[finite], atol=1e-6)
+
+
+def test_gathered_rows_match_the_broadcast_kernel():
+    """hf_ttc_rows (shared host paths, gathered pair-modes) equals hf_ttc on the same pairs spelled out."""
+    from sumo_ai2.safety.hfttc import hf_ttc_rows
+
+    rng = np.random.default_rng(3)
+    t = np.arange(21) * 0.1
+    host = np.stack([np.stack([v * t, np.zeros_like(t), np.full_like(t, h)], -1)
+                     for v, h in [(20.0, 0.0), (10.0, 0.1), (30.0, -0.05)]])  # (3, 21, 3)
+    rows = rng.integers(0, 3, 40)
+    start = rng.uniform([-10, -4], [60, 4], (40, 2))
+    vel = rng.uniform([-5, -1], [25, 1], (40, 2))
+    amb = start[:, None] + vel[:, None] * t[:, None]  # (40, 21, 2)
+    r_long, r_lat = rng.uniform(4, 6, 40), rng.uniform(1.6, 2.2, 40)
+    got = hf_ttc_rows(host, rows, amb, r_long, r_lat, 0.1)
+    want = hf_ttc(host[rows], amb[:, None], 0.1, r_long[:, None], r_lat[:, None])[:, 0]
+    assert np.isfinite(want).sum() > 5
+    np.testing.assert_array_equal(got, want)

@@ -1,0 +1,171 @@
+"""The analyzer of one run: every step's classic measures, every interval's HF-TTC analysis, the events.
+
+An :class:`Analyzer` owns what the analysis needs between steps: the history buffers, the host selector, the
+predictor, the road network's grade map, lane paths and candidate relations, the every-step classic monitor
+(:mod:`~sumo_ai2.analysis.encounters`), the event tracker and the critical-pair keeper, and writes into the
+run's :class:`~sumo_ai2.analysis.outputs.RunOutputs`. It consumes frames (:class:`~sumo_ai2.sim.state.VehicleFrame`)
+and each frame's leaders along the lanes; where they come from (a live libsumo run, :mod:`~sumo_ai2.analysis.runner`)
+is not its business.
+
+Per analysis step (every ``interval_s``): hosts (vehicles with at least 0.5 s of history that are not parked)
+get scenes of their nearest candidate neighbours, :func:`~sumo_ai2.analysis.step.analyse` gives the HF-TTC
+distributions, pairs in conflict (and pairs with an open event) feed the tracker, distributions go to
+``hfttc.parquet``, exposure to the network statistics; events of ended encounters are written.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from sumo_ai2.analysis import observe
+from sumo_ai2.analysis.encounters import ClassicMonitor
+from sumo_ai2.analysis.events import EventTracker
+from sumo_ai2.analysis.live_scenes import build_live_scenes, frame_leaders, nearest_on_level
+from sumo_ai2.analysis.selection import HostSelector
+from sumo_ai2.analysis.step import DT_S, analyse
+from sumo_ai2.dynamics import Behaviour
+from sumo_ai2.dynamics.grade import GradeProfile
+from sumo_ai2.sim.candidates import EdgeRelations
+from sumo_ai2.sim.grade import grade_ahead_of, routes_ahead
+from sumo_ai2.sim.history import HistoryBuffer, HistoryField
+from sumo_ai2.sim.lane_paths import LanePaths
+
+HISTORY_STEPS = 30
+MIN_HISTORY_STEPS = 5
+"""Hosts need this many buffered samples (0.5 s) before they are analysed."""
+
+
+@dataclass
+class RunState:
+    """Counters of a run (what summary.json reports)."""
+
+    simulated_s: float = 0.0
+    analysis_steps: int = 0
+    conflicts: int = 0
+    vehicles: set = field(default_factory=set)
+    interrupted: str | None = None
+    warmup_s: float | None = None
+
+
+class CriticalPairs:
+    """The K most critical vehicle pairs of the run, each with the snapshot of its most critical step."""
+
+    def __init__(self, k: int):
+        self.k = k
+        self._best: dict[tuple[str, str], tuple] = {}  # unordered pair -> (score, snapshot)
+
+    def would_keep(self, pair: tuple[str, str], score) -> bool:
+        if self.k <= 0:
+            return False
+        if pair in self._best:
+            return score > self._best[pair][0]
+        return len(self._best) < self.k or score > min(v[0] for v in self._best.values())
+
+    def push(self, pair: tuple[str, str], score, make) -> None:
+        self._best[pair] = (score, make())
+        if len(self._best) > self.k:
+            del self._best[min(self._best, key=lambda p: self._best[p][0])]
+
+    def best_first(self):
+        return [snap for _, snap in sorted(self._best.values(), key=lambda v: v[0], reverse=True)]
+
+
+class Analyzer:
+    """The analysis of one run (module docstring).
+
+    Use: ``buffer(frame)`` after every simulation step (warm-up included), ``step(frame, leader, gap)`` after
+    every step of the analysed window, ``finish()`` at the end (also after an interruption).
+    """
+
+    def __init__(self, cfg, predictor, outputs, state: RunState, seed: int, grade_map) -> None:
+        self.cfg, self.predictor, self.outputs, self.state = cfg, predictor, outputs, state
+        self.grade_map = grade_map
+        self.lane_paths = LanePaths(grade_map)
+        self.relations = EdgeRelations(grade_map.net) if cfg.candidates == "network" else None
+        self.follows_lane = any(Behaviour(b).follows_lane for b in cfg.behaviours)
+        self.history = HistoryBuffer(1024, HISTORY_STEPS)
+        self.selector = HostSelector(cfg.hosts, seed)
+        self.monitor = ClassicMonitor(cfg.ssm_range_m, cfg.dz_max_m, cfg.ttc_threshold_s, cfg.drac_threshold_mps2,
+                                      cfg.pet_threshold_s, cfg.merge_gap_s)
+        self.tracker = EventTracker(cfg.merge_gap_s, cfg.p_conflict_level, cfg.ttc_threshold_s,
+                                    cfg.drac_threshold_mps2, cfg.pet_threshold_s, encounters=self.monitor)
+        self.critical = CriticalPairs(cfg.critical_pairs)
+        self.every = max(1, int(round(cfg.interval_s / DT_S)))
+        self.interval_s = self.every * DT_S
+        self._previous: set[str] = set()
+
+    def buffer(self, frame) -> None:
+        """Buffer every vehicle's state (every step, warm-up included)."""
+        self.history.update(frame)
+
+    def step(self, frame, leader: np.ndarray, gap_m: np.ndarray) -> None:
+        """One step of the analysed window: classic measures, and on the interval grid the HF-TTC analysis."""
+        t = frame.time_s
+        ids = set(frame.ids)
+        self.state.vehicles.update(ids)
+        for obs in self.monitor.step(frame, leader, gap_m):
+            self.tracker.observe(obs)
+        if int(round(t / DT_S)) % self.every:
+            return
+        self._analyse(frame)
+        gone = self._previous - ids
+        for obs in self.monitor.ended(t, gone):  # measured PET of crossing encounters that ended
+            self.tracker.observe(obs)
+        self.state.conflicts += self.outputs.write_events(self.tracker.close_stale(t, gone))
+        self.monitor.prune(t, gone)
+        self._previous = ids
+
+    def finish(self) -> None:
+        """Close every open encounter and write its event."""
+        for obs in self.monitor.ended(float("inf")):
+            self.tracker.observe(obs)
+        self.state.conflicts += self.outputs.write_events(self.tracker.close_all())
+
+    def _analyse(self, frame) -> None:
+        cfg = self.cfg
+        self.state.analysis_steps += 1
+        states, valid = self.history.window(frame.ids, HISTORY_STEPS)
+        # A parked vehicle (lane '') is an obstacle, not a host: it stays an ambient vehicle of the others.
+        eligible = (valid.sum(axis=1) >= MIN_HISTORY_STEPS) & (np.asarray(frame.lane_id, dtype=object) != "")
+        hosts = self.selector(frame.ids, frame.edge_id, eligible)
+        if hosts.size == 0:
+            return
+        edges = np.asarray(frame.edge_id, dtype=object)
+        rel = self.relations
+        can_meet = None if rel is None else (lambda h, o: rel.allowed(edges[h], edges[o]))
+        agents = nearest_on_level(frame.xyz_m, hosts, cfg.radius_m, cfg.dz_max_m, cfg.max_ambient, can_meet)
+        size = np.column_stack([frame.length_m, frame.width_m])
+        lead = frame_leaders(states, valid, frame.length_m, HistoryField.X_M, HistoryField.Y_M, HistoryField.Z_M,
+                             HistoryField.HEADING_RAD, HistoryField.SPEED_MPS)
+        scenes = build_live_scenes(states, valid, size, frame.ids, agents, HistoryField.X_M, HistoryField.Y_M,
+                                   HistoryField.HEADING_RAD, HistoryField.SPEED_MPS,
+                                   int(round(frame.time_s / DT_S)), lead_feat=lead)
+        host_ids = [frame.ids[h] for h in hosts]
+        ahead = routes_ahead(host_ids)
+        grade = GradeProfile(1.0, grade_ahead_of(self.grade_map, frame, hosts, horizon_m=400.0, step_m=1.0,
+                                                 ahead=ahead))
+        lane = self.lane_paths.reference([frame.lane_id[h] for h in hosts], frame.xyz_m[hosts, :2], ahead,
+                                         length_m=400.0, ds_m=1.0) if self.follows_lane else None
+        res = analyse(scenes, scenes.history[:, 0, :, HistoryField.SLOPE_RAD], self.predictor, cfg, grade=grade,
+                      lane=lane)
+        mask = observe.conflict_mask(res, scenes, cfg)
+        flagged = mask.copy()  # the HF-TTC values of pairs with an open event (e.g. a classic one) are recorded too
+        ids = frame.ids
+        for s, n in zip(*np.nonzero(scenes.batch.agent_mask[:, 1:])):
+            if self.tracker.tracks(ids[scenes.agents[s, 0]], ids[scenes.agents[s, n + 1]]):
+                mask[s, n + 1] = True
+        for s, n in zip(*np.nonzero(flagged)):
+            score = (float(res.p_threshold[s, :, n].max()), -float(res.ttc_s[s, n]))
+            pair = tuple(sorted((frame.ids[scenes.agents[s, 0]], frame.ids[scenes.agents[s, n]])))
+            if self.critical.would_keep(pair, score):
+                self.critical.push(pair, score, lambda s=s, n=n: observe.snapshot(res, scenes, frame, s, n))
+        for obs in observe.observations(res, scenes, frame, mask, self.monitor.leader_of):
+            self.tracker.observe(obs)
+        self.outputs.write_distributions(frame.time_s, *observe.distribution_rows(
+            res, scenes, frame, cfg.write_distributions == "all"))
+        r_lat = 0.5 * (scenes.batch.size_m[:, :1, 1] + scenes.batch.size_m[..., 1]) + cfg.margin_lat_m
+        ttc, p_exp = observe.exposure(res, scenes, r_lat, cfg)
+        self.outputs.network.add_step(frame.time_s, self.interval_s, host_ids, [frame.edge_id[h] for h in hosts],
+                                 [frame.lane_id[h] for h in hosts], ttc, p_exp)
