@@ -17,20 +17,36 @@ road is flat, because it costs a few transcendental functions per sample instead
 from __future__ import annotations
 
 import numpy as np
+from numba import njit
 
 
-def _f1_f2(omega: np.ndarray, t: np.ndarray):
-    """Real and imaginary parts of F1(t) and F2(t) (series below |omega t| = 1e-2)."""
-    th = omega * t
-    small = np.abs(th) < 1e-2
-    w = np.where(small, 1.0, omega)
-    c, s = np.cos(th), np.sin(th)
-    th2 = th * th
-    f1r = np.where(small, t * (1 - th2 / 6), s / w)
-    f1i = np.where(small, t * th * (0.5 - th2 / 24), (1 - c) / w)
-    f2r = np.where(small, t * t * (0.5 - th2 / 8), (c + th * s - 1) / (w * w))
-    f2i = np.where(small, t * t * th * (1 / 3 - th2 / 30), (s - th * c) / (w * w))
-    return f1r, f1i, f2r, f2i
+@njit(cache=True, nogil=True)
+def _positions(x0, u, t_s, out):
+    """Kernel: x0 (R, 4), u (R, 2), t_s (K,), out (R, K, 2) (module docstring)."""
+    for r in range(x0.shape[0]):
+        px, py, psi, v0 = x0[r, 0], x0[r, 1], x0[r, 2], x0[r, 3]
+        a, w = u[r, 0], u[r, 1]
+        stop = -v0 / a if a < 0 else np.inf
+        c0, s0 = np.cos(psi), np.sin(psi)
+        for k in range(t_s.shape[0]):
+            t = min(t_s[k], stop)  # moving time: after a stop the position holds
+            th = w * t
+            if abs(th) < 1e-2:  # series: the closed forms cancel catastrophically here
+                th2 = th * th
+                f1r = t * (1 - th2 / 6)
+                f1i = t * th * (0.5 - th2 / 24)
+                f2r = t * t * (0.5 - th2 / 8)
+                f2i = t * t * th * (1 / 3 - th2 / 30)
+            else:
+                c, s = np.cos(th), np.sin(th)
+                f1r = s / w
+                f1i = (1 - c) / w
+                f2r = (c + th * s - 1) / (w * w)
+                f2i = (s - th * c) / (w * w)
+            re = v0 * f1r + a * f2r
+            im = v0 * f1i + a * f2i
+            out[r, k, 0] = px + c0 * re - s0 * im
+            out[r, k, 1] = py + s0 * re + c0 * im
 
 
 def constant_control_positions(x0: np.ndarray, u: np.ndarray, t_s: np.ndarray) -> np.ndarray:
@@ -41,16 +57,12 @@ def constant_control_positions(x0: np.ndarray, u: np.ndarray, t_s: np.ndarray) -
         t_s: (K,) times >= 0 [s].
 
     Returns:
-        (..., K, 2) positions [m].
+        (..., K, 2) positions [m] (a compiled loop: one pass, no temporaries).
     """
-    v0 = x0[..., 3:4]
-    a = u[..., 0:1]
-    w = u[..., 1:2]
-    t = np.broadcast_to(np.asarray(t_s, dtype=float), v0.shape[:-1] + (len(t_s),))
-    stop = np.where(a < 0, -v0 / np.where(a < 0, a, -1.0), np.inf)
-    t_eff = np.minimum(t, stop)  # moving time
-    f1r, f1i, f2r, f2i = _f1_f2(w, t_eff)
-    re = v0 * f1r + a * f2r
-    im = v0 * f1i + a * f2i
-    c0, s0 = np.cos(x0[..., 2:3]), np.sin(x0[..., 2:3])
-    return np.stack([x0[..., 0:1] + c0 * re - s0 * im, x0[..., 1:2] + s0 * re + c0 * im], axis=-1)
+    lead = np.broadcast_shapes(np.shape(x0)[:-1], np.shape(u)[:-1])
+    x = np.ascontiguousarray(np.broadcast_to(np.asarray(x0, dtype=float), lead + (4,)).reshape(-1, 4))
+    uu = np.ascontiguousarray(np.broadcast_to(np.asarray(u, dtype=float), lead + (2,)).reshape(-1, 2))
+    t = np.ascontiguousarray(np.asarray(t_s, dtype=float).reshape(-1))
+    out = np.empty((x.shape[0], t.shape[0], 2))
+    _positions(x, uu, t, out)
+    return out.reshape(lead + (t.shape[0], 2))
