@@ -62,6 +62,8 @@ def _loop(session, scenario, analyzer: Analyzer, state: RunState, progress, stop
         state.simulated_s = t
         if progress is not None:
             progress(t)
+        if session.min_expected_vehicles <= 0 and not frame.ids and t > 1.0:
+            break  # the demand is over (also during the warm-up)
         if warmup_s is None:
             if not warmup_done(counts, t, len(frame.ids)):
                 continue
@@ -72,8 +74,6 @@ def _loop(session, scenario, analyzer: Analyzer, state: RunState, progress, stop
         if t < warmup_s - 1e-9:
             continue
         analyzer.step(frame, *leaders(frame.ids))
-        if session.min_expected_vehicles <= 0 and not frame.ids and t > 1.0:
-            break
 
 
 def _adapted(scenario: Scenario, settings) -> dict:

@@ -23,7 +23,8 @@ def test_a_users_own_sumocfg_without_elevation(tmp_path):
                    '</input><time><step-length value="1.0"/></time></configuration>')
     out = tmp_path / "run"
     proc = subprocess.run([sys.executable, "-m", "sumo_ai2", "run", "--no-progress", "--scenario", str(cfg),
-                           "--duration", "10", "--out", str(out)], capture_output=True, text=True, cwd=repo_root())
+                           "--duration", "10", "--out", str(out), "--set", "warmup_s=0"],  # 30 cars, all in at once
+                          capture_output=True, text=True, cwd=repo_root())
     assert proc.returncode == 0, proc.stderr[-2000:]
     summary = json.loads((out / "summary.json").read_text())
     assert summary["complete"] is True and summary["scenario"] == "mine" and summary["vehicles"] == 30
