@@ -20,7 +20,7 @@ COMMANDS: dict[str, str] = {
     "run": "sumo_ai2.analysis.cli_run",
     "train": "sumo_ai2.predict.cli_train",
     "evaluate": "sumo_ai2.predict.cli_evaluate",
-    "host-plans": "sumo_ai2.predict.cli_host_plans",
+    "host-plans": "sumo_ai2.analysis.cli_host_plans",
     "validate": "sumo_ai2.analysis.cli_validate",
     "tables": "sumo_ai2.predict.cli_tables",
     "gaps": "sumo_ai2.predict.cli_gaps",
@@ -28,6 +28,7 @@ COMMANDS: dict[str, str] = {
     "calibrate": "sumo_ai2.sim.cli_calibrate",
     "record": "sumo_ai2.sim.cli_record",
     "compare": "sumo_ai2.report.cli_compare",
+    "export-trj": "sumo_ai2.report.cli_export_trj",
     "study": "sumo_ai2.study.cli",
 }
 

@@ -105,6 +105,7 @@ class Analyzer:
         t = frame.time_s
         ids = set(frame.ids)
         self.state.vehicles.update(ids)
+        self.outputs.write_frame(frame)
         for obs in self.monitor.step(frame, leader, gap_m):
             self.tracker.observe(obs)
         if int(round(t / DT_S)) % self.every:

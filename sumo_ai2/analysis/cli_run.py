@@ -21,6 +21,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="override a scenario parameter, e.g. --set interval_s=1.0 (repeatable)")
     p.add_argument("--compare-sumo-ssm", action="store_true",
                    help="also run SUMO's SSM device and report how our TTC agrees with it")
+    p.add_argument("--trj", action="store_true",
+                   help="also write trajectories.trj for FHWA's SSAM (version 3.0 with z, metres, 0.1 s steps)")
     p.add_argument("--overwrite", action="store_true",
                    help="replace a non-empty --out folder once the new run has finished (a failed rerun keeps it)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
@@ -37,6 +39,8 @@ def run(args: argparse.Namespace) -> int:
         overrides.append(f"scenario.duration_s={args.duration}")
     if args.seed is not None:
         overrides.append(f"scenario.seed={args.seed}")
+    if args.trj:
+        overrides.append("write_trj=true")
     scenario = load_scenario(args.scenario, overrides)
 
     from tqdm import tqdm
@@ -45,7 +49,8 @@ def run(args: argparse.Namespace) -> int:
     from sumo_ai2.predict.api import Predictor
     from sumo_ai2.report.run_dir import run_dir
 
-    predictor = Predictor.load(scenario.analysis.checkpoint, num_threads=scenario.analysis.num_threads)
+    predictor = Predictor.load(scenario.analysis.checkpoint, num_threads=scenario.analysis.num_threads,
+                                device=scenario.analysis.device)
     with run_dir(args.out, prefix=scenario.name, overwrite=args.overwrite) as work:
         total = None if scenario.auto_warmup else scenario.analysis.warmup_s + scenario.duration_s
         bar = tqdm(total=total, unit="sim s", disable=args.no_progress, file=sys.stderr,

@@ -15,7 +15,7 @@ HELP = "score HF-TTC and classic TTC against what the recorded trajectories real
 
 
 def add_arguments(parser) -> None:
-    from sumo_ai2.predict.cli_host_plans import add_window_arguments
+    from sumo_ai2.analysis.cli_host_plans import add_window_arguments
 
     add_window_arguments(parser)
     parser.add_argument("--margin-long", type=float, default=5.0, metavar="M",
@@ -37,7 +37,7 @@ def run(args) -> int:
     from sumo_ai2.atomic import atomic_write_bytes
     from sumo_ai2.dynamics import Behaviour
     from sumo_ai2.predict.api import Predictor
-    from sumo_ai2.predict.cli_host_plans import recorded_windows
+    from sumo_ai2.analysis.cli_host_plans import recorded_windows
     from sumo_ai2.report.plots import plot_reliability
 
     if not 0 < args.horizon <= 5.0:

@@ -68,11 +68,15 @@ class AnalysisConfig:
         severity_s: TTC severity bins of network.parquet, SSAM's [s] (default 0.5, 1.0, 1.5).
         checkpoint: predictor checkpoint, a shipped name (highway, ngsim) or a file (default highway).
         num_threads: torch threads (default 1; the analysis is sized for 2 shared cores).
+        device: where the predictor runs: "auto" (default: a CUDA GPU when torch sees one, else the CPU), "cpu"
+            or "cuda".
         critical_pairs: number of most critical pairs plotted in report.html (default 5).
         write_distributions: which pairs' per-mode rows go to hfttc.parquet: "breach" (any mode breaches
             within the horizon; default) or "all".
         gzip_ssm: write ``ssm.xml.gz`` (gzip, as SUMO writes its outputs to a ``.gz`` name) instead of
             ``ssm.xml`` (default false).
+        write_trj: also write ``trajectories.trj``, every 0.1 s step of the analysed window as an SSAM 3.0
+            trajectory file with z (:mod:`sumo_ai2.report.trj`; default false; ``sumo-ai2 run --trj``).
     """
 
     interval_s: float = _f(0.5, 0.1, 60.0, "analysis interval of simulated time [s]")
@@ -97,9 +101,11 @@ class AnalysisConfig:
     severity_s: tuple[float, ...] = _f((0.5, 1.0, 1.5), doc="TTC severity bins [s]")
     checkpoint: str = _f("highway", doc="predictor checkpoint name or file")
     num_threads: int = _f(1, 1, 64, "torch threads")
+    device: str = _f("auto", doc='"auto", "cpu" or "cuda"')
     critical_pairs: int = _f(5, 0, 50, "pairs plotted in report.html")
     write_distributions: str = _f("breach", doc='"breach" or "all"')
     gzip_ssm: bool = _f(False, doc="write ssm.xml.gz (gzip) instead of ssm.xml")
+    write_trj: bool = _f(False, doc="also write trajectories.trj (SSAM 3.0 with z)")
     hosts: HostSelection = field(default_factory=HostSelection, metadata={"doc": "host selection"})
 
     def __post_init__(self):
@@ -109,6 +115,8 @@ class AnalysisConfig:
             raise ValueError(f"behaviours must be a non-empty list without repeats, got {list(self.behaviours)}")
         for b in self.behaviours:
             Behaviour(b)  # ValueError names the bad value; the scenario loader turns it into a UserError
+        if self.device not in ("auto", "cpu", "cuda"):
+            raise ValueError(f"device must be 'auto', 'cpu' or 'cuda', got {self.device!r}")
         if self.candidates not in ("network", "radius"):
             raise ValueError(f"candidates must be 'network' or 'radius', got {self.candidates!r}")
         if self.write_distributions not in ("breach", "all"):

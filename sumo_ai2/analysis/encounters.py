@@ -14,14 +14,14 @@ Measures at each step, each reported only where it passes its threshold (as the 
   SUMO's own leader search): TTC = gap / (v_F - v_L) while closing (:func:`~sumo_ai2.safety.ttc_1d`; gap <= 0
   gives 0), conflict while TTC < ``ttc_threshold_s``;
 - **DRAC** of the same follower: (v_F - v_L)^2 / (2 gap) (:func:`~sumo_ai2.safety.drac`), conflict while
-  > ``drac_threshold_mps2``;
+  > ``drac_threshold_mps2``; undefined (never ``inf``) at gap <= 0;
 - **2-D TTC**: constant-velocity oriented boxes (:func:`~sumo_ai2.safety.ttc_rectangles`) of every pair in
   range. Reported (``minTTC2D``) when < ``ttc_threshold_s`` but it does **not** make a conflict by itself:
   extrapolating a lane-keeping sway along the heading crosses into the next lane (issue 18's incident
   measurement: 51 of 53 such adjacent-lane pairs never entered each other's lane);
 - **PET** (measured, as SUMO's and SSAM's PET): for pairs whose headings differ by 30 to 150 degrees at some
-  step (crossing paths; oncoming traffic runs on parallel paths), the recorded centre paths of the encounter are kept and, when it ends, PET is computed
-  on them (:func:`~sumo_ai2.safety.pet_from_paths`: the second vehicle's front reaching the first crossing
+  step (crossing paths; oncoming traffic runs on parallel paths), the recorded centre paths of the encounter
+  are kept and, when it ends, PET is computed on them (:func:`~sumo_ai2.safety.pet_from_paths`: the second vehicle's front reaching the first crossing
   point of the two paths minus the first vehicle's rear leaving it); conflict while < ``pet_threshold_s``.
   Converging lanes at smaller angles (on-ramp merges) are covered by the lane TTC once the vehicles share a
   lane, as in SUMO.
@@ -152,7 +152,8 @@ class ClassicMonitor:
         ttc2_of = {(int(a), int(b)): float(v) for a, b, v in zip(ci[fin], cj[fin], ttc2[fin])}
         dv = speed[fol] - speed[lead]
         lane_ttc = ttc_1d(gap_m[fol], dv)
-        lane_drac = np.where(gap_m[fol] > 0, drac(gap_m[fol], dv), np.where(dv > 0, np.inf, 0.0))
+        # gap <= 0 (the boxes touch along the lane): TTC 0 as SUMO writes it; DRAC has no meaning there (no inf)
+        lane_drac = np.where(gap_m[fol] > 0, drac(np.maximum(gap_m[fol], 1e-9), dv), 0.0)
         out = []
         seen = set()
         for f, l, tt, dr in zip(fol, lead, lane_ttc, lane_drac):

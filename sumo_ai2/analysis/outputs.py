@@ -10,6 +10,8 @@ from __future__ import annotations
 import dataclasses
 from pathlib import Path
 
+import numpy as np
+
 from sumo_ai2.errors import UserError
 from sumo_ai2.predict.checkpoint import resolve
 from sumo_ai2.predict.model_card import card_path, load_card
@@ -18,6 +20,7 @@ from sumo_ai2.report.html_report import write_report
 from sumo_ai2.report.network_stats import NetworkStats, NetworkStatsConfig
 from sumo_ai2.report.schema import NETWORK_FORMAT, RunSummary
 from sumo_ai2.report.ssm_xml import SsmXmlWriter
+from sumo_ai2.report.trj import TrjWriter
 from sumo_ai2.report.summary import collect_versions, utc_now_iso, write_summary
 from sumo_ai2.report.tables import write_conflicts, write_parquet
 from sumo_ai2.sim.lanes import lane_shapes
@@ -34,6 +37,7 @@ class RunOutputs:
         self.hfttc = HfttcParquetWriter(self.dir / "hfttc.parquet")
         self.network = NetworkStats(NetworkStatsConfig(bin_s=cfg.time_bin_s, ttc_star_s=cfg.ttc_threshold_s,
                                                        severity_ttc_s=tuple(cfg.severity_s)))
+        self.trj: TrjWriter | None = None
         self.events: list = []
         self.extra: dict = {}
         self._lanes = []
@@ -63,9 +67,19 @@ class RunOutputs:
         write_summary(self.dir / "summary.json", self.summary(state, 0.0, complete=False))
         self.ssm.open()
         self.hfttc.open()
+        if self.trj is not None:
+            self.trj.open()
 
     def set_network(self, net_file: Path) -> None:
         self._lanes = lane_shapes(net_file)
+        if self.cfg.write_trj:
+            xy = np.concatenate([shape for _, _, shape in self._lanes]) if self._lanes else np.zeros((1, 2))
+            self.trj = TrjWriter(self.dir / "trajectories.trj", (*xy.min(axis=0), *xy.max(axis=0)))
+
+    def write_frame(self, frame) -> None:
+        """Every analysed simulation step's vehicles into ``trajectories.trj`` (with ``write_trj``)."""
+        if self.trj is not None:
+            self.trj.write(frame)
 
     def write_distributions(self, time_s, hosts, ambient, prob, hfttc) -> None:
         if len(hosts):
@@ -89,6 +103,8 @@ class RunOutputs:
         """Close the streams, write the tables, the report and the final summary."""
         self.ssm.close(interrupted=None if complete else KeyboardInterrupt())
         self.hfttc.close()
+        if self.trj is not None:
+            self.trj.close()
         conflicts = write_conflicts(self.events, self.dir / "conflicts.parquet", self.dir / "conflicts.csv")
         network = self.network.to_frame()
         write_parquet(self.dir / "network.parquet", network, NETWORK_FORMAT)

@@ -15,6 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 import torch
 
+from sumo_ai2.errors import UserError
 from sumo_ai2.predict import checkpoint
 from sumo_ai2.predict.checkpoint import HostPlan
 from sumo_ai2.predict.features import SceneTensors, scene_tensors
@@ -36,20 +37,37 @@ class PredictionResult:
     incidence: np.ndarray
 
 
-class Predictor:
-    """A loaded HGT checkpoint ready for batched inference on the CPU."""
+DEVICES = ("auto", "cpu", "cuda")
 
-    def __init__(self, model, config: dict, num_threads: int = 1):
-        self.model = model.eval()
+
+def resolve_device(device: str = "auto") -> torch.device:
+    """``auto``: CUDA when torch sees a GPU, else the CPU; ``cpu`` / ``cuda`` as asked (``cuda`` without a GPU is
+    a one-line error)."""
+    if device not in DEVICES:
+        raise UserError(f"device {device!r}: expected one of {', '.join(DEVICES)}")
+    if device == "auto":
+        device = "cuda" if torch.cuda.is_available() else "cpu"
+    if device == "cuda" and not torch.cuda.is_available():
+        raise UserError("device 'cuda': torch sees no CUDA GPU here (use 'auto' or 'cpu')")
+    return torch.device(device)
+
+
+class Predictor:
+    """A loaded HGT checkpoint ready for batched inference, on the CPU or a CUDA GPU (``device``, default
+    ``auto``: the GPU when there is one). Inputs and outputs are numpy on the host either way."""
+
+    def __init__(self, model, config: dict, num_threads: int = 1, device: str = "auto"):
+        self.device = resolve_device(device)
+        self.model = model.eval().to(self.device)
         self.config = config
         self.host_plan = HostPlan(config.get("host_plan", HostPlan.BICYCLE.value))
         self.num_threads = int(num_threads)
 
     @classmethod
-    def load(cls, name_or_path: str | os.PathLike, num_threads: int = 1) -> "Predictor":
+    def load(cls, name_or_path: str | os.PathLike, num_threads: int = 1, device: str = "auto") -> "Predictor":
         """A shipped name (``highway``, ``ngsim``) or a checkpoint file; UserError if missing or corrupt."""
         model, config, _blob = checkpoint.load(name_or_path)
-        return cls(model, config, num_threads)
+        return cls(model, config, num_threads, device)
 
     @property
     def n_modes(self) -> int:
@@ -65,12 +83,12 @@ class Predictor:
         with torch.inference_mode():
             for lo in range(0, s, chunk):
                 sl = slice(lo, min(s, lo + chunk))
-                part = x.take(sl)
+                part = x.take(sl).to(self.device)
                 enc = self.model.encode(part.hist_xy, part.hist_valid, part.agent_mask, part.cur_vel, lead=part.lead)
-                traj, logits = self.model.decode(enc, plans[sl], valid[sl])
-                trajs.append(traj.numpy())
-                probs.append(torch.softmax(logits, dim=-1).numpy())
-                incs.append(enc.incidence.numpy())
+                traj, logits = self.model.decode(enc, plans[sl].to(self.device), valid[sl].to(self.device))
+                trajs.append(traj.cpu().numpy())
+                probs.append(torch.softmax(logits, dim=-1).cpu().numpy())
+                incs.append(enc.incidence.cpu().numpy())
         return np.concatenate(trajs), np.concatenate(probs), np.concatenate(incs)
 
     def predict(self, batch, host_plans_xy) -> PredictionResult:

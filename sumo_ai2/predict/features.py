@@ -31,6 +31,11 @@ class SceneTensors:
         return SceneTensors(self.hist_xy[idx], self.hist_valid[idx], self.agent_mask[idx], self.cur_vel[idx],
                             None if self.lead is None else self.lead[idx])
 
+    def to(self, device) -> "SceneTensors":
+        """The same tensors on ``device`` (no copy when they are there already)."""
+        return SceneTensors(self.hist_xy.to(device), self.hist_valid.to(device), self.agent_mask.to(device),
+                            self.cur_vel.to(device), None if self.lead is None else self.lead.to(device))
+
 
 def current_velocity(speed_mps: np.ndarray, heading_rad: np.ndarray) -> np.ndarray:
     """speed (..., T_h) [m/s], heading (..., T_h) [rad] -> velocity at the last step (..., 2) [m/s]; NaN -> 0."""

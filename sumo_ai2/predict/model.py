@@ -197,12 +197,12 @@ class HGT(nn.Module):
         n0 = self.encoder(feats)
         if self.cfg.leader_features:
             if lead is None:
-                lead = torch.zeros(*agent_mask.shape, LEAD_WIDTH)
+                lead = torch.zeros(*agent_mask.shape, LEAD_WIDTH, device=agent_mask.device)
                 lead[..., 0] = 0.46  # a car's length / 10 m
             n0 = n0 + self.lead_in(lead)
         n0 = torch.where(real, n0, torch.zeros(()))  # (S, N, d)
         incidence = infer_incidence(n0, agent_mask, self.cfg.tau)
-        eye = torch.eye(n0.shape[1], dtype=torch.bool)
+        eye = torch.eye(n0.shape[1], dtype=torch.bool, device=n0.device)
         if self.cfg.interaction is Interaction.GRAPH:
             allowed = incidence.transpose(-1, -2) | eye  # (S, N, N): pairwise edges G_ij only
         elif self.cfg.attention_scope == "hyperedges":

@@ -118,3 +118,9 @@ def test_encounter_begin_and_end_come_from_the_range():
     grid = np.arange(0, 2.0, 0.1)
     ttc = (45 - 20 * grid + 5 * grid**2) / (20 - 10 * grid)
     assert ev.min_ttc.value == pytest.approx(ttc.min()) and ev.min_ttc.time_s == pytest.approx(grid[ttc.argmin()])
+
+
+def test_touching_along_the_lane_is_ttc_0_and_never_an_infinite_drac():
+    f = frame(0.0, [[0.0, 0.0], [L - 0.1, 0.0]], [0.0, 0.0], [15.0, 10.0], ["e_0", "e_0"])
+    (o,) = ClassicMonitor().step(f, np.array([1, -1]), np.array([-0.1, np.inf]))
+    assert o.ttc_s == 0.0 and o.drac_mps2 == 0.0

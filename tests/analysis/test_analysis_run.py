@@ -99,7 +99,7 @@ def test_same_seed_same_outputs(tmp_path):
     for k in range(2):  # the second run writes ssm.xml.gz
         out = tmp_path / f"r{k}"
         assert run_cli("--scenario", "free", "--out", str(out), "--duration", "5", "--set", "warmup_s=60",
-                       "--set", f"gzip_ssm={'true' if k else 'false'}") == 0
+                       "--set", f"gzip_ssm={'true' if k else 'false'}", *([] if k else ["--trj"])) == 0
         outs.append(out)
     for name in ("hfttc.parquet", "conflicts.parquet", "network.parquet"):
         pd.testing.assert_frame_equal(pd.read_parquet(outs[0] / name), pd.read_parquet(outs[1] / name))
@@ -109,6 +109,16 @@ def test_same_seed_same_outputs(tmp_path):
     assert h.groupby(["time_s", "host", "ambient"])["hfttc_s"].apply(lambda v: np.isfinite(v).any()).all()
     assert not (outs[1] / "ssm.xml").exists()
     assert (outs[0] / "ssm.xml").read_bytes() == gzip.decompress((outs[1] / "ssm.xml.gz").read_bytes())
+    # --trj: every 0.1 s step of the analysed 5 s as an SSAM 3.0 file with z
+    from sumo_ai2.report.trj import read_trj
+
+    trj = read_trj(outs[0] / "trajectories.trj")
+    assert trj.version == 3.0 and trj.with_z and len(trj.times_s) == 50
+    np.testing.assert_allclose(np.diff(trj.times_s), 0.1, atol=1e-4)
+    assert trj.times_s[0] == pytest.approx(60.0, abs=1e-4)
+    seen = {int(i) for rec in trj.vehicles for i in rec["id"]}
+    assert len(seen) == json.loads((outs[0] / "summary.json").read_text())["vehicles"]
+    assert not (outs[1] / "trajectories.trj").exists()
 
 
 def test_the_overpass_never_conflicts_with_the_freeway(tmp_path):

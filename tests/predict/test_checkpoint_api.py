@@ -114,3 +114,18 @@ def test_self_predictor_reads_a_young_host_padding_as_unobserved(ngsim_scenes):
     np.testing.assert_allclose(masked, want, atol=1e-5)
     unmasked = p.self_predictor()(hist)
     assert np.abs(unmasked - masked).max() > 0.01
+
+
+def test_device_choice():
+    import torch
+
+    from sumo_ai2.errors import UserError
+    from sumo_ai2.predict.api import resolve_device
+
+    assert resolve_device("auto").type == ("cuda" if torch.cuda.is_available() else "cpu")
+    assert resolve_device("cpu").type == "cpu"
+    with pytest.raises(UserError, match="device 'tpu'"):
+        resolve_device("tpu")
+    if not torch.cuda.is_available():
+        with pytest.raises(UserError, match="no CUDA GPU"):
+            resolve_device("cuda")

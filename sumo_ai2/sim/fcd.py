@@ -1,0 +1,104 @@
+"""SUMO fcd-output files as vehicle frames (streamed with lxml ``iterparse``, never loaded whole).
+
+An fcd-output (``--fcd-output F``, plain or ``.xml.gz``) holds one ``<timestep time>`` per step with one
+``<vehicle id x y z angle type speed pos lane slope [acceleration]>`` per vehicle; ``x, y, z`` are the front
+bumper's centre and ``angle`` SUMO's compass degrees, converted here as for live frames
+(:func:`~sumo_ai2.sim.state.sumo_to_package`). Vehicle sizes are not in the file: they come from the vTypes
+of the route and additional files (:func:`vtype_sizes`), SUMO's defaults per vehicle class where a vType
+leaves them out, or the file's own ``length``/``width`` attributes when it has them. Without an
+``acceleration`` attribute (``--fcd-output.acceleration``) the acceleration is the speed difference to the
+vehicle's previous step over the step length (0 at its first step). Persons are skipped.
+"""
+
+from __future__ import annotations
+
+import gzip
+from collections.abc import Iterable, Iterator, Sequence
+from pathlib import Path
+
+import numpy as np
+from lxml import etree
+
+from sumo_ai2.errors import UserError
+from sumo_ai2.sim.state import VehicleFrame, sumo_to_package
+
+#: SUMO's default length and width per vehicle class [m] (the vType defaults of SUMO's documentation).
+CLASS_SIZE_M = {
+    "passenger": (5.0, 1.8), "private": (5.0, 1.8), "taxi": (5.0, 1.8), "evehicle": (5.0, 1.8),
+    "truck": (7.1, 2.4), "trailer": (16.5, 2.55), "bus": (12.0, 2.5), "coach": (14.0, 2.6),
+    "delivery": (6.5, 2.16), "emergency": (6.5, 2.16), "authority": (5.0, 1.8), "army": (5.0, 1.8),
+    "motorcycle": (2.2, 0.9), "moped": (2.1, 0.8), "bicycle": (1.6, 0.65), "tram": (22.0, 2.4),
+    "rail_urban": (36.5, 3.0), "rail": (67.0, 2.84), "rail_electric": (25.0, 2.84),
+}
+DEFAULT_TYPE = ("DEFAULT_VEHTYPE", 5.0, 1.8, "passenger")
+
+
+def _open(path: Path):
+    return gzip.open(path, "rb") if path.suffix == ".gz" else open(path, "rb")
+
+
+def vtype_sizes(files: Iterable[Path]) -> dict[str, tuple[float, float, str]]:
+    """vType id -> (length, width, vClass) from route/additional files (SUMO's class defaults filled in)."""
+    out = {DEFAULT_TYPE[0]: DEFAULT_TYPE[1:]}
+    for path in files:
+        try:
+            with _open(Path(path)) as f:
+                for _, el in etree.iterparse(f, tag="vType", resolve_entities=False, no_network=True):
+                    vclass = el.get("vClass", "passenger")
+                    length, width = CLASS_SIZE_M.get(vclass, CLASS_SIZE_M["passenger"])
+                    out[el.get("id")] = (float(el.get("length", length)), float(el.get("width", width)), vclass)
+                    el.clear()
+        except (etree.XMLSyntaxError, OSError, ValueError) as exc:
+            raise UserError(f"{path}: cannot read vTypes: {' '.join(str(exc).split())}") from None
+    return out
+
+
+def read_fcd_frames(path: Path, sizes: dict[str, tuple[float, float, str]] | None = None) -> Iterator[VehicleFrame]:
+    """The frames of an fcd-output file, one per ``<timestep>`` (module docstring)."""
+    sizes = sizes or {DEFAULT_TYPE[0]: DEFAULT_TYPE[1:]}
+    prev_speed: dict[str, float] = {}
+    prev_t = None
+    try:
+        with _open(Path(path)) as f:
+            for _, step in etree.iterparse(f, tag="timestep", resolve_entities=False, no_network=True,
+                                           huge_tree=True):
+                t = float(step.get("time"))
+                dt = None if prev_t is None else t - prev_t
+                prev_t = t
+                rows = [v for v in step if v.tag == "vehicle"]
+                yield _frame(t, rows, sizes, prev_speed, dt)
+                step.clear()
+                while step.getprevious() is not None:
+                    del step.getparent()[0]
+    except etree.XMLSyntaxError as exc:
+        raise UserError(f"{path}: malformed fcd-output XML: {' '.join(str(exc).split())}") from None
+    except (TypeError, ValueError, KeyError) as exc:
+        raise UserError(f"{path}: not an fcd-output file ({type(exc).__name__}: {exc})") from None
+
+
+def _frame(t: float, rows: Sequence, sizes, prev_speed: dict[str, float], dt: float | None) -> VehicleFrame:
+    n = len(rows)
+    ids = tuple(v.get("id") for v in rows)
+    num = {k: np.array([float(v.get(k, "0")) for v in rows]) for k in ("x", "y", "z", "angle", "speed", "pos",
+                                                                        "slope")}
+    kinds = [sizes.get(v.get("type"), sizes.get(DEFAULT_TYPE[0], DEFAULT_TYPE[1:])) for v in rows]
+    length = np.array([float(v.get("length", k[0])) for v, k in zip(rows, kinds)])
+    width = np.array([float(v.get("width", k[1])) for v, k in zip(rows, kinds)])
+    if n and rows[0].get("acceleration") is not None:
+        accel = np.array([float(v.get("acceleration", "0")) for v in rows])
+    else:
+        accel = np.array([(s - prev_speed[i]) / dt if dt and i in prev_speed else 0.0
+                          for i, s in zip(ids, num["speed"])])
+    prev_speed.clear()
+    prev_speed.update(zip(ids, num["speed"]))
+    centre, heading = sumo_to_package(np.column_stack([num["x"], num["y"], num["z"]]).reshape(n, 3), num["angle"],
+                                      length)
+    lanes = tuple(v.get("lane", "") for v in rows)
+    split = [lane.rpartition("_") for lane in lanes]
+    return VehicleFrame(
+        ids=ids, time_s=t, xyz_m=centre, heading_rad=heading, speed_mps=num["speed"], accel_mps2=accel,
+        slope_rad=np.radians(num["slope"]), length_m=length, width_m=width, lane_pos_m=num["pos"],
+        lat_pos_m=np.array([float(v.get("posLat", "0")) for v in rows]),
+        edge_id=tuple(e if i.isdigit() else lane for (e, _, i), lane in zip(split, lanes)), lane_id=lanes,
+        vclass=tuple(k[2] for k in kinds),
+        lane_index=np.array([int(i) if i.isdigit() else -1 for _, _, i in split], dtype=np.int64))

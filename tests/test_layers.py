@@ -1,0 +1,46 @@
+"""The package's rooms import one way: no arrow runs back up the layer order (issue 20)."""
+
+import ast
+from pathlib import Path
+
+import sumo_ai2
+
+ROOT = Path(sumo_ai2.__file__).parent
+#: Lower rooms first; a module may import only from its own room and the rooms before it. ``base`` is the
+#: package's top-level helper modules (arrays, atomic, errors, jsonio, paths, ...); ``cli`` the entry point.
+ORDER = ("base", "dynamics", "safety", "data", "sim", "predict", "report", "analysis", "study", "cli")
+#: Known back-arrows, each with its reason; the list may only shrink.
+ALLOWED = {
+    ("predict/train.py", "sim"),  # training records SUMO data when it is missing (issue 20: move to a sim command)
+}
+
+
+def _room(parts) -> str:
+    if len(parts) > 1 and (ROOT / parts[0]).is_dir():
+        return parts[0]
+    return "cli" if parts[0] in ("cli", "__main__") else "base"
+
+
+def test_imports_run_one_way():
+    back = []
+    for path in ROOT.rglob("*.py"):
+        rel = path.relative_to(ROOT)
+        src = _room(rel.with_suffix("").parts)
+        for node in ast.walk(ast.parse(path.read_text())):
+            names = [node.module] if isinstance(node, ast.ImportFrom) and node.module else \
+                [a.name for a in node.names] if isinstance(node, ast.Import) else []
+            for name in names:
+                if not name.startswith("sumo_ai2."):
+                    continue
+                dst = _room(name.split(".")[1:])
+                if ORDER.index(dst) > ORDER.index(src) and (rel.as_posix(), dst) not in ALLOWED:
+                    back.append(f"{rel} ({src}) imports {name} ({dst})")
+    assert back == []
+
+
+def test_only_sim_imports_libsumo_and_sumolib():
+    offenders = [str(p.relative_to(ROOT)) for p in ROOT.rglob("*.py") if p.relative_to(ROOT).parts[0] != "sim"
+                 and any(isinstance(n, (ast.Import, ast.ImportFrom)) and any(
+                     (a.name if isinstance(n, ast.Import) else n.module or "").split(".")[0] in ("libsumo", "sumolib", "traci")
+                     for a in n.names) for n in ast.walk(ast.parse(p.read_text())))]
+    assert offenders == []
