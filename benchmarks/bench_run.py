@@ -88,6 +88,7 @@ def main() -> None:
     print(json.dumps({"scenario": a.scenario, "warmup_s": a.warmup, "window_s": a.window,
                       "vehicles": results["bare"]["vehicles_at_start"], **results,
                       "analyzer_over_bare": results["analyzer"]["wall_s"] / results["bare"]["wall_s"],
+                      "analyzer_over_ssm": results["analyzer"]["wall_s"] / results["ssm"]["wall_s"],
                       "ssm_over_bare": results["ssm"]["wall_s"] / results["bare"]["wall_s"]}, indent=2))
 
 
