@@ -1,10 +1,10 @@
 """``report.html``: one self-contained page (inline CSS, PNG images as base64 data URIs, no scripts, no URLs).
 
-Sections: run summary; SSAM-style summary (measures and counts by type and severity); how far to trust
-P(conflict) (the checkpoint's validation card: scores and reliability on held-out data); network map with
-conflict locations and heat by edge; edges ranked by conflicts; vehicles and conflicts over time; the most
-critical conflicts; per critical pair the paper's plots (trajectories with modes, incidence matrix, HF-TTC
-and HF-ITTC PMF/CDF).
+Findings first: the headline (conflicts per vehicle-hour of the HF-TTC and the classic set, by type and
+severity) and the network map of hot spots, then the worst edges, the time series, the most critical
+conflicts, how far to trust P(conflict) (the checkpoint's validation card), the SSAM-style summary, per
+critical pair the paper's plots (trajectories with modes, incidence matrix, HF-TTC and HF-ITTC PMF/CDF), and
+an appendix with the run summary, parameters, versions and the comparison with SUMO's device.
 """
 
 from __future__ import annotations
@@ -21,7 +21,7 @@ from sumo_ai2.report import plots
 from sumo_ai2.atomic import atomic_write_text
 from sumo_ai2.report.schema import CriticalPairSnapshot, RunSummary
 from sumo_ai2.report.summary import summary_dict, utc_now_iso
-from sumo_ai2.report.tables import ssam_summary
+from sumo_ai2.report.tables import findings_table, ssam_summary
 
 _CSS = """
 body { font-family: sans-serif; margin: 2em auto; max-width: 1150px; color: #222; }
@@ -51,6 +51,17 @@ def _table(frame: pd.DataFrame, index: bool = False) -> str:
     return frame.to_html(index=index, float_format=lambda x: f"{x:.3g}", na_rep="NA", border=0)
 
 
+def _findings_section(summary: RunSummary, conflicts: pd.DataFrame, network: pd.DataFrame | None) -> str:
+    """The first screen: conflicts per vehicle-hour of both sets by type and severity."""
+    hours = float(network["vehicle_seconds"].sum()) / 3600.0 if network is not None and len(network) else 0.0
+    warn = "" if summary.complete else '<p class="warn">This run did not complete: its outputs are partial.</p>'
+    head = (f"<p>{summary.vehicles} vehicles, {hours:.1f} vehicle-hours analysed over {summary.simulated_s:.0f} s "
+            f"of simulated time; {summary.conflicts} conflicts (details, parameters and versions in the appendix "
+            "at the end).</p>")
+    return (f"<h2>Findings</h2>{warn}{head}"
+            f"{_table(findings_table(conflicts, hours).reset_index())}")
+
+
 def _summary_section(summary: RunSummary) -> str:
     data = summary_dict(summary)
     versions = data.pop("versions")
@@ -60,8 +71,7 @@ def _summary_section(summary: RunSummary) -> str:
     rows = {**data, **{f"option: {k}": v for k, v in extra.items()}}
     frame = pd.DataFrame({"field": list(rows), "value": [str(v) for v in rows.values()]})
     vframe = pd.DataFrame({"package": list(versions), "version": list(versions.values())})
-    warn = "" if summary.complete else '<p class="warn">This run did not complete: its outputs are partial.</p>'
-    out = f"<h2>Run</h2>{warn}<div class='grid'>{_table(frame)}{_table(vframe)}</div>"
+    out = f"<h2>Appendix: run</h2><div class='grid'>{_table(frame)}{_table(vframe)}</div>"
     if params:
         flat = {k: v for k, v in params.items() if not isinstance(v, dict)}
         flat.update({f"hosts.{k}": v for k, v in params.get("hosts", {}).items()})
@@ -169,17 +179,20 @@ def render_report(
         validation_card: the checkpoint's validation card (:mod:`sumo_ai2.predict.model_card`), or None.
     """
     title = title or f"sumo-ai2 report: {summary.scenario}"
-    body = [f"<h1>{html.escape(title)}</h1><p>Generated {utc_now_iso()}.</p>", _summary_section(summary),
-            _ssam_section(conflicts), _trust_section(validation_card), "<h2>Network</h2>"]
+    body = [f"<h1>{html.escape(title)}</h1><p>Generated {utc_now_iso()}.</p>",
+            _findings_section(summary, conflicts, network)]
     if lanes:
-        body.append(img_tag(plots.plot_network_map(lanes, conflicts), "network map"))
+        body.append(img_tag(plots.plot_network_map(lanes, conflicts), "network map of conflicts"))
     body.append(_edges_section(network))
     if timeline is not None and len(timeline):
         body.append("<h2>Over time</h2>" + img_tag(plots.plot_timeline(timeline), "time series"))
     body.append(_listing_section(conflicts))
+    body.append(_trust_section(validation_card))
+    body.append(_ssam_section(conflicts))
     if snapshots:
         body.append("<h2>Critical pairs</h2>")
         body.extend(_pair_section(k + 1, s) for k, s in enumerate(snapshots))
+    body.append(_summary_section(summary))
     return ("<!DOCTYPE html>\n<html lang='en'><head><meta charset='utf-8'>"
             f"<title>{html.escape(title)}</title><style>{_CSS}</style></head>\n<body>\n"
             + "\n".join(body) + "\n</body></html>\n")

@@ -31,7 +31,10 @@ def _has_output(folder: Path) -> bool:
 
 
 def _new_timestamped(root: Path, prefix: str) -> Path:
-    root.mkdir(parents=True, exist_ok=True)
+    try:
+        root.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise UserError(f"{root}: cannot create the runs folder: {exc.strerror or exc}") from None
     stamp = time.strftime("%Y%m%d-%H%M%S", time.gmtime())
     for k in range(1, 1000):
         candidate = root / (f"{prefix}-{stamp}" if k == 1 else f"{prefix}-{stamp}-{k}")
@@ -70,7 +73,10 @@ def create_run_dir(
         if _has_output(path) and not overwrite:
             raise UserError(f"{path}: output folder is not empty (pass --overwrite to replace its files)")
         return path, False
-    path.mkdir(parents=True)
+    try:
+        path.mkdir(parents=True)
+    except OSError as exc:  # a parent that is a file, an unwritable or read-only place
+        raise UserError(f"{path}: cannot create the output folder: {exc.strerror or exc}") from None
     return path, True
 
 
@@ -107,7 +113,10 @@ def run_dir(
 def _replace_when_done(path: Path) -> Iterator[Path]:
     stamp = time.strftime("%Y%m%d-%H%M%S", time.gmtime())
     work = path.parent / f".{path.name}.new-{stamp}-{os.getpid()}"
-    work.mkdir()
+    try:
+        work.mkdir()
+    except OSError as exc:
+        raise UserError(f"{path.parent}: cannot write beside the output folder: {exc.strerror or exc}") from None
     try:
         yield work
     except BaseException:

@@ -157,3 +157,31 @@ def ssam_summary(
     table = pd.DataFrame({"conflicts": pd.Series(counts, dtype="int64")})
     table.index.name = "category"
     return measures, table
+
+
+def findings_table(conflicts: pd.DataFrame, vehicle_hours: float,
+                   severity_s: Sequence[float] = SEVERITY_TTC_S) -> pd.DataFrame:
+    """The report's headline: conflicts per vehicle-hour of the HF-TTC set and of the classic set, by type and
+    severity. Severity of an HF-TTC conflict is its smallest minimum HF-TTC over the behaviours, of a classic one
+    its lane TTC (``TTC``); one row per set, columns ``conflicts``, ``per vehicle-hour``, one per type and one
+    per severity bin (per vehicle-hour)."""
+    crit = conflicts["criterion"] if "criterion" in conflicts else pd.Series([], dtype="string")
+    hf_cols = [c for c in conflicts.columns if c.startswith(MIN_HFTTC_PREFIX)]
+    hf_min = conflicts[hf_cols].min(axis=1).to_numpy(float) if hf_cols else np.full(len(conflicts), np.inf)
+    sets = {"HF-TTC set": (crit.isin(["hfttc", "both"]).to_numpy(), hf_min),
+            "classic set (SUMO device rule)": (crit.isin(["classic", "both"]).to_numpy(),
+                                               conflicts["TTC"].to_numpy(float) if "TTC" in conflicts
+                                               else np.zeros(0))}
+    hours = vehicle_hours if vehicle_hours > 0 else math.nan
+    kinds = conflicts["ConflictType"] if "ConflictType" in conflicts else pd.Series([], dtype="string")
+    rows = {}
+    for name, (mask, sev) in sets.items():
+        row = {"conflicts": int(mask.sum()), "per vehicle-hour": mask.sum() / hours}
+        for t in ConflictType:
+            row[f"{t.value} /veh-h"] = int((mask & (kinds == t.value).to_numpy()).sum()) / hours
+        for x in severity_s:
+            row[f"<= {x:g} s /veh-h"] = int((mask & (sev <= x)).sum()) / hours
+        rows[name] = row
+    out = pd.DataFrame.from_dict(rows, orient="index")
+    out.index.name = "conflict set"
+    return out

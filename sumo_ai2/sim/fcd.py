@@ -20,6 +20,7 @@ import numpy as np
 from lxml import etree
 
 from sumo_ai2.errors import UserError
+from sumo_ai2.xmlsafe import refuse_entities
 from sumo_ai2.sim.state import VehicleFrame, sumo_to_package
 
 #: SUMO's default length and width per vehicle class [m] (the vType defaults of SUMO's documentation).
@@ -41,6 +42,7 @@ def vtype_sizes(files: Iterable[Path]) -> dict[str, tuple[float, float, str]]:
     """vType id -> (length, width, vClass) from route/additional files (SUMO's class defaults filled in)."""
     out = {DEFAULT_TYPE[0]: DEFAULT_TYPE[1:]}
     for path in files:
+        refuse_entities(path, "vType")
         try:
             with _open(Path(path)) as f:
                 for _, el in etree.iterparse(f, tag="vType", resolve_entities=False, no_network=True):
@@ -56,6 +58,7 @@ def vtype_sizes(files: Iterable[Path]) -> dict[str, tuple[float, float, str]]:
 def read_fcd_frames(path: Path, sizes: dict[str, tuple[float, float, str]] | None = None) -> Iterator[VehicleFrame]:
     """The frames of an fcd-output file, one per ``<timestep>`` (module docstring)."""
     sizes = sizes or {DEFAULT_TYPE[0]: DEFAULT_TYPE[1:]}
+    refuse_entities(path, "fcd-output")
     prev_speed: dict[str, float] = {}
     prev_t = None
     try:

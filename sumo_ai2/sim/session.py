@@ -18,6 +18,7 @@ from pathlib import Path
 from lxml import etree
 
 from sumo_ai2.errors import UserError
+from sumo_ai2.xmlsafe import refuse_entities
 from sumo_ai2.sim._libsumo import libsumo, sumo_binary
 from sumo_ai2.sim.state import state_time_s
 
@@ -33,9 +34,10 @@ def _one_line(text: str) -> str:
 
 
 def _check_xml(path: Path, role: str) -> None:
-    """Raise UserError when a SUMO input file is missing or not well-formed XML."""
+    """Raise UserError when a SUMO input file is missing, declares XML entities or is not well-formed XML."""
     if not path.is_file():
         raise UserError(f"{role} file {path}: not found")
+    refuse_entities(path, role)
     try:
         etree.parse(str(path), etree.XMLParser(resolve_entities=False, huge_tree=True))
     except etree.XMLSyntaxError as exc:

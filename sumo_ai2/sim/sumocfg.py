@@ -19,6 +19,7 @@ from pathlib import Path
 from lxml import etree
 
 from sumo_ai2.errors import UserError
+from sumo_ai2.xmlsafe import refuse_entities
 
 #: SUMO options that name an output file (``sumo --help``, section Output, plus the logs).
 OUTPUT_OPTIONS = (
@@ -55,6 +56,7 @@ class SumocfgSettings:
 
 def read_sumocfg(path: Path) -> SumocfgSettings:
     """Settings of the configuration ``path`` (a clear error naming the file when it is not readable XML)."""
+    refuse_entities(path, "configuration")
     try:
         root = etree.parse(str(path), etree.XMLParser(resolve_entities=False, no_network=True)).getroot()
     except (etree.XMLSyntaxError, OSError) as exc:

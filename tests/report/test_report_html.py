@@ -117,3 +117,19 @@ def test_empty_run_renders(lane_shapes):
     text = render_report(summary, conflicts_frame([]), lanes=lane_shapes)
     assert "did not complete" in text and "No conflicts." in text and "has no validation card" in text
     assert text.count("<img") == 1
+
+
+def test_the_first_screen_holds_the_findings_and_the_map(report, events):
+    """Findings first: the headline table (conflicts per vehicle-hour, recomputed here from the events and the
+    synthetic exposure of 12 vehicles for 300 s) and then the network map; the run details at the end."""
+    doc = lxml_html.fromstring(report.read_text())
+    h2 = [h.text_content() for h in doc.iter("h2")]
+    assert h2[0] == "Findings" and h2[-1].startswith("Appendix")
+    first_img = next(doc.iter("img"))
+    assert first_img.get("alt") == "network map of conflicts"
+    table = next(doc.iter("table"))
+    rows = {tr[0].text_content(): [td.text_content() for td in tr[1:]] for tr in table.iter("tr")
+            if tr[0].tag == "td"}
+    hours = 12 * 300.0 / 3600.0
+    hf = sum(e.criterion in ("hfttc", "both") for e in events)
+    assert float(rows["HF-TTC set"][0]) == hf and float(rows["HF-TTC set"][1]) == pytest.approx(hf / hours, 1e-3)
