@@ -95,6 +95,7 @@ class Analyzer:
         self.every = max(1, int(round(cfg.interval_s / DT_S)))
         self.interval_s = self.every * DT_S
         self._previous: set[str] = set()
+        self.classes: set[str] = set()  # vehicle classes seen in the analysed window
 
     def buffer(self, frame) -> None:
         """Buffer every vehicle's state (every step, warm-up included)."""
@@ -105,6 +106,7 @@ class Analyzer:
         t = frame.time_s
         ids = set(frame.ids)
         self.state.vehicles.update(ids)
+        self.classes.update(frame.vclass)
         self.outputs.write_frame(frame)
         for obs in self.monitor.step(frame, leader, gap_m):
             self.tracker.observe(obs)

@@ -68,6 +68,10 @@ class AnalysisConfig:
         severity_s: TTC severity bins of network.parquet, SSAM's [s] (default 0.5, 1.0, 1.5).
         checkpoint: predictor checkpoint, a shipped name (highway, ngsim) or a file (default highway).
         num_threads: torch threads (default 1; the analysis is sized for 2 shared cores).
+        outside_domain: what a run outside the checkpoint's training domain does (its model card's ``domain``;
+            :func:`~sumo_ai2.predict.model_card.domain_verdict`): "physics" (default: ambient vehicles get the
+            physics-only constant-acceleration modes, :mod:`sumo_ai2.predict.physics`) or "model" (use the
+            checkpoint anyway). Either way the run says so on stderr, in summary.json and in report.html.
         device: where the predictor runs: "auto" (default: a CUDA GPU when torch sees one, else the CPU), "cpu"
             or "cuda".
         critical_pairs: number of most critical pairs plotted in report.html (default 5).
@@ -102,6 +106,7 @@ class AnalysisConfig:
     checkpoint: str = _f("highway", doc="predictor checkpoint name or file")
     num_threads: int = _f(1, 1, 64, "torch threads")
     device: str = _f("auto", doc='"auto", "cpu" or "cuda"')
+    outside_domain: str = _f("physics", doc='"physics" or "model" outside the training domain')
     critical_pairs: int = _f(5, 0, 50, "pairs plotted in report.html")
     write_distributions: str = _f("breach", doc='"breach" or "all"')
     gzip_ssm: bool = _f(False, doc="write ssm.xml.gz (gzip) instead of ssm.xml")
@@ -115,6 +120,8 @@ class AnalysisConfig:
             raise ValueError(f"behaviours must be a non-empty list without repeats, got {list(self.behaviours)}")
         for b in self.behaviours:
             Behaviour(b)  # ValueError names the bad value; the scenario loader turns it into a UserError
+        if self.outside_domain not in ("physics", "model"):
+            raise ValueError(f"outside_domain must be 'physics' or 'model', got {self.outside_domain!r}")
         if self.device not in ("auto", "cpu", "cuda"):
             raise ValueError(f"device must be 'auto', 'cpu' or 'cuda', got {self.device!r}")
         if self.candidates not in ("network", "radius"):

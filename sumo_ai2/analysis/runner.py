@@ -21,8 +21,12 @@ from sumo_ai2.analysis.scenario import Scenario
 from sumo_ai2.analysis.step import DT_S
 from sumo_ai2.analysis.sumo_ssm import compare_following, ssm_device_args
 from sumo_ai2.interrupt import StopRequest
+from sumo_ai2.predict.checkpoint import resolve
+from sumo_ai2.predict.model_card import checkpoint_domain, domain_verdict
+from sumo_ai2.predict.physics import PhysicsPredictor
 from sumo_ai2.sim.grade import GradeMap
 from sumo_ai2.sim.leaders import LeaderReader
+from sumo_ai2.sim.network_profile import profile
 from sumo_ai2.sim.session import SumoSession
 from sumo_ai2.sim.state import FramePuller
 from sumo_ai2.sim.sumocfg import read_sumocfg
@@ -76,6 +80,24 @@ def _loop(session, scenario, analyzer: Analyzer, state: RunState, progress, stop
         analyzer.step(frame, *leaders(frame.ids))
 
 
+def _domain_check(cfg, predictor, grade_map):
+    """The checkpoint's training domain against the network (:func:`~sumo_ai2.predict.model_card.domain_verdict`);
+    outside it, the physics-only predictor replaces the model unless ``outside_domain = "model"``. Vehicle
+    classes are checked again at the end of the run (summary only)."""
+    network = profile(grade_map.net)
+    verdict = domain_verdict(checkpoint_domain(resolve(cfg.checkpoint)), network)
+    verdict["network"] = network
+    verdict["predictor"] = "model"
+    if not verdict["inside"]:
+        if cfg.outside_domain == "physics":
+            predictor, verdict["predictor"] = PhysicsPredictor(), "physics"
+        what = ("ambient vehicles get physics-only constant-acceleration modes (set outside_domain='model' to use "
+                "it anyway)" if verdict["predictor"] == "physics" else "the model is used anyway")
+        print(f"outside the training domain of checkpoint {cfg.checkpoint!r}: {'; '.join(verdict['reasons'])}; "
+              f"{what}", file=sys.stderr)
+    return predictor, verdict
+
+
 def _adapted(scenario: Scenario, settings) -> dict:
     """What the run took from, and changed in, the user's configuration (summary.json ``extra``)."""
     doc = {"seed": scenario.seed, "seed_source": scenario.seed_source,
@@ -117,6 +139,8 @@ def run_scenario(scenario: Scenario, out_dir: Path, predictor, progress=None,
         outputs.set_network(session.net_file)
         outputs.extra["sumo_configuration"] = _adapted(scenario, settings)
         outputs.open(state)
+        predictor, domain = _domain_check(cfg, predictor, grade_map)
+        outputs.extra["domain"] = domain
         try:
             analyzer = Analyzer(cfg, predictor, outputs, state, scenario.seed, grade_map)
             _loop(session, scenario, analyzer, state, progress, stop)
@@ -127,6 +151,10 @@ def run_scenario(scenario: Scenario, out_dir: Path, predictor, progress=None,
             error = exc
     if analyzer is not None:
         analyzer.finish()
+        late = domain_verdict(checkpoint_domain(resolve(cfg.checkpoint)), domain["network"], analyzer.classes)
+        domain["reasons"] = list(dict.fromkeys(domain["reasons"] + late["reasons"]))
+        domain["inside"] = domain["inside"] and late["inside"]
+        domain["vehicle_classes"] = sorted(analyzer.classes)
     if sumo_ssm_file is not None and error is None:
         try:
             outputs.extra["sumo_ssm_comparison"] = compare_following(sumo_ssm_file, outputs.events)

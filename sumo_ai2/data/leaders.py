@@ -76,6 +76,10 @@ def leader_features(group: np.ndarray, x_m: np.ndarray, y_m: np.ndarray, z_m: np
     same_way = np.cos(heading_rad[j] - heading_rad[:, None]) > 0.7
     cand = found & (dx > 0.1) & (np.abs(dy) < band_m) & (np.abs(z_m[j] - z_m[:, None]) <= dz_max_m) & same_way
     key = np.where(cand, dx, np.inf)
+    if key.shape[1] < N_LEADERS:  # fewer vehicles than leader slots (a frame of one or two vehicles)
+        pad = N_LEADERS - key.shape[1]
+        key = np.pad(key, ((0, 0), (0, pad)), constant_values=np.inf)
+        j = np.pad(j, ((0, 0), (0, pad)))
     order = np.argsort(key, axis=1)[:, :N_LEADERS]
     rows = np.arange(r)[:, None]
     lead_dx, lead_j = key[rows, order], j[rows, order]  # (R, n)

@@ -52,3 +52,38 @@ def add_to_card(path: Path, checkpoint: str, doc: dict, label: str) -> dict:
     card["validations"] = [v for v in card["validations"] if v.get("label") != label] + [entry]
     write_json(path, card)
     return card
+
+
+def domain_verdict(domain: dict | None, network: dict, classes_seen=()) -> dict:
+    """Whether a run's network (:func:`sumo_ai2.sim.network_profile.profile`) and vehicle classes lie inside a
+    checkpoint's training domain (its model card's ``domain``): ``{"inside": bool, "reasons": [..]}``.
+
+    Outside when the network has traffic lights and the domain has none, when its share of fast lanes
+    (>= 60 km/h, by length) is below the domain's ``min_fast_share``, or when a vehicle class the domain does
+    not list takes part. A checkpoint without a ``domain`` is taken as valid everywhere (a user's own model).
+    """
+    if not domain:
+        return {"inside": True, "reasons": [], "domain": None}
+    reasons = []
+    if network.get("traffic_lights", 0) and not domain.get("traffic_lights", False):
+        reasons.append(f"{network['traffic_lights']} signalised junctions (trained without traffic lights)")
+    share, least = network.get("fast_share", 1.0), domain.get("min_fast_share", 0.0)
+    if share < least:
+        reasons.append(f"{share:.0%} of the lane length is fast (>= 60 km/h); trained on networks with at least "
+                       f"{least:.0%}")
+    known = set(domain.get("vehicle_classes", ()))
+    other = sorted(set(classes_seen) - known) if known else []
+    if other:
+        reasons.append(f"vehicle classes not in training: {', '.join(other)}")
+    return {"inside": not reasons, "reasons": reasons, "domain": domain.get("description", "")}
+
+
+def checkpoint_domain(checkpoint_file: Path) -> dict | None:
+    """The ``domain`` of the model card ``<checkpoint>.json`` beside a checkpoint file (None without one)."""
+    path = Path(checkpoint_file).with_suffix(".json")
+    if not path.is_file():
+        return None
+    try:
+        return json.loads(path.read_text()).get("domain")
+    except (ValueError, AttributeError) as exc:
+        raise UserError(f"model card {path}: {exc}") from None

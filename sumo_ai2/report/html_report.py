@@ -55,6 +55,12 @@ def _findings_section(summary: RunSummary, conflicts: pd.DataFrame, network: pd.
     """The first screen: conflicts per vehicle-hour of both sets by type and severity."""
     hours = float(network["vehicle_seconds"].sum()) / 3600.0 if network is not None and len(network) else 0.0
     warn = "" if summary.complete else '<p class="warn">This run did not complete: its outputs are partial.</p>'
+    domain = (summary.extra or {}).get("domain") or {}
+    if domain and not domain.get("inside", True):
+        used = ("the HF-TTC predictions are physics-only constant-acceleration modes" if
+                domain.get("predictor") == "physics" else "the learnt model was used anyway")
+        warn += ('<p class="warn">Outside the predictor\'s training domain: '
+                 f"{html.escape('; '.join(domain.get('reasons', [])))}. Here {used}.</p>")
     head = (f"<p>{summary.vehicles} vehicles, {hours:.1f} vehicle-hours analysed over {summary.simulated_s:.0f} s "
             f"of simulated time; {summary.conflicts} conflicts (details, parameters and versions in the appendix "
             "at the end).</p>")

@@ -36,6 +36,9 @@ def incident_run(tmp_path_factory):
 
 def test_outputs_are_complete(incident_run):
     summary = json.loads((incident_run / "summary.json").read_text())
+    domain = summary["extra"]["domain"]  # the shipped highway is the shipped model's training domain
+    assert domain["inside"] is True and domain["predictor"] == "model" and domain["reasons"] == []
+    assert domain["network"]["traffic_lights"] == 0 and domain["network"]["fast_share"] > 0.9
     assert summary["complete"] is True and summary["analysis_steps"] == 50
     assert summary["conflicts"] == len(pd.read_parquet(incident_run / "conflicts.parquet"))
     for name in ("ssm.xml", "conflicts.csv", "hfttc.parquet", "network.parquet", "report.html"):

@@ -86,3 +86,16 @@ def test_nan_states_never_reach_the_features():
     f = _features(speed_mps=speed, heading_rad=heading)
     assert np.isfinite(f).all()
     assert f[0, 1] == 1.0 and f[0, 3] == 0.0  # leader still found (its position is known); its speed term is 0
+
+
+def test_a_frame_of_two_vehicles_has_one_leader_and_empty_slots():
+    """Fewer vehicles than the three leader slots (a user's tiny scenario): the follower's first slot holds the
+    leader (gap 20 - 4.5 = 15.5 m), the other slots are empty, and the leader has none."""
+    import numpy as np
+
+    from sumo_ai2.data.leaders import leader_features
+
+    out = leader_features(np.zeros(2, int), np.array([0.0, 20.0]), np.zeros(2), np.zeros(2), np.zeros(2),
+                          np.array([15.0, 10.0]), np.array([15.0, 10.0]), np.array([4.5, 4.5]))
+    assert out.shape[0] == 2 and out[0, 1] == 1.0 and out[1, 1:].max() == 0.0
+    assert out[0, 6:].max() == 0.0  # second and third slots empty

@@ -1,0 +1,58 @@
+"""The predictor's training domain: a signalised urban junction is outside it, the shipped highway inside."""
+
+import json
+import subprocess
+
+import numpy as np
+import pandas as pd
+
+from sumo_ai2.cli import main
+from sumo_ai2.predict.model_card import domain_verdict
+from sumo_ai2.sim._libsumo import sumo_binary
+
+
+def signalised_cross(folder):
+    """A four-arm junction with traffic lights, 200 m arms at 50 km/h, and eight cars crossing it."""
+    folder.mkdir(parents=True, exist_ok=True)
+    (folder / "n.nod.xml").write_text(
+        '<nodes><node id="c" x="0" y="0" type="traffic_light"/><node id="w" x="-200" y="0"/>'
+        '<node id="e" x="200" y="0"/><node id="s" x="0" y="-200"/><node id="n" x="0" y="200"/></nodes>')
+    arms = "".join(f'<edge id="{a}{b}" from="{a}" to="{b}" numLanes="1" speed="13.89"/>'
+                   for a, b in [("w", "c"), ("c", "e"), ("s", "c"), ("c", "n"), ("e", "c"), ("c", "w")])
+    (folder / "n.edg.xml").write_text(f"<edges>{arms}</edges>")
+    subprocess.run([str(sumo_binary("netconvert")), "-n", str(folder / "n.nod.xml"), "-e", str(folder / "n.edg.xml"),
+                    "-o", str(folder / "n.net.xml"), "--no-warnings", "--no-turnarounds"], check=True,
+                   capture_output=True)
+    trips = "".join(f'<trip id="v{k}" depart="{k}" from="{["wc", "sc"][k % 2]}" to="{["ce", "cn"][k % 2]}"/>'
+                    for k in range(8))
+    (folder / "r.rou.xml").write_text(f"<routes>{trips}</routes>")
+    cfg = folder / "cross.sumocfg"
+    cfg.write_text('<configuration><input><net-file value="n.net.xml"/><route-files value="r.rou.xml"/></input>'
+                   "</configuration>")
+    return cfg
+
+
+def test_a_signalised_junction_is_outside_and_falls_back_to_physics(tmp_path):
+    cfg = signalised_cross(tmp_path / "cross")
+    out = tmp_path / "run"
+    assert main(["run", "--no-progress", "--scenario", str(cfg), "--duration", "20", "--out", str(out),
+                 "--set", "warmup_s=0"]) == 0
+    domain = json.loads((out / "summary.json").read_text())["extra"]["domain"]
+    assert domain["inside"] is False and domain["predictor"] == "physics"
+    assert domain["network"]["traffic_lights"] == 1 and domain["network"]["fast_share"] == 0.0
+    assert any("signalised" in r for r in domain["reasons"]) and any("fast" in r for r in domain["reasons"])
+    h = pd.read_parquet(out / "hfttc.parquet")
+    if len(h):  # physics-only modes: six constant-acceleration modes of equal probability
+        np.testing.assert_allclose(h["probability"], 1 / 6, rtol=1e-6)
+    assert "Outside the predictor" in (out / "report.html").read_text()
+
+
+def test_verdict_rules():
+    dom = {"traffic_lights": False, "min_fast_share": 0.7, "vehicle_classes": ["passenger", "truck"]}
+    motorway = {"traffic_lights": 0, "fast_share": 0.95}
+    assert domain_verdict(dom, motorway, ["passenger", "truck"])["inside"] is True
+    v = domain_verdict(dom, motorway, ["passenger", "bus"])
+    assert v["inside"] is False and v["reasons"] == ["vehicle classes not in training: bus"]
+    assert domain_verdict(None, {"traffic_lights": 3, "fast_share": 0.0})["inside"] is True  # no card: no verdict
+    assert domain_verdict(dom, {"traffic_lights": 1})["reasons"] == [
+        "1 signalised junctions (trained without traffic lights)"]
