@@ -101,7 +101,8 @@ def _domain_check(cfg, predictor, grade_map):
 def _adapted(scenario: Scenario, settings) -> dict:
     """What the run took from, and changed in, the user's configuration (summary.json ``extra``)."""
     doc = {"seed": scenario.seed, "seed_source": scenario.seed_source,
-           "outputs_redirected": [o for o, _ in settings.outputs if o != "output-prefix"]}
+           "outputs_redirected": [o for o, _ in settings.outputs if o != "output-prefix"],
+           "gui_settings_dropped": settings.gui_settings}
     if settings.step_length_s is not None and abs(settings.step_length_s - DT_S) > 1e-9:
         doc["step_length_s_configured"] = settings.step_length_s
         print(f"{scenario.sumocfg}: step-length {settings.step_length_s} s replaced by {DT_S} s (the analysis "
@@ -129,7 +130,7 @@ def run_scenario(scenario: Scenario, out_dir: Path, predictor, progress=None,
     if scenario.scale != 1.0:
         extra = (*extra, "--scale", repr(scenario.scale))
     settings = read_sumocfg(scenario.sumocfg)
-    extra = (*settings.redirected_outputs(Path(out_dir)), *extra)  # SUMO's own outputs land in the run folder
+    extra = (*settings.run_args(Path(out_dir)), *extra)  # SUMO's own outputs land in the run folder
     session = SumoSession(sumocfg=scenario.sumocfg, seed=scenario.seed, step_length_s=DT_S, extra_args=extra)
     outputs = RunOutputs(out_dir, scenario, cfg)
     error: BaseException | None = None

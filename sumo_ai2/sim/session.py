@@ -147,6 +147,8 @@ class SumoSession:
             logged = _one_line(" ".join(line for line in lines if line.startswith("Error")))[:500]
             if logged and logged not in message:
                 message = f"{message} {logged}".strip()
+            elif not logged and message in ("Process Error", ""):  # rejected while reading its options
+                message = f"{message} (SUMO's own reason is printed just above)".strip()
         return UserError(f"SUMO failed {when} ({self._describe()}): {message or 'no message'}")
 
     # ------------------------------------------------------------------------------------- lifecycle

@@ -8,7 +8,10 @@ as ``<random_number>``, ``<time>``, ``<output>``). Read here with lxml, entities
 - ``outputs``: every output option (:data:`OUTPUT_OPTIONS`) with its file names. A run redirects each into its
   run folder (``--<option> RUN/<file name>``), so a scenario folder is never written by an analysis, and two
   runs never write the same file. Detector outputs named inside additional files (``<e1Detector file=..>``)
-  are not redirected: SUMO resolves them relative to the additional file.
+  are not redirected: SUMO resolves them relative to the additional file;
+- ``gui_settings``: a ``<gui-settings-file>`` (section ``gui_only``). The command-line ``sumo`` still checks
+  that file exists (a configuration shipped without it fails to start with "not accessible"); a run has no
+  GUI, so it is dropped (``--gui-settings-file ""``).
 """
 
 from __future__ import annotations
@@ -41,6 +44,11 @@ class SumocfgSettings:
     random_seed: bool = False
     step_length_s: float | None = None
     outputs: tuple[tuple[str, str], ...] = ()
+    gui_settings: bool = False
+
+    def run_args(self, run_dir: Path) -> tuple[str, ...]:
+        """SUMO arguments a run adds: the outputs redirected into ``run_dir``, GUI settings dropped."""
+        return self.redirected_outputs(run_dir) + (("--gui-settings-file", "") if self.gui_settings else ())
 
     def redirected_outputs(self, run_dir: Path) -> tuple[str, ...]:
         """SUMO arguments writing every configured output into ``run_dir`` (same file names)."""
@@ -72,4 +80,5 @@ def read_sumocfg(path: Path) -> SumocfgSettings:
     return SumocfgSettings(
         seed=seed_i, random_seed=values.get("random", "").lower() in ("true", "1", "yes", "on"),
         step_length_s=step_f,
-        outputs=tuple((k, values[k]) for k in OUTPUT_OPTIONS if k in values))
+        outputs=tuple((k, values[k]) for k in OUTPUT_OPTIONS if k in values),
+        gui_settings="gui-settings-file" in values)

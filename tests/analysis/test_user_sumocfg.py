@@ -51,7 +51,7 @@ def vehicle_counts(cfg, seed, until_s):
     from sumo_ai2.sim.state import FramePuller
 
     counts = {}
-    with SumoSession(sumocfg=cfg, seed=seed, extra_args=("--tripinfo-output", "/dev/null")) as s:
+    with SumoSession(sumocfg=cfg, seed=seed, extra_args=("--tripinfo-output", "/dev/null", "--gui-settings-file", "")) as s:
         pull = FramePuller()
         for _ in range(int(round(until_s / 0.1))):
             t = s.step()
@@ -61,7 +61,10 @@ def vehicle_counts(cfg, seed, until_s):
 
 
 def test_run_of_a_user_configuration(tmp_path):
+    """...whose GUI settings file is missing, as in third-party scenarios shipped without it."""
     cfg = user_cfg(tmp_path / "scen")
+    cfg.write_text(cfg.read_text().replace("</configuration>", '<gui_only><gui-settings-file value="gone.xml"/>'
+                                                               "</gui_only></configuration>"))
     out = tmp_path / "out"
     assert main(["run", "--no-progress", "--scenario", str(cfg), "--duration", "2", "--out", str(out)]) == 0
     # SUMO's tripinfo output went into the run folder, not beside the configuration
@@ -71,6 +74,7 @@ def test_run_of_a_user_configuration(tmp_path):
     assert summary["scenario"] == "scen" and summary["seed"] == 5
     assert adapted["seed_source"] == "configuration" and adapted["outputs_redirected"] == ["tripinfo-output"]
     assert adapted["step_length_s_configured"] == 0.2  # replaced by 0.1 s, and said so
+    assert adapted["gui_settings_dropped"] is True
     chosen = summary["extra"]["warmup"]["chosen_s"]
     counts = vehicle_counts(cfg, 5, WARMUP_MAX_S)
     expected = next(t for t in sorted(counts) if t >= WARMUP_MAX_S or (
