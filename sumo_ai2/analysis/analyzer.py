@@ -8,7 +8,8 @@ and each frame's leaders along the lanes; where they come from (a live libsumo r
 is not its business.
 
 Per analysis step (every ``interval_s``): hosts (vehicles with at least 0.5 s of history that are not parked)
-get scenes of their nearest candidate neighbours, :func:`~sumo_ai2.analysis.step.analyse` gives the HF-TTC
+get scenes of their nearest candidate neighbours; vehicles held by a red light (``signals``, e.g.
+:class:`~sumo_ai2.sim.signals.SignalReader`) are planned and predicted to stop at its line; :func:`~sumo_ai2.analysis.step.analyse` gives the HF-TTC
 distributions, pairs in conflict (and pairs with an open event) feed the tracker, distributions go to
 ``hfttc.parquet``, exposure to the network statistics; events of ended encounters are written.
 """
@@ -47,6 +48,7 @@ class RunState:
     vehicles: set = field(default_factory=set)
     interrupted: str | None = None
     warmup_s: float | None = None
+    held_slots: int = 0
 
 
 class CriticalPairs:
@@ -79,7 +81,7 @@ class Analyzer:
     every step of the analysed window, ``finish()`` at the end (also after an interruption).
     """
 
-    def __init__(self, cfg, predictor, outputs, state: RunState, seed: int, grade_map) -> None:
+    def __init__(self, cfg, predictor, outputs, state: RunState, seed: int, grade_map, signals=None) -> None:
         self.cfg, self.predictor, self.outputs, self.state = cfg, predictor, outputs, state
         self.grade_map = grade_map
         self.lane_paths = LanePaths(grade_map)
@@ -96,6 +98,8 @@ class Analyzer:
         self.interval_s = self.every * DT_S
         self._previous: set[str] = set()
         self.classes: set[str] = set()  # vehicle classes seen in the analysed window
+        # ids, speeds -> (held (N,), distance to the stop line (N,)): vehicles held by a red light, or None
+        self.signals = signals if cfg.signals else None
 
     def buffer(self, frame) -> None:
         """Buffer every vehicle's state (every step, warm-up included)."""
@@ -151,8 +155,14 @@ class Analyzer:
                                                  ahead=ahead))
         lane = self.lane_paths.reference([frame.lane_id[h] for h in hosts], frame.xyz_m[hosts, :2], ahead,
                                          length_m=400.0, ds_m=1.0) if self.follows_lane else None
+        held = stop = None
+        if self.signals is not None:  # vehicles held by a red light stop at its line (sim/signals.py)
+            held_v, stop_v = self.signals(frame.ids, frame.speed_mps)
+            slot = np.maximum(agents, 0)
+            held, stop = np.where(agents >= 0, held_v[slot], False), stop_v[slot]
+            self.state.held_slots += int(held.sum())
         res = analyse(scenes, scenes.history[:, 0, :, HistoryField.SLOPE_RAD], self.predictor, cfg, grade=grade,
-                      lane=lane)
+                      lane=lane, held=held, stop_m=stop)
         mask = observe.conflict_mask(res, scenes, cfg)
         flagged = mask.copy()  # the HF-TTC values of pairs with an open event (e.g. a classic one) are recorded too
         ids = frame.ids

@@ -68,6 +68,9 @@ class AnalysisConfig:
         severity_s: TTC severity bins of network.parquet, SSAM's [s] (default 0.5, 1.0, 1.5).
         checkpoint: predictor checkpoint, a shipped name (highway, ngsim) or a file (default highway).
         num_threads: torch threads (default 1; the analysis is sized for 2 shared cores).
+        signals: vehicles held by a red traffic light (it shows red for their link and they can stop before
+            its line at 9 m/s^2 or less) are planned and predicted to stop at the line instead of running into
+            the junction (default true; :mod:`sumo_ai2.sim.signals`).
         outside_domain: what a run outside the checkpoint's training domain does (its model card's ``domain``;
             :func:`~sumo_ai2.predict.model_card.domain_verdict`): "physics" (default: ambient vehicles get the
             physics-only constant-acceleration modes, :mod:`sumo_ai2.predict.physics`) or "model" (use the
@@ -106,6 +109,7 @@ class AnalysisConfig:
     checkpoint: str = _f("highway", doc="predictor checkpoint name or file")
     num_threads: int = _f(1, 1, 64, "torch threads")
     device: str = _f("auto", doc='"auto", "cpu" or "cuda"')
+    signals: bool = _f(True, doc="vehicles held by a red light stop at its line")
     outside_domain: str = _f("physics", doc='"physics" or "model" outside the training domain')
     critical_pairs: int = _f(5, 0, 50, "pairs plotted in report.html")
     write_distributions: str = _f("breach", doc='"breach" or "all"')

@@ -28,6 +28,7 @@ from sumo_ai2.sim.grade import GradeMap
 from sumo_ai2.sim.leaders import LeaderReader
 from sumo_ai2.sim.network_profile import profile
 from sumo_ai2.sim.session import SumoSession
+from sumo_ai2.sim.signals import SignalReader
 from sumo_ai2.sim.state import FramePuller
 from sumo_ai2.sim.sumocfg import read_sumocfg
 
@@ -143,7 +144,8 @@ def run_scenario(scenario: Scenario, out_dir: Path, predictor, progress=None,
         predictor, domain = _domain_check(cfg, predictor, grade_map)
         outputs.extra["domain"] = domain
         try:
-            analyzer = Analyzer(cfg, predictor, outputs, state, scenario.seed, grade_map)
+            signals = SignalReader() if domain["network"]["traffic_lights"] else None
+            analyzer = Analyzer(cfg, predictor, outputs, state, scenario.seed, grade_map, signals)
             _loop(session, scenario, analyzer, state, progress, stop)
         except KeyboardInterrupt:
             state.interrupted = "interrupted by the user"
@@ -156,6 +158,7 @@ def run_scenario(scenario: Scenario, out_dir: Path, predictor, progress=None,
         domain["reasons"] = list(dict.fromkeys(domain["reasons"] + late["reasons"]))
         domain["inside"] = domain["inside"] and late["inside"]
         domain["vehicle_classes"] = sorted(analyzer.classes)
+        outputs.extra["held_at_signals"] = state.held_slots  # scene slots planned to stop at a red light
     if sumo_ssm_file is not None and error is None:
         try:
             outputs.extra["sumo_ssm_comparison"] = compare_following(sumo_ssm_file, outputs.events)

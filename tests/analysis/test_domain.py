@@ -56,3 +56,21 @@ def test_verdict_rules():
     assert domain_verdict(None, {"traffic_lights": 3, "fast_share": 0.0})["inside"] is True  # no card: no verdict
     assert domain_verdict(dom, {"traffic_lights": 1})["reasons"] == [
         "1 signalised junctions (trained without traffic lights)"]
+
+
+def test_vehicles_held_by_a_red_light_make_no_crossing_conflicts(tmp_path):
+    """The signal serves the west and the south arm in turn, so two crossing flows never both have green: every
+    crossing conflict is an artefact of a car waiting at red predicted to run into the junction. With the
+    signal rule (default) there is none; without it the same run has some. The queue's rear-end conflicts stay."""
+    cfg = signalised_cross(tmp_path / "cross")
+    kinds = {}
+    for rule in ("true", "false"):
+        out = tmp_path / f"run-{rule}"
+        assert main(["run", "--no-progress", "--scenario", str(cfg), "--duration", "60", "--out", str(out),
+                     "--set", "warmup_s=0", "--set", f"signals={rule}"]) == 0
+        c = pd.read_parquet(out / "conflicts.parquet")
+        kinds[rule] = c["ConflictType"].value_counts().to_dict()
+        held = json.loads((out / "summary.json").read_text())["extra"]["held_at_signals"]
+        assert (held > 0) is (rule == "true")
+    assert kinds["true"].get("crossing", 0) == 0 < kinds["false"].get("crossing", 0)
+    assert kinds["true"].get("rear-end", 0) >= 1

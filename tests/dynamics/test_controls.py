@@ -79,3 +79,15 @@ def test_batched_shapes_and_bad_input():
         estimate_controls(v, np.zeros((4, 30)), 0.1)
     with pytest.raises(ValueError, match="speed_mps"):
         estimate_controls(np.full(30, np.nan), np.zeros(30), 0.1)
+
+
+def test_stop_profile_closed_form():
+    """10 m/s stopping within 20 m: a = 2.5 m/s^2, stopped at 4 s; s(2) = 20 - 5 = 15 m, v(2) = 5 m/s."""
+    import numpy as np
+
+    from sumo_ai2.dynamics.stopping import stop_profile
+
+    s, v = stop_profile(np.array([10.0, 0.05]), np.array([20.0, 30.0]), np.array([2.0, 4.0, 5.0]))
+    np.testing.assert_allclose(s[0], [15.0, 20.0, 20.0])
+    np.testing.assert_allclose(v[0], [5.0, 0.0, 0.0])
+    np.testing.assert_allclose(s[1], 0.0)  # below 0.1 m/s it holds its position
