@@ -12,12 +12,18 @@ import tempfile
 from collections.abc import Iterator
 from pathlib import Path
 
+from sumo_ai2.errors import UserError
+
 
 def temp_path_for(path: str | os.PathLike) -> Path:
-    """Reserve a fresh temporary file beside ``path`` (same folder, hidden name; the folder is created)."""
+    """Reserve a fresh temporary file beside ``path`` (same folder, hidden name; the folder is created). A place
+    that cannot be written is a :class:`~sumo_ai2.errors.UserError` naming ``path`` (one line, exit 2)."""
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    except OSError as exc:  # a parent that is a file, a read-only or system folder: the user's --out
+        raise UserError(f"{path}: cannot write there: {exc.strerror or exc}") from None
     os.close(fd)
     os.chmod(tmp, 0o644)  # mkstemp creates 0600; outputs are meant to be shared
     return Path(tmp)

@@ -71,3 +71,27 @@ def test_an_impossible_out_is_one_line_exit_2(tmp_path, capsys, kind):
         out = Path("/proc/sumo_ai2_no_such_place/run")  # not writable, not even by root
     line = one_line_exit_2(capsys, "--scenario", "free", "--out", str(out), "--duration", "1")
     assert "cannot create the output folder" in line
+
+
+@pytest.mark.parametrize("where", ["file_parent", "system_folder"])
+def test_every_command_out_that_cannot_be_written_is_one_line_exit_2(tmp_path, capsys, where):
+    """Every output goes through the atomic writer, so any command's impossible --out is a one-line error
+    (here export-trj and validate's JSON writer)."""
+    from pathlib import Path
+
+    from sumo_ai2.atomic import atomic_write_text
+    from sumo_ai2.errors import UserError
+
+    if where == "file_parent":
+        (tmp_path / "f").write_text("x")
+        target = tmp_path / "f" / "out.trj"
+    else:
+        target = Path("/proc/sumo_ai2_no_such_place/out.trj")
+    fcd = tmp_path / "fcd.xml"
+    fcd.write_text('<fcd-export><timestep time="0.00"><vehicle id="a" x="1" y="2" z="0" angle="90" speed="1" '
+                   'lane="e_0" pos="3" slope="0"/></timestep></fcd-export>')
+    rc = main(["export-trj", str(fcd), "--out", str(target)])
+    err = [ln for ln in capsys.readouterr().err.splitlines() if ln.strip()]
+    assert rc == 2 and len(err) == 1 and "cannot write there" in err[0]
+    with pytest.raises(UserError, match="cannot write there"):
+        atomic_write_text(target.with_suffix(".json"), "{}")
