@@ -16,6 +16,7 @@ distributions, pairs in conflict (and pairs with an open event) feed the tracker
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -130,6 +131,15 @@ class Analyzer:
             self.tracker.observe(obs)
         self.state.conflicts += self.outputs.write_events(self.tracker.close_all())
 
+    def _slot_lanes(self, frame, agents: np.ndarray, batch):
+        """The lane ahead (200 m) of every scene slot's vehicle, in its scene's frame (S x N rows)."""
+        ref = self.lane_paths.reference(list(frame.lane_id), frame.xyz_m[:, :2], routes_ahead(list(frame.ids)),
+                                        length_m=200.0, ds_m=1.0)
+        n = agents.shape[1]
+        slots = ref.take(np.maximum(agents, 0).reshape(-1))
+        slots = slots.rotated(np.repeat(batch.origin_xy, n, axis=0), np.repeat(batch.origin_heading_rad, n))
+        return dataclasses.replace(slots, valid=slots.valid & (agents.reshape(-1) >= 0))
+
     def _analyse(self, frame) -> None:
         cfg = self.cfg
         self.state.analysis_steps += 1
@@ -155,6 +165,8 @@ class Analyzer:
                                                  ahead=ahead))
         lane = self.lane_paths.reference([frame.lane_id[h] for h in hosts], frame.xyz_m[hosts, :2], ahead,
                                          length_m=400.0, ds_m=1.0) if self.follows_lane else None
+        if getattr(self.predictor, "follows_lanes", False):  # physics-only modes along each slot's lane
+            self.predictor.slot_lanes = self._slot_lanes(frame, agents, scenes.batch)
         held = stop = None
         if self.signals is not None:  # vehicles held by a red light stop at its line (sim/signals.py)
             held_v, stop_v = self.signals(frame.ids, frame.speed_mps)

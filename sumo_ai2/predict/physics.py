@@ -3,8 +3,11 @@
 Same interface as :class:`~sumo_ai2.predict.api.Predictor` (``predict``, ``self_predictor``), no learning:
 every ambient vehicle gets the M = 6 constant-acceleration modes of :func:`~sumo_ai2.predict.baselines.
 constant_acceleration` (-1, -0.5, -0.2, 0.2, 0.5, 1 m/s^2 along its current heading, no reversing) with equal
-probabilities, whatever the host plan; the incidence is empty (no inferred groups). The host's own
-"self-prediction" is its constant-velocity path. This is the documented fallback of a run outside the domain
+probabilities, whatever the host plan; the incidence is empty (no inferred groups). Where the analysis gives
+each slot's lane ahead (``slot_lanes``, a :class:`~sumo_ai2.dynamics.lane_follow.LaneReference` of S x N rows
+in the scene frames), the distances are laid along the lane's centreline at the vehicle's current lateral
+offset instead of along its heading, so modes on a curved street stay in their lane rather than cutting into
+the oncoming one. The host's own "self-prediction" is its constant-velocity path. This is the documented fallback of a run outside the domain
 (:func:`~sumo_ai2.predict.model_card.domain_verdict`): HF-TTC then measures the host plans against simple
 kinematic futures instead of a model's forecast for traffic it never saw.
 """
@@ -13,6 +16,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from sumo_ai2.dynamics.lane_follow import centreline_at
 from sumo_ai2.predict.api import PredictionResult
 from sumo_ai2.predict.baselines import DEFAULT_ACCELS_MPS2, constant_acceleration, constant_velocity
 
@@ -24,6 +28,10 @@ class PhysicsPredictor:
     """Constant-acceleration modes for every agent (module docstring)."""
 
     n_modes = len(DEFAULT_ACCELS_MPS2)
+    follows_lanes = True  # the analysis sets ``slot_lanes`` before each ``predict``
+
+    def __init__(self) -> None:
+        self.slot_lanes = None
 
     def predict(self, batch, host_plans_xy) -> PredictionResult:
         """batch: SceneBatch (S scenes of N); host_plans_xy (S, B, T, 2) (only B is used) -> (S, B, N, M, 50, 2)."""
@@ -34,6 +42,9 @@ class PhysicsPredictor:
                                            DEFAULT_ACCELS_MPS2, FUT_STEPS, DT_S)  # (S, N, M, T, 2), (S, N, M)
         b = np.asarray(host_plans_xy).shape[1]
         s, n = p0.shape[:2]
+        ref = self.slot_lanes
+        if ref is not None and len(ref.valid) == s * n and ref.valid.any():
+            traj = _along_lanes(traj, np.nan_to_num(p0), ref)
         return PredictionResult(np.broadcast_to(traj[:, None], (s, b) + traj.shape[1:]),
                                 np.broadcast_to(prob[:, None], (s, b) + prob.shape[1:]),
                                 np.zeros((s, n, n), dtype=bool))
@@ -46,3 +57,15 @@ class PhysicsPredictor:
             return constant_velocity(h[..., :2], h[..., 3], h[..., 2], FUT_STEPS, DT_S)[0][..., 0, :, :]
 
         return predict
+
+
+def _along_lanes(traj: np.ndarray, p0: np.ndarray, ref) -> np.ndarray:
+    """Straight modes (S, N, M, T, 2) -> the same distances along each slot's lane centreline (valid rows)."""
+    s_, n_, m_, t_ = traj.shape[:4]
+    dist = np.linalg.norm(traj - p0[:, :, None, None, :], axis=-1).reshape(s_ * n_, m_ * t_)
+    rows = np.nonzero(ref.valid)[0]
+    xy, tangent = centreline_at(ref.centre_xy[rows], ref.ds_m, dist[rows])  # (R, M*T, 2)
+    normal = np.stack([-tangent[..., 1], tangent[..., 0]], axis=-1)
+    out = traj.reshape(s_ * n_, m_ * t_, 2).copy()
+    out[rows] = xy + ref.offset_m[rows, None, None] * normal
+    return out.reshape(traj.shape)

@@ -74,3 +74,29 @@ def test_vehicles_held_by_a_red_light_make_no_crossing_conflicts(tmp_path):
         assert (held > 0) is (rule == "true")
     assert kinds["true"].get("crossing", 0) == 0 < kinds["false"].get("crossing", 0)
     assert kinds["true"].get("rear-end", 0) >= 1
+
+
+def test_physics_modes_follow_a_curved_lane():
+    """A slot on an arc of radius 100 m (centre (0, 100)), 0.5 m left of its centreline: every mode point stays
+    at 100 - 0.5 m from the centre instead of leaving the arc along the heading."""
+    from types import SimpleNamespace
+
+    from sumo_ai2.dynamics.lane_follow import LaneReference
+    from sumo_ai2.predict.physics import PhysicsPredictor
+
+    r = 100.0
+    th = np.arange(201) / r  # 1 m samples along the arc
+    centre = np.stack([r * np.sin(th), r - r * np.cos(th)], -1)[None]  # (1, 201, 2), starts at (0, 0) heading +x
+    batch = SimpleNamespace(hist_xy=np.array([[[[0.0, 0.5]]]]), agent_speed_mps=np.array([[[15.0]]]),
+                            agent_heading_rad=np.array([[[0.0]]]))
+    p = PhysicsPredictor()
+    straight = p.predict(batch, np.zeros((1, 2, 50, 2))).traj_xy
+    p.slot_lanes = LaneReference(1.0, centre, np.array([0.5]), np.array([3.2]), np.array([False]),
+                                 np.array([False]), np.array([True]))
+    res = p.predict(batch, np.zeros((1, 2, 50, 2)))
+    assert res.traj_xy.shape == (1, 2, 1, 6, 50, 2)
+    d = np.hypot(res.traj_xy[..., 0], res.traj_xy[..., 1] - r)
+    np.testing.assert_allclose(d, r - 0.5, atol=0.02)  # chords of 1 m sag by at most 1.25 mm
+    far = np.hypot(straight[..., -1, 0], straight[..., -1, 1] - r)
+    assert far.max() > r + 5  # along the heading it would leave the lane
+    np.testing.assert_allclose(res.prob, 1 / 6)
