@@ -6,7 +6,6 @@ Every field carries its unit and default; the TOML scenario files in ``analyzer/
 
 from __future__ import annotations
 
-import dataclasses
 from dataclasses import dataclass, field
 
 
@@ -132,12 +131,3 @@ class AnalysisConfig:
             raise ValueError(f"candidates must be 'network' or 'radius', got {self.candidates!r}")
         if self.write_distributions not in ("breach", "all"):
             raise ValueError(f"write_distributions must be 'breach' or 'all', got {self.write_distributions!r}")
-
-
-def field_docs(cls) -> dict[str, tuple[object, str]]:
-    """name -> (default, doc) of a config dataclass (for `sumo-ai2 run --help-config` and the README)."""
-    out = {}
-    for f in dataclasses.fields(cls):
-        default = f.default if f.default is not dataclasses.MISSING else f.default_factory()
-        out[f.name] = (default, f.metadata.get("doc", ""))
-    return out

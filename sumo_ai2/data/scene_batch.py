@@ -9,17 +9,11 @@ to the world frame: ``p_world = origin_xy + R(origin_heading_rad) @ p_scene`` an
 from __future__ import annotations
 
 import dataclasses
-import os
-import tempfile
-from pathlib import Path
 
 import numpy as np
 
 from sumo_ai2.data.leaders import LEAD_WIDTH
-from sumo_ai2.errors import UserError
 
-_FORMAT = "scenes/1"
-_OPTIONAL = ("lead_feat",)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -108,38 +102,3 @@ class SceneBatch:
         parts = {f.name: [getattr(b, f.name) for b in batches] for f in dataclasses.fields(SceneBatch)}
         return SceneBatch(**{name: None if any(v is None for v in values) else np.concatenate(values, axis=0)
                              for name, values in parts.items()})
-
-    def save_npz(self, path: str | os.PathLike) -> Path:
-        """Write the batch to a compressed ``.npz`` (no pickles; ids as str arrays), atomically."""
-        path = Path(path)
-        arrays = {f.name: getattr(self, f.name) for f in dataclasses.fields(self) if getattr(self, f.name) is not None}
-        arrays["track_ids"] = self.track_ids.astype(str)
-        arrays["format"] = np.array(_FORMAT)
-        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp.npz", dir=path.parent)
-        os.close(fd)
-        try:
-            np.savez_compressed(tmp, **arrays)
-            os.replace(tmp, path)
-        except BaseException:
-            os.unlink(tmp)
-            raise
-        return path
-
-    @staticmethod
-    def load_npz(path: str | os.PathLike) -> SceneBatch:
-        """Read a batch written by :meth:`save_npz` (UserError for a missing or foreign file)."""
-        try:
-            with np.load(path, allow_pickle=False) as data:
-                if "format" not in data.files or str(data["format"]) != _FORMAT:
-                    raise UserError(f"{path}: not a sumo-ai2 scene file (no format {_FORMAT!r})")
-                missing = [f.name for f in dataclasses.fields(SceneBatch)
-                           if f.name not in data.files and f.name not in _OPTIONAL]
-                if missing:
-                    raise UserError(f"{path}: scene file lacks array {missing[0]!r}")
-                arrays = {f.name: data[f.name] for f in dataclasses.fields(SceneBatch) if f.name in data.files}
-        except FileNotFoundError:
-            raise UserError(f"{path}: file not found") from None
-        except (OSError, ValueError) as exc:
-            raise UserError(f"{path}: not a readable .npz file ({exc})") from None
-        arrays["track_ids"] = arrays["track_ids"].astype(object)
-        return SceneBatch(**arrays)

@@ -168,8 +168,3 @@ class FramePuller:
             vclass=vclass,
             lane_index=np.array(lane_index, dtype=np.int64),
         )
-
-
-def pull_frame(puller: FramePuller | None = None) -> VehicleFrame:
-    """The current state of every vehicle (a fresh :class:`FramePuller` when none is given)."""
-    return (puller or FramePuller())()

@@ -9,11 +9,9 @@ Host A at t0 = 30 (t = 3 s): C at (-11, 3.5) (11.54 m), B at (20, 0) (20 m), E a
 
 import numpy as np
 import pandas as pd
-import pytest
 
 from sumo_ai2.data.scenes import SceneBatch, SceneConfig, build_scenes, scored_mask
 from sumo_ai2.data.schema import finalize
-from sumo_ai2.errors import UserError
 
 PHI = 0.5
 SHIFT = np.array([1000.0, -200.0])
@@ -133,19 +131,14 @@ def test_gap_in_a_track():
     np.testing.assert_allclose(b.hist_xy[i, 2, 23], [14, 0], atol=1e-4)  # frame 24, before the gap
 
 
-def test_take_concat_npz_roundtrip(tmp_path):
+def test_take_and_concat(tmp_path):
     batch = build_scenes(make_table(), SceneConfig())
     part = batch.take(batch.track_ids[:, 0] == "A")
     assert len(part) == 4 and len(batch.take(slice(2, 5))) == 3
     both = SceneBatch.concat([part, batch.take([0, 1])])
     assert len(both) == 6
-    back = SceneBatch.load_npz(both.save_npz(tmp_path / "s.npz"))
-    for name in ("hist_xy", "fut_valid", "origin_xy", "t0_frame", "track_ids"):
-        np.testing.assert_array_equal(getattr(back, name), getattr(both, name))
-    assert back.track_ids.dtype == object
-    np.savez(tmp_path / "other.npz", a=np.zeros(3))
-    with pytest.raises(UserError, match="other.npz: not a sumo-ai2 scene file"):
-        SceneBatch.load_npz(tmp_path / "other.npz")
+    np.testing.assert_array_equal(both.track_ids[:4], part.track_ids)
+    np.testing.assert_array_equal(both.hist_xy[4:], batch.take([0, 1]).hist_xy)
 
 
 def test_empty_table_gives_empty_batch():
