@@ -39,7 +39,7 @@ def _sumo_only(scenario_name: str, warmup_s: float, window_s: float, ssm: bool) 
 
 
 def _analyzer(scenario_name: str, warmup_s: float, window_s: float) -> dict:
-    from sumo_ai2.analysis.runner import run_scenario
+    from sumo_ai2.run.runner import run_scenario
     from sumo_ai2.analysis.scenario import load_scenario
     from sumo_ai2.predict.api import Predictor
 

@@ -17,11 +17,11 @@ from sumo_ai2.errors import UserError
 
 #: subcommand name -> module implementing it (HELP, add_arguments, run).
 COMMANDS: dict[str, str] = {
-    "run": "sumo_ai2.analysis.cli_run",
+    "run": "sumo_ai2.run.cli_run",
     "train": "sumo_ai2.predict.cli_train",
     "evaluate": "sumo_ai2.predict.cli_evaluate",
     "host-plans": "sumo_ai2.analysis.cli_host_plans",
-    "validate": "sumo_ai2.analysis.cli_validate",
+    "validate": "sumo_ai2.run.cli_validate",
     "tables": "sumo_ai2.predict.cli_tables",
     "gaps": "sumo_ai2.predict.cli_gaps",
     "build-network": "sumo_ai2.sim.cli_network",

@@ -3,8 +3,8 @@
 An :class:`Analyzer` owns what the analysis needs between steps: the history buffers, the host selector, the
 predictor, the road network's grade map, lane paths and candidate relations, the every-step classic monitor
 (:mod:`~sumo_ai2.analysis.encounters`), the event tracker and the critical-pair keeper, and writes into the
-run's :class:`~sumo_ai2.analysis.outputs.RunOutputs`. It consumes frames (:class:`~sumo_ai2.sim.state.VehicleFrame`)
-and each frame's leaders along the lanes; where they come from (a live libsumo run, :mod:`~sumo_ai2.analysis.runner`)
+run's :class:`~sumo_ai2.run.outputs.RunOutputs`. It consumes frames (:class:`~sumo_ai2.sim.state.VehicleFrame`)
+and each frame's leaders along the lanes; where they come from (a live libsumo run, :mod:`~sumo_ai2.run.runner`)
 is not its business.
 
 Per analysis step (every ``interval_s``): hosts (vehicles with at least 0.5 s of history that are not parked)

@@ -39,7 +39,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from sumo_ai2.analysis.events import PairObservation
-from sumo_ai2.report.ssam import conflict_angle_deg
+from sumo_ai2.records.ssam import conflict_angle_deg
 from sumo_ai2.safety import drac, pet_from_paths, ttc_1d, ttc_rectangles
 
 DT_S = 0.1

@@ -35,9 +35,9 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from sumo_ai2.analysis.rule import rule_probability
-from sumo_ai2.report.schema import (BehaviourDistribution, ConflictEvent, ConflictType, EncounterType, MeasurePoint,
+from sumo_ai2.records.schema import (BehaviourDistribution, ConflictEvent, ConflictType, EncounterType, MeasurePoint,
                                     NA_POINT)
-from sumo_ai2.report.ssam import CROSSING_MIN_DEG, REAR_END_MAX_DEG, conflict_angle_deg
+from sumo_ai2.records.ssam import CROSSING_MIN_DEG, REAR_END_MAX_DEG, conflict_angle_deg
 
 
 @dataclass(frozen=True)

@@ -17,7 +17,7 @@ import numpy as np
 
 from sumo_ai2.analysis.events import PairObservation
 from sumo_ai2.analysis.rule import rule_probability
-from sumo_ai2.report.schema import CriticalPairSnapshot
+from sumo_ai2.records.schema import CriticalPairSnapshot
 from sumo_ai2.safety import p_conflict
 
 

@@ -48,7 +48,7 @@ class Scenario:
         scale: demand factor, SUMO's ``--scale`` (vehicles are dropped or duplicated at random; default 1).
         analysis: the analysis parameters.
         source: the TOML file it came from (None for a bare .sumocfg).
-        auto_warmup: choose the warm-up from the run (:func:`~sumo_ai2.analysis.runner.warmup_done`) instead of
+        auto_warmup: choose the warm-up from the run (:func:`~sumo_ai2.run.runner.warmup_done`) instead of
             ``analysis.warmup_s``: the default for a bare ``.sumocfg`` unless ``warmup_s`` is set.
         seed_source: where ``seed`` came from: "scenario" (a TOML file or ``--seed``), "configuration" (the
             ``.sumocfg``'s own ``<seed>``) or "default" (42).

@@ -1,6 +1,6 @@
 """Outputs of a run: streaming writers, SSM-style XML, tables, plots and the HTML report.
 
-- :mod:`~sumo_ai2.report.schema`: the records the analysis fills (conflict events, snapshots, summary).
+- :mod:`~sumo_ai2.records.schema`: the records the analysis fills (conflict events, snapshots, summary).
 - :mod:`~sumo_ai2.report.ssm_xml`: ``ssm.xml`` (SUMO SSM device layout, streamed).
 - :mod:`~sumo_ai2.report.tables`: ``conflicts.parquet`` / ``conflicts.csv``, SSAM summary.
 - :mod:`~sumo_ai2.report.hfttc_parquet`: ``hfttc.parquet`` (streamed row groups).

@@ -32,7 +32,7 @@ def _load_side(runs: list[Path]):
 
     from sumo_ai2.report import CONFLICTS_PARQUET, NETWORK_PARQUET, SUMMARY_JSON
     from sumo_ai2.report.compare import run_totals
-    from sumo_ai2.report.schema import CONFLICTS_FORMAT, NETWORK_FORMAT
+    from sumo_ai2.records.schema import CONFLICTS_FORMAT, NETWORK_FORMAT
     from sumo_ai2.report.summary import read_summary
     from sumo_ai2.report.tables import read_parquet
 

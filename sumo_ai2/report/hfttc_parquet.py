@@ -1,7 +1,7 @@
 """``hfttc.parquet``: HF-TTC distributions, streamed in row groups.
 
 One row per (analysis time, host, ambient, host behaviour, ambient mode) with columns
-:data:`~sumo_ai2.report.schema.HFTTC_COLUMNS`: ``time_s, host, ambient, behaviour, mode, probability,
+:data:`~sumo_ai2.records.schema.HFTTC_COLUMNS`: ``time_s, host, ambient, behaviour, mode, probability,
 hfttc_s, hfittc_per_s``. ``hfttc_s = inf`` means the mode does not collide within the horizon
 (``hfittc_per_s = 1 / hfttc_s = 0``).
 
@@ -23,7 +23,7 @@ import pyarrow as pa
 import pyarrow.parquet as pq
 
 from sumo_ai2.atomic import temp_path_for
-from sumo_ai2.report.schema import FORMAT_KEY, HFTTC_COLUMNS, HFTTC_FORMAT
+from sumo_ai2.records.schema import FORMAT_KEY, HFTTC_COLUMNS, HFTTC_FORMAT
 from sumo_ai2.safety import distributions
 
 #: Arrow schema of hfttc.parquet.

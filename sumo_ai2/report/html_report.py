@@ -19,7 +19,7 @@ import pandas as pd
 
 from sumo_ai2.report import plots
 from sumo_ai2.atomic import atomic_write_text
-from sumo_ai2.report.schema import CriticalPairSnapshot, RunSummary
+from sumo_ai2.records.schema import CriticalPairSnapshot, RunSummary
 from sumo_ai2.report.summary import summary_dict, utc_now_iso
 from sumo_ai2.report.tables import findings_table, ssam_summary
 

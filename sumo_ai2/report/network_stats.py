@@ -25,9 +25,9 @@ from collections.abc import Iterable, Sequence
 import numpy as np
 import pandas as pd
 
-from sumo_ai2.report.schema import ConflictEvent, ConflictType
+from sumo_ai2.records.schema import ConflictEvent, ConflictType
 from sumo_ai2.safety import exposure
-from sumo_ai2.report.ssam import SEVERITY_TTC_S, event_conflict_type
+from sumo_ai2.records.ssam import SEVERITY_TTC_S, event_conflict_type
 
 #: Column per conflict type.
 TYPE_COLUMNS = {t.value: "conflicts_" + t.value.replace("-", "_") for t in ConflictType}

@@ -1,7 +1,7 @@
 """The report's figures, one function per plot, each returning PNG bytes (matplotlib, Agg backend).
 
 Network plots take the tables written by the run; pair plots take a
-:class:`~sumo_ai2.report.schema.CriticalPairSnapshot` and draw the paper's figures: trajectories with predicted
+:class:`~sumo_ai2.records.schema.CriticalPairSnapshot` and draw the paper's figures: trajectories with predicted
 modes, the hypergraph incidence matrix, and the HF-TTC / HF-ITTC PMF and CDF per host behaviour::
 
     f(t) = sum_m p_m delta(t - TTC_m),   F(t) = sum_m p_m H(t - TTC_m)      (HF-ITTC likewise, ITTC = 1/TTC)
@@ -21,7 +21,7 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 from matplotlib.collections import LineCollection  # noqa: E402
 
-from sumo_ai2.report.schema import ConflictType, CriticalPairSnapshot  # noqa: E402
+from sumo_ai2.records.schema import ConflictType, CriticalPairSnapshot  # noqa: E402
 from sumo_ai2.safety import distributions  # noqa: E402
 
 #: A lane to draw: (edge id, lane id, (K, 2) centre-line shape [m]).

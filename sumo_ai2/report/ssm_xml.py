@@ -46,8 +46,8 @@ from lxml import etree
 
 from sumo_ai2 import __version__
 from sumo_ai2.atomic import temp_path_for
-from sumo_ai2.report.schema import BehaviourDistribution, ConflictEvent, MeasurePoint
-from sumo_ai2.report.ssam import event_conflict_type
+from sumo_ai2.records.schema import BehaviourDistribution, ConflictEvent, MeasurePoint
+from sumo_ai2.records.ssam import event_conflict_type
 from sumo_ai2.safety import distributions
 
 NA = "NA"

@@ -16,7 +16,7 @@ import platform
 from sumo_ai2 import __version__
 from sumo_ai2.errors import UserError
 from sumo_ai2.jsonio import jsonable, write_json
-from sumo_ai2.report.schema import RunSummary
+from sumo_ai2.records.schema import RunSummary
 
 #: Distributions whose versions are recorded.
 VERSIONED_PACKAGES = ("numpy", "scipy", "pandas", "pyarrow", "lxml", "matplotlib", "torch", "eclipse-sumo",

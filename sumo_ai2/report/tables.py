@@ -26,8 +26,8 @@ import pyarrow.parquet as pq
 
 from sumo_ai2.atomic import atomic_path
 from sumo_ai2.errors import UserError
-from sumo_ai2.report.schema import CONFLICTS_FORMAT, FORMAT_KEY, ConflictEvent, ConflictType
-from sumo_ai2.report.ssam import SEVERITY_TTC_S, event_conflict_type
+from sumo_ai2.records.schema import CONFLICTS_FORMAT, FORMAT_KEY, ConflictEvent, ConflictType
+from sumo_ai2.records.ssam import SEVERITY_TTC_S, event_conflict_type
 
 #: Prefix of the per-behaviour minimum HF-TTC columns.
 MIN_HFTTC_PREFIX = "min_hfttc_s_"

@@ -20,7 +20,7 @@ import pandas as pd
 
 from sumo_ai2.report import NETWORK_PARQUET, SUMMARY_JSON
 from sumo_ai2.report.compare import run_totals
-from sumo_ai2.report.schema import NETWORK_FORMAT
+from sumo_ai2.records.schema import NETWORK_FORMAT
 from sumo_ai2.report.tables import read_parquet, write_csv, write_parquet
 from sumo_ai2.stats import ratio, welch
 from sumo_ai2.study.plan import Study

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from sumo_ai2.analysis.events import EventTracker, PairObservation, encounter_code
-from sumo_ai2.report.schema import EncounterType
+from sumo_ai2.records.schema import EncounterType
 
 
 def obs(t, host="a", amb="b", ttc=2.0, p=(0.6, 0.2), drac=1.0, heading_amb=0.0, accel=0.0, x=0.0, ahead=True):

@@ -4,7 +4,7 @@ import json
 
 import pytest
 
-from sumo_ai2.analysis.runner import WARMUP_GROWTH, WARMUP_MAX_S, WARMUP_MIN_S
+from sumo_ai2.run.runner import WARMUP_GROWTH, WARMUP_MAX_S, WARMUP_MIN_S
 from sumo_ai2.analysis.scenario import load_scenario
 from sumo_ai2.cli import main
 from sumo_ai2.paths import repo_root

@@ -13,7 +13,7 @@ import math
 import numpy as np
 import pytest
 
-from sumo_ai2.report.schema import (
+from sumo_ai2.records.schema import (
     BehaviourDistribution,
     ConflictEvent,
     CriticalPairSnapshot,

@@ -13,7 +13,7 @@ from scipy import stats as sps
 
 from sumo_ai2.cli import main
 from sumo_ai2.report.compare import measure_tests, rate_tests, run_totals
-from sumo_ai2.report.schema import HFTTC_FORMAT, NETWORK_FORMAT
+from sumo_ai2.records.schema import HFTTC_FORMAT, NETWORK_FORMAT
 from sumo_ai2.report.tables import conflicts_frame, write_conflicts, write_parquet
 from sumo_ai2.stats import poisson_rates, welch
 

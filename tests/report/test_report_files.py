@@ -10,7 +10,7 @@ import pytest
 from sumo_ai2.errors import UserError
 from sumo_ai2.atomic import atomic_path, atomic_write_text
 from sumo_ai2.report.run_dir import create_run_dir, run_dir
-from sumo_ai2.report.schema import RunSummary
+from sumo_ai2.records.schema import RunSummary
 from sumo_ai2.report.summary import collect_versions, read_summary, write_summary
 
 

@@ -14,7 +14,7 @@ from lxml import html as lxml_html
 
 from sumo_ai2.report.html_report import render_report, write_report
 from sumo_ai2.report.network_stats import NetworkStats, NetworkStatsConfig
-from sumo_ai2.report.schema import RunSummary
+from sumo_ai2.records.schema import RunSummary
 from sumo_ai2.report.summary import collect_versions
 from sumo_ai2.report.tables import conflicts_frame
 

@@ -9,7 +9,7 @@ import sumolib
 from lxml import etree
 
 from sumo_ai2.report.hfttc_parquet import HfttcParquetWriter, hfttc_batch
-from sumo_ai2.report.schema import FORMAT_KEY, HFTTC_FORMAT
+from sumo_ai2.records.schema import FORMAT_KEY, HFTTC_FORMAT
 from sumo_ai2.report.ssm_xml import SsmXmlWriter
 
 

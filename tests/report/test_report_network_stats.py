@@ -13,7 +13,7 @@ import pyarrow.parquet as pq
 import pytest
 
 from sumo_ai2.report.network_stats import NetworkStats, NetworkStatsConfig
-from sumo_ai2.report.schema import FORMAT_KEY, NETWORK_FORMAT
+from sumo_ai2.records.schema import FORMAT_KEY, NETWORK_FORMAT
 from sumo_ai2.report.tables import write_parquet
 
 NAN, INF = math.nan, math.inf

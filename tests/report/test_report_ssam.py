@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from sumo_ai2.report.ssam import conflict_angle_deg, ssam_conflict_type
+from sumo_ai2.records.ssam import conflict_angle_deg, ssam_conflict_type
 from sumo_ai2.report.tables import conflicts_frame, ssam_summary
 
 

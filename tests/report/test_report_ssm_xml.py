@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 import sumolib
 
-from sumo_ai2.report.schema import ConflictEvent, MeasurePoint
+from sumo_ai2.records.schema import ConflictEvent, MeasurePoint
 from sumo_ai2.report.ssm_xml import SsmXmlWriter
 
 libsumo = pytest.importorskip("libsumo")

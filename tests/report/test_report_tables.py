@@ -9,7 +9,7 @@ import pandas as pd
 import pyarrow.parquet as pq
 import pytest
 
-from sumo_ai2.report.schema import CONFLICTS_FORMAT, FORMAT_KEY
+from sumo_ai2.records.schema import CONFLICTS_FORMAT, FORMAT_KEY
 from sumo_ai2.report.tables import CONFLICT_COLUMNS, conflicts_frame, write_conflicts
 
 

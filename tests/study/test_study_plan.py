@@ -10,7 +10,7 @@ import pytest
 from scipy import stats as sps
 
 from sumo_ai2.errors import UserError
-from sumo_ai2.report.schema import NETWORK_FORMAT
+from sumo_ai2.records.schema import NETWORK_FORMAT
 from sumo_ai2.report.tables import write_parquet
 from sumo_ai2.study.collect import points_frame, runs_frame, run_complete
 from sumo_ai2.study.plan import load_study

@@ -45,7 +45,7 @@ def run(args: argparse.Namespace) -> int:
 
     from tqdm import tqdm
 
-    from sumo_ai2.analysis.runner import run_scenario
+    from sumo_ai2.run.runner import run_scenario
     from sumo_ai2.predict.api import Predictor
     from sumo_ai2.report.run_dir import run_dir
 

@@ -16,7 +16,7 @@ import time
 from pathlib import Path
 
 from sumo_ai2.analysis.analyzer import Analyzer, RunState
-from sumo_ai2.analysis.outputs import RunOutputs
+from sumo_ai2.run.outputs import RunOutputs
 from sumo_ai2.analysis.scenario import Scenario
 from sumo_ai2.analysis.step import DT_S
 from sumo_ai2.analysis.sumo_ssm import compare_following, ssm_device_args

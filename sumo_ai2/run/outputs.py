@@ -18,7 +18,7 @@ from sumo_ai2.predict.model_card import card_path, load_card
 from sumo_ai2.report.hfttc_parquet import HfttcParquetWriter
 from sumo_ai2.report.html_report import write_report
 from sumo_ai2.report.network_stats import NetworkStats, NetworkStatsConfig
-from sumo_ai2.report.schema import NETWORK_FORMAT, RunSummary
+from sumo_ai2.records.schema import NETWORK_FORMAT, RunSummary
 from sumo_ai2.report.ssm_xml import SsmXmlWriter
 from sumo_ai2.report.trj import TrjWriter
 from sumo_ai2.report.summary import collect_versions, utc_now_iso, write_summary

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from sumo_ai2.report.schema import ConflictType
+from sumo_ai2.records.schema import ConflictType
 
 #: Angles below this are rear-end conflicts [deg].
 REAR_END_MAX_DEG = 30.0
@@ -48,6 +48,6 @@ def ssam_conflict_type(
 
 
 def event_conflict_type(event) -> str | None:
-    """The conflict type stored on a :class:`~sumo_ai2.report.schema.ConflictEvent` (typed by lanes and headings
+    """The conflict type stored on a :class:`~sumo_ai2.records.schema.ConflictEvent` (typed by lanes and headings
     when it was made), or SSAM's angle class for an event that has none."""
     return event.conflict_type or ssam_conflict_type(event.conflict_angle_deg).item()
