@@ -131,14 +131,16 @@ class Analyzer:
             self.tracker.observe(obs)
         self.state.conflicts += self.outputs.write_events(self.tracker.close_all())
 
-    def _slot_lanes(self, frame, agents: np.ndarray, batch):
-        """The lane ahead (200 m) of every scene slot's vehicle, in its scene's frame (S x N rows)."""
-        ref = self.lane_paths.reference(list(frame.lane_id), frame.xyz_m[:, :2], routes_ahead(list(frame.ids)),
-                                        length_m=200.0, ds_m=1.0)
+    @staticmethod
+    def _slot_lanes(ref_all, agents: np.ndarray, batch, length_m: float = 200.0):
+        """The lane ahead (``length_m``) of every scene slot's vehicle, in its scene's frame (S x N rows), from
+        every vehicle's reference ``ref_all``."""
         n = agents.shape[1]
-        slots = ref.take(np.maximum(agents, 0).reshape(-1))
-        slots = slots.rotated(np.repeat(batch.origin_xy, n, axis=0), np.repeat(batch.origin_heading_rad, n))
-        return dataclasses.replace(slots, valid=slots.valid & (agents.reshape(-1) >= 0))
+        slots = ref_all.take(np.maximum(agents, 0).reshape(-1))
+        keep = int(round(length_m / slots.ds_m)) + 1
+        slots = dataclasses.replace(slots, centre_xy=slots.centre_xy[:, :keep],
+                                    valid=slots.valid & (agents.reshape(-1) >= 0))
+        return slots.rotated(np.repeat(batch.origin_xy, n, axis=0), np.repeat(batch.origin_heading_rad, n))
 
     def _analyse(self, frame) -> None:
         cfg = self.cfg
@@ -160,13 +162,20 @@ class Analyzer:
                                    HistoryField.HEADING_RAD, HistoryField.SPEED_MPS,
                                    int(round(frame.time_s / DT_S)), lead_feat=lead)
         host_ids = [frame.ids[h] for h in hosts]
-        ahead = routes_ahead(host_ids)
+        physics = getattr(self.predictor, "follows_lanes", False)  # physics-only modes along each slot's lane
+        if physics:  # every vehicle's lane ahead, once: the hosts' plans and the slots' modes share it
+            ahead_all = routes_ahead(list(frame.ids))
+            ref_all = self.lane_paths.reference(list(frame.lane_id), frame.xyz_m[:, :2], ahead_all,
+                                                length_m=400.0, ds_m=1.0)
+            ahead = [ahead_all[h] for h in hosts]
+            lane = ref_all.take(hosts) if self.follows_lane else None
+            self.predictor.slot_lanes = self._slot_lanes(ref_all, agents, scenes.batch)
+        else:
+            ahead = routes_ahead(host_ids)
+            lane = self.lane_paths.reference([frame.lane_id[h] for h in hosts], frame.xyz_m[hosts, :2], ahead,
+                                             length_m=400.0, ds_m=1.0) if self.follows_lane else None
         grade = GradeProfile(1.0, grade_ahead_of(self.grade_map, frame, hosts, horizon_m=400.0, step_m=1.0,
                                                  ahead=ahead))
-        lane = self.lane_paths.reference([frame.lane_id[h] for h in hosts], frame.xyz_m[hosts, :2], ahead,
-                                         length_m=400.0, ds_m=1.0) if self.follows_lane else None
-        if getattr(self.predictor, "follows_lanes", False):  # physics-only modes along each slot's lane
-            self.predictor.slot_lanes = self._slot_lanes(frame, agents, scenes.batch)
         held = stop = None
         if self.signals is not None:  # vehicles held by a red light stop at its line (sim/signals.py)
             held_v, stop_v = self.signals(frame.ids, frame.speed_mps)

@@ -159,7 +159,7 @@ class ClassicMonitor:
         for f, l, tt, dr in zip(fol, lead, lane_ttc, lane_drac):
             if tt < self.ttc_threshold_s or dr > self.drac_threshold_mps2:
                 pair2d = ttc2_of.get((min(f, l), max(f, l)), math.inf)
-                out.append(self._observation(frame, vel, int(f), int(l), True, True, float(tt), pair2d, float(dr)))
+                out.append(self._observation(frame, vel, int(f), int(l), True, float(tt), pair2d, float(dr)))
                 seen.add((min(f, l), max(f, l)))
         for (a, b), tt in ttc2_of.items():
             if tt < self.ttc_threshold_s and (a, b) not in seen:
@@ -167,19 +167,20 @@ class ClassicMonitor:
                 b_ahead = rel @ np.array([math.cos(heading[a]), math.sin(heading[a])]) > 0
                 host, amb = (a, b) if b_ahead else (b, a)  # the one behind is the host, as for a follower
                 following = self.leader_of.get(frame.ids[host]) == frame.ids[amb]
-                out.append(self._observation(frame, vel, host, amb, True, following, math.inf, tt, 0.0))
+                out.append(self._observation(frame, vel, host, amb, following, math.inf, tt, 0.0))
         self._record_crossing(frame, uid, i, j, t)
         return out
 
-    def _observation(self, frame, vel, h: int, a: int, ahead: bool, following: bool, lane_ttc: float,
-                     ttc2d: float, drac_v: float) -> PairObservation:
+    def _observation(self, frame, vel, h: int, a: int, following: bool, lane_ttc: float, ttc2d: float,
+                     drac_v: float) -> PairObservation:
+        """A classic observation from host ``h`` (the follower, or the one behind) of ambient ``a`` ahead."""
         return PairObservation(
             time_s=float(frame.time_s), host=frame.ids[h], ambient=frame.ids[a], host_xyz_m=frame.xyz_m[h].copy(),
             amb_xyz_m=frame.xyz_m[a].copy(), host_heading_rad=float(frame.heading_rad[h]),
             amb_heading_rad=float(frame.heading_rad[a]), host_vel_mps=vel[h].copy(), amb_vel_mps=vel[a].copy(),
             host_accel_mps2=float(frame.accel_mps2[h]), host_size_m=np.array([frame.length_m[h], frame.width_m[h]]),
             amb_size_m=np.array([frame.length_m[a], frame.width_m[a]]), edge=frame.edge_id[h],
-            lane=frame.lane_id[h], lane_pos_m=float(frame.lane_pos_m[h]), ambient_ahead=ahead, ttc_s=lane_ttc,
+            lane=frame.lane_id[h], lane_pos_m=float(frame.lane_pos_m[h]), ambient_ahead=True, ttc_s=lane_ttc,
             drac_mps2=drac_v, pet_s=math.nan, ttc_2d_s=ttc2d, following=following, amb_lane=frame.lane_id[a])
 
     def _record_crossing(self, frame, uid, i, j, t: float) -> None:

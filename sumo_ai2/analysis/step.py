@@ -86,31 +86,30 @@ def classic_measures(batch) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return np.where(mask, ttc, np.inf), pos[..., 0], pos[..., 1]
 
 
-def _hold_at_signals(plans, traj_xy, batch, held: np.ndarray, stop_m: np.ndarray) -> None:
-    """Vehicles held by a red light stop at its line (in place): a held host's plans under every behaviour and
-    a held ambient slot's modes become the closed-form stop (:func:`~sumo_ai2.dynamics.stopping.stop_profile`)
-    along the vehicle's current heading (scene frame)."""
-    t = np.arange(1, traj_xy.shape[-2] + 1) * DT_S
-    speed = np.asarray(batch.agent_speed_mps, float)[:, :, -1]
-    heading = np.asarray(batch.agent_heading_rad, float)[:, :, -1]
-    p0 = np.asarray(batch.hist_xy, float)[:, :, -1]
+def _stops(batch, held: np.ndarray, stop_m: np.ndarray, t_s: np.ndarray):
+    """(scene, slot) indices of held vehicles, their distance and speed stopping at the line (K, T), their
+    current positions (K, 2) and headings (K,) in the scene frame (:func:`~sumo_ai2.dynamics.stopping.
+    stop_profile`)."""
     s_idx, n_idx = np.nonzero(held)
-    if not s_idx.size:
-        return
-    dist, _ = stop_profile(speed[s_idx, n_idx], stop_m[s_idx, n_idx], t)  # (K, T)
-    u = np.stack([np.cos(heading[s_idx, n_idx]), np.sin(heading[s_idx, n_idx])], -1)  # (K, 2)
-    path = p0[s_idx, n_idx][:, None] + dist[..., None] * u[:, None]  # (K, T, 2)
-    amb = n_idx > 0
-    traj_xy[s_idx[amb], :, n_idx[amb]] = path[amb][:, None, None]  # every behaviour and mode
-    hosts = s_idx[~amb]
-    if hosts.size:
-        n_plan = plans.shape[2] - 1
-        tp = np.arange(1, n_plan + 1) * DT_S
-        d_h, v_h = stop_profile(speed[hosts, 0], stop_m[hosts, 0], tp)  # (H, T + E)
-        plans[hosts, :, 1:, 0] = d_h[:, None]  # the host frame: along +x from the origin
-        plans[hosts, :, 1:, 1] = 0.0
-        plans[hosts, :, 1:, 2] = 0.0
-        plans[hosts, :, 1:, 3] = v_h[:, None]
+    speed = np.asarray(batch.agent_speed_mps, float)[s_idx, n_idx, -1]
+    dist, v = stop_profile(speed, stop_m[s_idx, n_idx], t_s)
+    return s_idx, n_idx, dist, v, np.asarray(batch.hist_xy, float)[s_idx, n_idx, -1], \
+        np.asarray(batch.agent_heading_rad, float)[s_idx, n_idx, -1]
+
+
+def _hold_hosts(plans: np.ndarray, batch, held_host: np.ndarray, stop_m: np.ndarray) -> None:
+    """A host held by a red light stops at its line under every behaviour (in place; host frame: along +x)."""
+    hosts, _, dist, v, _, _ = _stops(batch, held_host[:, None], stop_m[:, :1], np.arange(1, plans.shape[2]) * DT_S)
+    plans[hosts, :, 1:, 0] = dist[:, None]
+    plans[hosts, :, 1:, 1:3] = 0.0
+    plans[hosts, :, 1:, 3] = v[:, None]
+
+
+def _hold_slots(traj_xy: np.ndarray, batch, held: np.ndarray, stop_m: np.ndarray) -> None:
+    """A held ambient slot's modes (every behaviour and mode) stop at its line along its heading (in place)."""
+    s_idx, n_idx, dist, _, p0, heading = _stops(batch, held, stop_m, np.arange(1, traj_xy.shape[-2] + 1) * DT_S)
+    u = np.stack([np.cos(heading), np.sin(heading)], -1)
+    traj_xy[s_idx, :, n_idx] = (p0[:, None] + dist[..., None] * u[:, None])[:, None, None]
 
 
 def analyse(scenes, slope_hist: np.ndarray, predictor, config, grade=None,
@@ -126,7 +125,7 @@ def analyse(scenes, slope_hist: np.ndarray, predictor, config, grade=None,
         grade: grade ahead of each host, a callable of distance travelled (S, ...) -> rad, or None (flat).
         lane: the hosts' lanes ahead in the world frame (:class:`~sumo_ai2.dynamics.LaneReference`), or None.
         held, stop_m: (S, N) vehicles held by a red light and their distance to its stop line [m], or None:
-            held hosts' plans and held slots' modes stop at the line (:func:`_hold_at_signals`).
+            held hosts' plans and held slots' modes stop at the line (:func:`_hold_hosts`, :func:`_hold_slots`).
     """
     batch = scenes.batch
     behaviours = tuple(config.behaviours)
@@ -136,16 +135,17 @@ def analyse(scenes, slope_hist: np.ndarray, predictor, config, grade=None,
     plans = host_plans(batch.host_hist_state, batch.hist_valid[:, 0], slope_hist, behaviours, grade,
                        predictor.self_predictor(batch.host_lead_feat, batch.hist_valid[:, 0]) if wants_self else None,
                        FUTURE_STEPS + n_ext, scene_lane)
-    if held is not None and held[:, 0].any():
-        _hold_at_signals(plans, np.zeros((len(plans), 1, 1, 1, FUTURE_STEPS, 2)), batch,
-                         held & (np.arange(held.shape[1]) == 0), stop_m)  # hosts first: their plans condition
+    if held is not None and held[:, 0].any():  # before the prediction: the plans condition it
+        _hold_hosts(plans, batch, held[:, 0], stop_m)
     pred = predictor.predict(batch, plans[:, :, 1:FUTURE_STEPS + 1, :2])
     prob = pred.prob / pred.prob.sum(axis=-1, keepdims=True)  # float32 softmax sums to 1 +- 1e-7
     s, b, n, m = prob.shape
     traj = pred.traj_xy
     if held is not None and held[:, 1:].any():
         traj = np.array(traj, dtype=float)  # writable (the physics predictor broadcasts)
-        _hold_at_signals(plans, traj, batch, held & (np.arange(held.shape[1]) > 0), stop_m)
+        slots = held.copy()
+        slots[:, 0] = False
+        _hold_slots(traj, batch, slots, stop_m)
     t0 = np.broadcast_to(batch.hist_xy[:, None, :, None, -1:].astype(float), (s, b, n, m, 1, 2))
     modes = np.concatenate([t0, traj], axis=-2)  # (S, B, N, M, 51, 2)
     size = batch.size_m.astype(float)
