@@ -18,6 +18,7 @@ from sumo_ai2.errors import UserError
 #: subcommand name -> module implementing it (HELP, add_arguments, run).
 COMMANDS: dict[str, str] = {
     "run": "sumo_ai2.run.cli_run",
+    "analyze": "sumo_ai2.run.cli_analyze",
     "train": "sumo_ai2.predict.cli_train",
     "evaluate": "sumo_ai2.predict.cli_evaluate",
     "host-plans": "sumo_ai2.analysis.cli_host_plans",

@@ -31,8 +31,8 @@ def refuse_entities(path: str | Path, role: str = "XML") -> None:
                 head += chunk
                 if _ROOT.search(_strip(head)):
                     break
-    except OSError as exc:
-        raise UserError(f"{role} file {path}: cannot read: {exc.strerror or exc}") from None
+    except (OSError, EOFError) as exc:  # EOFError: a truncated .gz
+        raise UserError(f"{role} file {path}: cannot read: {getattr(exc, 'strerror', None) or exc}") from None
     prolog = _strip(head)
     m = _ROOT.search(prolog)
     if m is None and len(head) >= _PROLOG_MAX:

@@ -4,8 +4,8 @@ An :class:`Analyzer` owns what the analysis needs between steps: the history buf
 predictor, the road network's grade map, lane paths and candidate relations, the every-step classic monitor
 (:mod:`~sumo_ai2.analysis.encounters`), the event tracker and the critical-pair keeper, and writes into the
 run's :class:`~sumo_ai2.run.outputs.RunOutputs`. It consumes frames (:class:`~sumo_ai2.sim.state.VehicleFrame`)
-and each frame's leaders along the lanes; where they come from (a live libsumo run, :mod:`~sumo_ai2.run.runner`)
-is not its business.
+and each frame's leaders along the lanes; where they come from (a live libsumo run, :mod:`~sumo_ai2.run.runner`,
+or a recorded file, :mod:`~sumo_ai2.run.analyze`) is not its business.
 
 Per analysis step (every ``interval_s``): hosts (vehicles with at least 0.5 s of history that are not parked)
 get scenes of their nearest candidate neighbours; vehicles held by a red light (``signals``, e.g.
@@ -82,7 +82,8 @@ class Analyzer:
     every step of the analysed window, ``finish()`` at the end (also after an interruption).
     """
 
-    def __init__(self, cfg, predictor, outputs, state: RunState, seed: int, grade_map, signals=None) -> None:
+    def __init__(self, cfg, predictor, outputs, state: RunState, seed: int, grade_map, signals=None,
+                 routes=None) -> None:
         self.cfg, self.predictor, self.outputs, self.state = cfg, predictor, outputs, state
         self.grade_map = grade_map
         self.lane_paths = LanePaths(grade_map)
@@ -101,6 +102,9 @@ class Analyzer:
         self.classes: set[str] = set()  # vehicle classes seen in the analysed window
         # ids, speeds -> (held (N,), distance to the stop line (N,)): vehicles held by a red light, or None
         self.signals = signals if cfg.signals else None
+        # (ids, current edges) -> each vehicle's route edges after its current one: libsumo's routes in a live
+        # run, a recording's own later edges offline (sim/fcd.py RecordedRoutes)
+        self.routes = routes or (lambda ids, edges: routes_ahead(ids))
 
     def buffer(self, frame) -> None:
         """Buffer every vehicle's state (every step, warm-up included)."""
@@ -164,14 +168,14 @@ class Analyzer:
         host_ids = [frame.ids[h] for h in hosts]
         physics = getattr(self.predictor, "follows_lanes", False)  # physics-only modes along each slot's lane
         if physics:  # every vehicle's lane ahead, once: the hosts' plans and the slots' modes share it
-            ahead_all = routes_ahead(list(frame.ids))
+            ahead_all = self.routes(list(frame.ids), frame.edge_id)
             ref_all = self.lane_paths.reference(list(frame.lane_id), frame.xyz_m[:, :2], ahead_all,
                                                 length_m=400.0, ds_m=1.0)
             ahead = [ahead_all[h] for h in hosts]
             lane = ref_all.take(hosts) if self.follows_lane else None
             self.predictor.slot_lanes = self._slot_lanes(ref_all, agents, scenes.batch)
         else:
-            ahead = routes_ahead(host_ids)
+            ahead = self.routes(host_ids, [frame.edge_id[h] for h in hosts])
             lane = self.lane_paths.reference([frame.lane_id[h] for h in hosts], frame.xyz_m[hosts, :2], ahead,
                                              length_m=400.0, ds_m=1.0) if self.follows_lane else None
         grade = GradeProfile(1.0, grade_ahead_of(self.grade_map, frame, hosts, horizon_m=400.0, step_m=1.0,

@@ -32,6 +32,7 @@ th, td { border: 1px solid #bbb; padding: 2px 6px; text-align: right; } th { bac
 td:first-child, th:first-child { text-align: left; }
 img { max-width: 100%; display: block; margin: 0.5em 0; }
 .warn { background: #fee; border: 1px solid #c00; padding: 0.5em; }
+.note { background: #eef4ff; border: 1px solid #36c; padding: 0.5em; }
 .pair { border-top: 1px dashed #999; margin-top: 1.5em; }
 .grid { display: flex; flex-wrap: wrap; gap: 1em; align-items: flex-start; }
 """
@@ -61,6 +62,11 @@ def _findings_section(summary: RunSummary, conflicts: pd.DataFrame, network: pd.
                 domain.get("predictor") == "physics" else "the learnt model was used anyway")
         warn += ('<p class="warn">Outside the predictor\'s training domain: '
                  f"{html.escape('; '.join(domain.get('reasons', [])))}. Here {used}.</p>")
+    source = (summary.extra or {}).get("source")
+    if source:  # an offline analysis of a recording (sumo-ai2 analyze): say once what the file could not give
+        warn += (f'<p class="note">Analysed offline from the {html.escape(source.get("kind", ""))} file '
+                 f'{html.escape(str(source.get("file", "")))}. Not in the file: '
+                 f"{html.escape('; '.join(source.get('missing', [])))}.</p>")
     head = (f"<p>{summary.vehicles} vehicles, {hours:.1f} vehicle-hours analysed over {summary.simulated_s:.0f} s "
             f"of simulated time; {summary.conflicts} conflicts (details, parameters and versions in the appendix "
             "at the end).</p>")

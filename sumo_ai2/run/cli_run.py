@@ -23,6 +23,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="also run SUMO's SSM device and report how our TTC agrees with it")
     p.add_argument("--trj", action="store_true",
                    help="also write trajectories.trj for FHWA's SSAM (version 3.0 with z, metres, 0.1 s steps)")
+    p.add_argument("--fcd", action="store_true",
+                   help="also write SUMO's fcd-output of the run (fcd.xml.gz, from 5 s before the analysed "
+                        "window) for `sumo-ai2 analyze`")
     p.add_argument("--overwrite", action="store_true",
                    help="replace a non-empty --out folder once the new run has finished (a failed rerun keeps it)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
@@ -61,7 +64,8 @@ def run(args: argparse.Namespace) -> int:
 
         try:
             state, _ = run_scenario(scenario, work, predictor, progress,
-                                    sumo_ssm_file=work / "sumo_ssm.xml" if args.compare_sumo_ssm else None)
+                                    sumo_ssm_file=work / "sumo_ssm.xml" if args.compare_sumo_ssm else None,
+                                    fcd_file=work / "fcd.xml.gz" if args.fcd else None)
         finally:
             bar.close()
     out = args.out if args.out is not None else work  # --overwrite wrote into a sibling, now moved into place

@@ -32,7 +32,7 @@ from sumo_ai2.sim.signals import SignalReader
 from sumo_ai2.sim.state import FramePuller
 from sumo_ai2.sim.sumocfg import read_sumocfg
 
-__all__ = ["RunState", "run_scenario", "warmup_done"]
+__all__ = ["RunState", "run_scenario", "warmup_done", "wrap_up", "domain_check"]
 
 WARMUP_MIN_S, WARMUP_MAX_S, WARMUP_GROWTH = 60.0, 900.0, 0.02
 
@@ -81,7 +81,7 @@ def _loop(session, scenario, analyzer: Analyzer, state: RunState, progress, stop
         analyzer.step(frame, *leaders(frame.ids))
 
 
-def _domain_check(cfg, predictor, grade_map):
+def domain_check(cfg, predictor, grade_map):
     """The checkpoint's training domain against the network (:func:`~sumo_ai2.predict.model_card.domain_verdict`);
     outside it, the physics-only predictor replaces the model unless ``outside_domain = "model"``. Vehicle
     classes are checked again at the end of the run (summary only)."""
@@ -99,6 +99,32 @@ def _domain_check(cfg, predictor, grade_map):
     return predictor, verdict
 
 
+FCD_LEAD_S = 5.0
+"""An fcd-output of a run starts this long before the analysed window: the histories an offline analysis needs."""
+
+
+def fcd_args(path: Path, scenario: Scenario) -> tuple[str, ...]:
+    """SUMO arguments for the fcd-output of a run: acceleration included, 6 decimals (SUMO's default 2 would
+    round positions to 1 cm), from ``FCD_LEAD_S`` before the analysed window (from the start with an automatic
+    warm-up)."""
+    begin = 0.0 if scenario.auto_warmup else max(0.0, scenario.analysis.warmup_s - FCD_LEAD_S)
+    return ("--fcd-output", str(path), "--fcd-output.acceleration", "--precision", "6",
+            "--device.fcd.begin", f"{begin:g}")
+
+
+def wrap_up(analyzer: Analyzer | None, domain: dict | None, outputs: RunOutputs, state: RunState) -> None:
+    """After the last step (also after an interruption): close every open encounter, check the vehicle classes
+    seen against the checkpoint's domain (summary only)."""
+    if analyzer is None:
+        return
+    analyzer.finish()
+    late = domain_verdict(checkpoint_domain(resolve(analyzer.cfg.checkpoint)), domain["network"], analyzer.classes)
+    domain["reasons"] = list(dict.fromkeys(domain["reasons"] + late["reasons"]))
+    domain["inside"] = domain["inside"] and late["inside"]
+    domain["vehicle_classes"] = sorted(analyzer.classes)
+    outputs.extra["held_at_signals"] = state.held_slots  # scene slots planned to stop at a red light
+
+
 def _adapted(scenario: Scenario, settings) -> dict:
     """What the run took from, and changed in, the user's configuration (summary.json ``extra``)."""
     doc = {"seed": scenario.seed, "seed_source": scenario.seed_source,
@@ -114,11 +140,13 @@ def _adapted(scenario: Scenario, settings) -> dict:
 
 
 def run_scenario(scenario: Scenario, out_dir: Path, predictor, progress=None,
-                 sumo_ssm_file: Path | None = None) -> tuple[RunState, RunOutputs]:
+                 sumo_ssm_file: Path | None = None, fcd_file: Path | None = None) -> tuple[RunState, RunOutputs]:
     """Run and analyse ``scenario`` into ``out_dir``; returns the counters and the (closed) outputs.
 
     With ``sumo_ssm_file``, SUMO's own SSM device runs on every vehicle in the same simulation, writing there,
     and summary.json gets the agreement of our lane TTC with SUMO's on following conflicts.
+
+    With ``fcd_file``, SUMO writes its fcd-output there (:func:`fcd_args`), for ``sumo-ai2 analyze``.
 
     ``progress`` is called with the simulated time after every SUMO step (e.g. a tqdm update).
     Ctrl-C stops the run cleanly after the current step (:class:`~sumo_ai2.interrupt.StopRequest`; a second
@@ -128,6 +156,8 @@ def run_scenario(scenario: Scenario, out_dir: Path, predictor, progress=None,
     state = RunState()
     wall0 = time.perf_counter()
     extra = ssm_device_args(sumo_ssm_file, cfg) if sumo_ssm_file is not None else ()
+    if fcd_file is not None:
+        extra = (*extra, *fcd_args(fcd_file, scenario))
     if scenario.scale != 1.0:
         extra = (*extra, "--scale", repr(scenario.scale))
     settings = read_sumocfg(scenario.sumocfg)
@@ -141,7 +171,7 @@ def run_scenario(scenario: Scenario, out_dir: Path, predictor, progress=None,
         outputs.set_network(session.net_file)
         outputs.extra["sumo_configuration"] = _adapted(scenario, settings)
         outputs.open(state)
-        predictor, domain = _domain_check(cfg, predictor, grade_map)
+        predictor, domain = domain_check(cfg, predictor, grade_map)
         outputs.extra["domain"] = domain
         try:
             signals = SignalReader() if domain["network"]["traffic_lights"] else None
@@ -152,13 +182,7 @@ def run_scenario(scenario: Scenario, out_dir: Path, predictor, progress=None,
         except BaseException as exc:  # still close every file below, then re-raise
             state.interrupted = f"failed: {type(exc).__name__}: {exc}"
             error = exc
-    if analyzer is not None:
-        analyzer.finish()
-        late = domain_verdict(checkpoint_domain(resolve(cfg.checkpoint)), domain["network"], analyzer.classes)
-        domain["reasons"] = list(dict.fromkeys(domain["reasons"] + late["reasons"]))
-        domain["inside"] = domain["inside"] and late["inside"]
-        domain["vehicle_classes"] = sorted(analyzer.classes)
-        outputs.extra["held_at_signals"] = state.held_slots  # scene slots planned to stop at a red light
+    wrap_up(analyzer, domain if analyzer is not None else None, outputs, state)
     if sumo_ssm_file is not None and error is None:
         try:
             outputs.extra["sumo_ssm_comparison"] = compare_following(sumo_ssm_file, outputs.events)

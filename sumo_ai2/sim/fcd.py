@@ -13,6 +13,7 @@ vehicle's previous step over the step length (0 at its first step). Persons are 
 from __future__ import annotations
 
 import gzip
+from dataclasses import dataclass
 from collections.abc import Iterable, Iterator, Sequence
 from pathlib import Path
 
@@ -55,28 +56,94 @@ def vtype_sizes(files: Iterable[Path]) -> dict[str, tuple[float, float, str]]:
     return out
 
 
-def read_fcd_frames(path: Path, sizes: dict[str, tuple[float, float, str]] | None = None) -> Iterator[VehicleFrame]:
-    """The frames of an fcd-output file, one per ``<timestep>`` (module docstring)."""
-    sizes = sizes or {DEFAULT_TYPE[0]: DEFAULT_TYPE[1:]}
+def _timesteps(path: Path):
+    """The ``<timestep>`` elements of an fcd-output, streamed (each cleared after use)."""
     refuse_entities(path, "fcd-output")
-    prev_speed: dict[str, float] = {}
-    prev_t = None
     try:
         with _open(Path(path)) as f:
             for _, step in etree.iterparse(f, tag="timestep", resolve_entities=False, no_network=True,
                                            huge_tree=True):
-                t = float(step.get("time"))
-                dt = None if prev_t is None else t - prev_t
-                prev_t = t
-                rows = [v for v in step if v.tag == "vehicle"]
-                yield _frame(t, rows, sizes, prev_speed, dt)
+                yield step
                 step.clear()
                 while step.getprevious() is not None:
                     del step.getparent()[0]
     except etree.XMLSyntaxError as exc:
         raise UserError(f"{path}: malformed fcd-output XML: {' '.join(str(exc).split())}") from None
+    except (OSError, EOFError) as exc:  # e.g. a truncated .gz
+        raise UserError(f"{path}: cannot read: {exc}") from None
+
+
+@dataclass(frozen=True)
+class FcdScan:
+    """What one pass over an fcd-output tells before the analysis: each vehicle's recorded route (its edges in
+    the order the file shows it on them, junction-internal edges left out;
+    :class:`~sumo_ai2.sim.recorded.RecordedRoutes`), the first and last time [s], the number of timesteps and the
+    vehicles of the last one (still on the road when the recording ends)."""
+
+    routes: dict[str, tuple[str, ...]]
+    first_s: float
+    last_s: float
+    steps: int
+    last_ids: frozenset[str]
+
+
+def _check_step(path: Path, line: int, prev_t: float | None, t: float, step_s: float | None) -> None:
+    """Times must increase, by ``step_s`` when given: otherwise a one-line error naming the file and line."""
+    if prev_t is None:
+        return
+    if t <= prev_t:
+        raise UserError(f"{path}: line {line}: timestep time {t:g} s does not follow {prev_t:g} s (times must "
+                        "increase)")
+    if step_s is not None and abs(t - prev_t - step_s) > 1e-6:
+        raise UserError(f"{path}: line {line}: step of {t - prev_t:g} s from {prev_t:g} s; the analysis needs "
+                        f"{step_s:g} s steps (run SUMO with --step-length {step_s:g})")
+
+
+def scan_fcd(path: Path, step_s: float | None = None) -> FcdScan:
+    """One streamed pass over an fcd-output (:class:`FcdScan`); times checked as by :func:`read_fcd_frames`."""
+    routes: dict[str, list[str]] = {}
+    first = last = float("nan")
+    steps = 0
+    ids: list[str] = []
+    for step in _timesteps(path):
+        ids = []
+        try:
+            t = float(step.get("time"))
+        except (TypeError, ValueError):
+            raise UserError(f"{path}: line {step.sourceline}: <timestep> without a numeric time") from None
+        _check_step(path, step.sourceline, None if steps == 0 else last, t, step_s)
+        first, last = (t if steps == 0 else first), t
+        steps += 1
+        for v in step.iterchildren("vehicle"):
+            ids.append(v.get("id"))
+            lane = v.get("lane") or ""
+            edge = lane.rpartition("_")[0]
+            if not edge or edge.startswith(":"):
+                continue
+            seen = routes.setdefault(v.get("id"), [])
+            if not seen or seen[-1] != edge:
+                seen.append(edge)
+    return FcdScan({k: tuple(v) for k, v in routes.items()}, first, last, steps, frozenset(ids))
+
+
+def read_fcd_frames(path: Path, sizes: dict[str, tuple[float, float, str]] | None = None,
+                    step_s: float | None = None) -> Iterator[VehicleFrame]:
+    """The frames of an fcd-output file, one per ``<timestep>`` (module docstring). Times must increase (and,
+    with ``step_s``, by that step): otherwise a one-line error naming the file and line."""
+    sizes = sizes or {DEFAULT_TYPE[0]: DEFAULT_TYPE[1:]}
+    prev_speed: dict[str, float] = {}
+    prev_t, line = None, 0
+    try:
+        for step in _timesteps(path):
+            line = step.sourceline
+            t = float(step.get("time"))
+            dt = None if prev_t is None else t - prev_t
+            _check_step(path, step.sourceline, prev_t, t, step_s)
+            prev_t = t
+            rows = [v for v in step if v.tag == "vehicle"]
+            yield _frame(t, rows, sizes, prev_speed, dt)
     except (TypeError, ValueError, KeyError) as exc:
-        raise UserError(f"{path}: not an fcd-output file ({type(exc).__name__}: {exc})") from None
+        raise UserError(f"{path}: line {line}: not an fcd-output timestep ({type(exc).__name__}: {exc})") from None
 
 
 def _frame(t: float, rows: Sequence, sizes, prev_speed: dict[str, float], dt: float | None) -> VehicleFrame:

@@ -20,20 +20,6 @@ def run_cli(*args) -> int:
     return main(["run", "--no-progress", *args])
 
 
-@pytest.fixture(scope="module")
-def incident_run(tmp_path_factory):
-    """The incident scenario from shortly before the stopped car is reached, hosts on its edge.
-
-    TTC* = 4 s (here and for SUMO's device) so that following encounters are sampled at several analysis
-    steps before drivers swerve round the stopped car (their constant-velocity TTC then turns infinite).
-    """
-    out = tmp_path_factory.mktemp("incident") / "run"
-    rc = run_cli("--scenario", "incident", "--out", str(out), "--duration", "25", "--compare-sumo-ssm",
-                 "--set", "warmup_s=240", "--set", "hosts.edges=['eb_in']", "--set", "ttc_threshold_s=4")
-    assert rc == 0
-    return out
-
-
 def test_outputs_are_complete(incident_run):
     summary = json.loads((incident_run / "summary.json").read_text())
     domain = summary["extra"]["domain"]  # the shipped highway is the shipped model's training domain

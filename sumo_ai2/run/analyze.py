@@ -1,0 +1,154 @@
+"""The analysis of ``sumo-ai2 run`` on a recorded trajectory file: histories replayed from the file.
+
+A :class:`Recording` is a file of frames (:class:`~sumo_ai2.sim.state.VehicleFrame`) with the network it was
+recorded on, each vehicle's recorded route (the lanes ahead of it) and a leader search along the lanes
+(:class:`~sumo_ai2.sim.frame_leaders.FrameLeaders`, SUMO's rule on recorded positions). :func:`analyze_recording`
+feeds the same :class:`~sumo_ai2.analysis.analyzer.Analyzer` as a live run with it and writes the same run
+folder. Frames before ``begin_s`` only fill the histories; analysis covers ``[begin_s, end_s)`` (so a recording
+of a live run from before its warm-up's end analysed from the warm-up's end gives that run's analysis).
+
+What a recording cannot give is said once, in summary.json (``source.missing``) and the report: a traffic
+light's state (no vehicle is held at a red light), SUMO's own leader (recomputed from positions), a vehicle's
+route beyond the file (its lanes ahead end where the recording does).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import sys
+import time
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from sumo_ai2.analysis.analyzer import Analyzer, RunState
+from sumo_ai2.analysis.scenario import Scenario
+from sumo_ai2.analysis.step import DT_S
+from sumo_ai2.errors import UserError
+from sumo_ai2.interrupt import StopRequest
+from sumo_ai2.run.outputs import RunOutputs
+from sumo_ai2.run.runner import domain_check, wrap_up
+from sumo_ai2.sim.fcd import read_fcd_frames, scan_fcd, vtype_sizes
+from sumo_ai2.sim.frame_leaders import FrameLeaders
+from sumo_ai2.sim.grade import GradeMap
+from sumo_ai2.sim.recorded import RecordedRoutes, check_network
+from sumo_ai2.sim.session import SumoSession
+
+
+@dataclass
+class Recording:
+    """A trajectory file ready to analyse (module docstring).
+
+    Attributes:
+        path: the file.
+        kind: its format (``fcd``).
+        frames: a fresh iterator over its frames (in time order, 0.1 s apart).
+        net_file: the network it was recorded on.
+        grade_map: that network read (:class:`~sumo_ai2.sim.grade.GradeMap`).
+        first_s, last_s: its first and last time [s].
+        routes: ``(ids, current edges) -> recorded edges ahead``.
+        missing: what the file cannot give (said in summary.json and the report).
+    """
+
+    path: Path
+    kind: str
+    frames: Callable[[], Iterator]
+    net_file: Path
+    grade_map: GradeMap
+    first_s: float
+    last_s: float
+    routes: Callable
+    missing: list[str] = field(default_factory=list)
+
+
+def open_fcd(path: Path, sumocfg: Path | None, network: Path | None, types: list[Path]) -> Recording:
+    """An fcd-output with its network (``network``, or the ``sumocfg``'s net-file) and vehicle sizes from the
+    vTypes of ``types`` and the ``sumocfg``'s route and additional files."""
+    if not path.is_file():
+        raise UserError(f"{path}: trajectory file not found")
+    files = list(types)
+    if sumocfg is not None:
+        if not sumocfg.is_file():
+            raise UserError(f"{sumocfg}: SUMO configuration not found")
+        session = SumoSession(sumocfg=sumocfg)
+        files += [p for p, role in session.input_files() if role in ("route", "additional")]
+        network = network or session.net_file
+    if network is None:
+        raise UserError(f"{path}: an fcd-output needs its network: give --network NET.net.xml, --sumocfg CFG or "
+                        "--scenario NAME")
+    sizes = vtype_sizes(files)
+    scan = scan_fcd(path, step_s=DT_S)  # times and steps checked before any output is written
+    if scan.steps == 0:
+        raise UserError(f"{path}: no <timestep> element: not an fcd-output file")
+    missing = ["traffic-light states (no vehicle is held at a red light)",
+               "SUMO's own leaders (found again from the recorded lane positions)",
+               "routes beyond the file (a vehicle still on the road at the end goes on straight ahead)"]
+    if not types and sumocfg is None:
+        missing.append("vehicle sizes (SUMO's defaults per vehicle class)")
+    grade_map = GradeMap(Path(network))
+    return Recording(path=path, kind="fcd", frames=lambda: read_fcd_frames(path, sizes, step_s=DT_S),
+                     net_file=Path(network), grade_map=grade_map, first_s=scan.first_s, last_s=scan.last_s,
+                     routes=RecordedRoutes(scan.routes, scan.last_ids, grade_map.net), missing=missing)
+
+
+def analyze_recording(rec: Recording, scenario: Scenario, out_dir: Path, predictor, begin_s: float, end_s: float,
+                      progress=None) -> tuple[RunState, RunOutputs]:
+    """Analyse the frames of ``rec`` with times in ``[begin_s, end_s)`` into ``out_dir`` (module docstring);
+    earlier frames fill the histories. Ctrl-C stops cleanly after the current frame, as in a live run."""
+    cfg = scenario.analysis
+    state = RunState()
+    wall0 = time.perf_counter()
+    grade_map = rec.grade_map
+    outputs = RunOutputs(out_dir, scenario, cfg)
+    outputs.set_network(rec.net_file)
+    outputs.extra["source"] = {"kind": rec.kind, "file": str(rec.path), "network": str(rec.net_file),
+                               "begin_s": begin_s, "end_s": end_s, "missing": rec.missing}
+    predictor, domain = domain_check(cfg, predictor, grade_map)
+    outputs.extra["domain"] = domain
+    leaders = FrameLeaders(grade_map, rec.routes, search_m=max(100.0, cfg.ssm_range_m))
+    analyzer = Analyzer(cfg, predictor, outputs, state, scenario.seed, grade_map, signals=None, routes=rec.routes)
+    error: BaseException | None = None
+    checked = False
+    with StopRequest() as stop:
+        try:
+            for frame in rec.frames():
+                stop.check()
+                if frame.time_s >= end_s - 1e-9:
+                    break
+                if not checked and len(frame):
+                    check_network(grade_map, frame, rec.path, rec.net_file)
+                    outputs.open(state)
+                    checked = True
+                analyzer.buffer(frame)
+                state.simulated_s = frame.time_s
+                if progress is not None:
+                    progress(frame.time_s)
+                if frame.time_s >= begin_s - 1e-9:
+                    analyzer.step(frame, *leaders(frame))
+        except KeyboardInterrupt:
+            state.interrupted = "interrupted by the user"
+        except BaseException as exc:  # bad input found before any output (no folder is left) or a failure
+            if not checked:
+                raise
+
+            state.interrupted = f"failed: {type(exc).__name__}: {exc}"
+            error = exc
+    if not checked:
+        raise UserError(f"{rec.path}: no vehicle before {end_s:g} s: nothing to analyse")
+    wrap_up(analyzer, domain, outputs, state)
+    outputs.close(state, time.perf_counter() - wall0, analyzer.critical.best_first(),
+                  complete=state.interrupted is None)
+    if error is not None:
+        raise error
+    return state, outputs
+
+
+def recording_scenario(base: Scenario, rec: Recording, begin_s: float, end_s: float) -> Scenario:
+    """The scenario record of an offline analysis (summary.json): the file's name, the analysed span."""
+    return dataclasses.replace(base, name=rec.path.name.split(".")[0], duration_s=end_s - begin_s,
+                               auto_warmup=False, sumocfg=rec.path)
+
+
+__all__ = ["Recording", "analyze_recording", "open_fcd", "recording_scenario"]

@@ -1,0 +1,99 @@
+"""``sumo-ai2 analyze TRAJECTORIES``: the analysis of ``sumo-ai2 run`` on a recorded trajectory file."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+HELP = "analyse a recorded trajectory file (SUMO fcd-output) into the same run folder as `run`"
+
+KINDS = ("fcd",)
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("trajectories", type=Path, metavar="TRAJECTORIES",
+                   help="the trajectory file: a SUMO fcd-output (.xml or .xml.gz, 0.1 s steps)")
+    p.add_argument("--kind", choices=KINDS, default=None, help="the file's format (default: from its name)")
+    p.add_argument("--scenario", default=None, metavar="NAME|FILE",
+                   help="take the analysis parameters (and, unless --sumocfg/--network, the network and vehicle "
+                        "types) from this shipped scenario, scenario .toml or .sumocfg")
+    p.add_argument("--sumocfg", type=Path, default=None, metavar="CFG",
+                   help="the .sumocfg the file was recorded with: its network and vehicle types")
+    p.add_argument("--network", type=Path, default=None, metavar="NET", help="the network (.net.xml)")
+    p.add_argument("--types", type=Path, action="append", default=[], metavar="FILE",
+                   help="a route or additional file with vType definitions (vehicle sizes; repeatable)")
+    p.add_argument("--begin", type=float, default=None, metavar="S",
+                   help="analyse from this time [s] (earlier frames only fill the histories; default: the "
+                        "file's first)")
+    p.add_argument("--end", type=float, default=None, metavar="S",
+                   help="analyse up to this time [s], excluded (default: after the file's last)")
+    p.add_argument("--out", type=Path, default=None, metavar="DIR",
+                   help="output folder (default: a new folder under runs/)")
+    p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
+                   help="override an analysis parameter, e.g. --set interval_s=1.0 (repeatable)")
+    p.add_argument("--trj", action="store_true", help="also write trajectories.trj for FHWA's SSAM")
+    p.add_argument("--overwrite", action="store_true",
+                   help="replace a non-empty --out folder once the new analysis has finished")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+
+
+def _kind(path: Path, kind: str | None) -> str:
+    from sumo_ai2.errors import UserError
+
+    if kind is not None:
+        return kind
+    name = path.name.lower()
+    if name.endswith((".xml", ".xml.gz")):
+        return "fcd"
+    raise UserError(f"{path}: cannot tell the file's format from its name; give --kind ({', '.join(KINDS)})")
+
+
+def run(args: argparse.Namespace) -> int:
+    from sumo_ai2.analysis.scenario import load_scenario
+    from sumo_ai2.errors import UserError
+    from sumo_ai2.interrupt import stop_with_parent
+
+    stop_with_parent()
+    overrides = list(args.overrides) + (["write_trj=true"] if args.trj else [])
+    base = load_scenario(args.scenario, overrides)
+    if args.scenario is None and args.sumocfg is None and args.network is None:
+        raise UserError(f"{args.trajectories}: an fcd-output needs its network: give --network NET.net.xml, "
+                        "--sumocfg CFG or --scenario NAME")
+    sumocfg = args.sumocfg if args.sumocfg is not None else (base.sumocfg if args.network is None else None)
+    _kind(args.trajectories, args.kind)
+
+    from tqdm import tqdm
+
+    from sumo_ai2.analysis.step import DT_S
+    from sumo_ai2.predict.api import Predictor
+    from sumo_ai2.report.run_dir import run_dir
+    from sumo_ai2.run.analyze import analyze_recording, open_fcd, recording_scenario
+
+    rec = open_fcd(args.trajectories, sumocfg, args.network, args.types)
+    begin = rec.first_s if args.begin is None else args.begin
+    end = rec.last_s + 0.05 if args.end is None else args.end
+    if not end > begin:
+        raise UserError(f"--begin {begin:g} / --end {end:g}: nothing to analyse (the file spans "
+                        f"{rec.first_s:g}-{rec.last_s:g} s)")
+    scenario = recording_scenario(base, rec, begin, end)
+    predictor = Predictor.load(scenario.analysis.checkpoint, num_threads=scenario.analysis.num_threads,
+                               device=scenario.analysis.device)
+    with run_dir(args.out, prefix=scenario.name, overwrite=args.overwrite) as work:
+        bar = tqdm(total=min(end, rec.last_s) - rec.first_s, unit="s", disable=args.no_progress, file=sys.stderr,
+                   bar_format="{l_bar}{bar}| {n:.1f}/{total:.0f} s [{elapsed}<{remaining}]")
+
+        def progress(t: float) -> None:
+            bar.update(t - rec.first_s - bar.n)
+
+        try:
+            state, _ = analyze_recording(rec, scenario, work, predictor, begin, end, progress)
+        finally:
+            bar.close()
+    out = args.out if args.out is not None else work
+    status = "complete" if state.interrupted is None else f"INCOMPLETE ({state.interrupted})"
+    print(f"{args.trajectories}: {begin:g}-{min(end, rec.last_s + DT_S):g} s analysed, {len(state.vehicles)} "
+          f"vehicles, {state.analysis_steps} analysis steps, {state.conflicts} conflicts; {status}")
+    print(f"report: {out / 'report.html'}")
+    return 0 if state.interrupted is None else 130
+

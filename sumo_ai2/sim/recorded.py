@@ -1,0 +1,100 @@
+"""What a recorded trajectory file needs from the network for an offline analysis: each vehicle's route ahead
+and a check that the file was recorded on this network.
+
+Routes: a recording shows the edges a vehicle drove (:func:`~sumo_ai2.sim.fcd.scan_fcd`), not the route it was
+given. The edges after the current one are the recorded ones; for a vehicle still on the road when the
+recording ends, the route goes on straight ahead (documented choice: at each edge's end the successor reached
+by a connection of direction ``s``, straight, else the first successor in the network's order) until it covers
+``reach_m``, so a vehicle's lanes ahead do not end where the file does. A vehicle that left the recording
+before its end left the network there: its route ends.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+
+from sumo_ai2.errors import UserError
+
+OFF_LANE_M = 10.0
+"""A recorded position further than this (plus half the vehicle's length) from its lane's centre line means
+the network is not the recording's [m]."""
+
+
+class RecordedRoutes:
+    """Callable ``(ids, edges)`` -> the route edges after each vehicle's current one (module docstring).
+
+    Args:
+        routes: vehicle id -> recorded edges (junction-internal edges left out), in driving order.
+        open_ended: the vehicles still on the road at the recording's end (their routes go on straight ahead).
+        net: the sumolib network (internal edges included); None: no continuation.
+        reach_m: how far a continuation reaches beyond the recorded route [m].
+
+    ``edges`` are the vehicles' current edges (internal ones included); a vehicle's place on its route only
+    moves forward.
+    """
+
+    def __init__(self, routes: dict[str, tuple[str, ...]], open_ended=frozenset(), net=None,
+                 reach_m: float = 500.0) -> None:
+        self._routes = dict(routes)
+        self._at: dict[str, int] = {}
+        if net is not None:
+            for vid in open_ended:
+                if self._routes.get(vid):
+                    self._routes[vid] = self._routes[vid] + straight_on(net, self._routes[vid][-1], reach_m)
+
+    def __call__(self, ids: Sequence[str], edges: Sequence[str]) -> list[tuple[str, ...]]:
+        out = []
+        for vid, edge in zip(ids, edges):
+            route = self._routes.get(vid, ())
+            at = self._at.get(vid, 0)
+            if edge and not edge.startswith(":"):
+                try:
+                    at = route.index(edge, at)
+                except ValueError:
+                    pass
+                self._at[vid] = at
+            out.append(route[at + 1:])
+        return out
+
+
+def straight_on(net, edge_id: str, reach_m: float) -> tuple[str, ...]:
+    """The edges after ``edge_id`` straight ahead (module docstring) until they cover ``reach_m`` [m]."""
+    out: list[str] = []
+    covered = 0.0
+    edge = net.getEdge(edge_id) if net.hasEdge(edge_id) else None
+    while edge is not None and covered < reach_m and len(out) < 64:
+        nxt = None
+        for succ, conns in edge.getOutgoing().items():
+            if succ.getFunction() == "internal":
+                continue
+            if any(c.getDirection() == "s" for c in conns):
+                nxt = succ
+                break
+            nxt = nxt or succ
+        if nxt is None or nxt.getID() in out:
+            break
+        out.append(nxt.getID())
+        covered += float(nxt.getLength())
+        edge = nxt
+    return tuple(out)
+
+
+def check_network(grade_map, frame, path, net_file) -> None:
+    """A one-line error naming the file, time and vehicle when the frame's vehicles are not on ``grade_map``'s
+    lanes: a lane the network lacks, or a position more than ``OFF_LANE_M`` from its lane (another network)."""
+    import sumolib
+
+    for k, lane in enumerate(frame.lane_id):
+        if not lane:
+            continue
+        where = f"{path}: time {frame.time_s:g} s: vehicle {frame.ids[k]!r}"
+        if not grade_map.has_lane(lane):
+            raise UserError(f"{where} is on lane {lane!r}, which the network {net_file} does not have (give the "
+                            "network the trajectories were recorded on)")
+        shape = grade_map.net.getLane(lane).getShape()
+        d = float(sumolib.geomhelper.distancePointToPolygon(tuple(np.asarray(frame.xyz_m[k, :2])), shape))
+        if d > OFF_LANE_M + 0.5 * float(frame.length_m[k]):
+            raise UserError(f"{where} is {d:.0f} m from its lane {lane!r} in the network {net_file} (give the "
+                            "network the trajectories were recorded on)")

@@ -1,0 +1,112 @@
+"""`sumo-ai2 analyze`: the analysis of `run` on a recorded fcd-output gives the live run's answers."""
+
+import gzip
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from sumo_ai2.cli import main
+from sumo_ai2.paths import repo_root
+
+NET = repo_root() / "networks" / "highway" / "highway.net.xml"
+
+
+@pytest.fixture(scope="module")
+def offline(incident_run, incident_settings, tmp_path_factory):
+    settings, warmup_s = incident_settings
+    out = tmp_path_factory.mktemp("offline") / "run"
+    rc = main(["analyze", str(incident_run / "fcd.xml.gz"), "--scenario", "incident", "--begin", str(warmup_s),
+               "--out", str(out), "--no-progress", *settings])
+    assert rc == 0
+    return out
+
+
+def test_offline_analysis_finds_the_live_runs_conflicts(incident_run, offline):
+    """Same pairs, criteria, types, spans and extremes as the live run of the same seed: the fcd-output holds
+    the live frames to 6 decimals, leaders are found again from lane positions (sim/frame_leaders.py)."""
+    live = pd.read_parquet(incident_run / "conflicts.parquet")
+    off = pd.read_parquet(offline / "conflicts.parquet")
+    assert len(live) >= 5  # the incident gives real conflicts to compare
+    key = ["ego", "foe"]
+    m = live.merge(off, on=key, how="outer", suffixes=("_live", "_off"), indicator=True)
+    assert (m["_merge"] == "both").all(), m.loc[m["_merge"] != "both", key]
+    for col in ("criterion", "ConflictType"):
+        assert (m[f"{col}_live"] == m[f"{col}_off"]).all(), col
+    for col, tol in (("begin_s", 1e-6), ("end_s", 1e-6), ("TTC", 0.01), ("MaxDRAC", 0.01), ("PET", 0.01),
+                     ("TTC2D", 0.01)):
+        a, b = m[f"{col}_live"].to_numpy(float), m[f"{col}_off"].to_numpy(float)
+        assert np.array_equal(np.isnan(a), np.isnan(b)), col
+        assert np.nanmax(np.abs(a - b), initial=0.0) <= tol, col
+
+
+def test_offline_hfttc_distributions_match_the_live_ones(incident_run, offline):
+    """HF-TTC rows: almost all the same (routes beyond the recording's end are guessed straight on), and the
+    same values where both have them."""
+    key = ["time_s", "host", "ambient", "behaviour", "mode"]
+    live = pd.read_parquet(incident_run / "hfttc.parquet")
+    off = pd.read_parquet(offline / "hfttc.parquet")
+    m = live.merge(off, on=key, suffixes=("_live", "_off"))
+    assert len(m) >= 0.97 * max(len(live), len(off)) and len(m) > 1000
+    a, b = m["hfttc_s_live"].to_numpy(), m["hfttc_s_off"].to_numpy()
+    both = np.isfinite(a) & np.isfinite(b)
+    assert (np.isfinite(a) != np.isfinite(b)).mean() < 0.01
+    assert np.abs(a[both] - b[both]).max() < 0.02
+    assert np.abs(m["probability_live"] - m["probability_off"]).max() < 1e-4
+
+
+def test_summary_says_what_the_recording_lacks(offline, incident_settings):
+    summary = json.loads((offline / "summary.json").read_text())
+    source = summary["extra"]["source"]
+    assert source["kind"] == "fcd" and source["begin_s"] == incident_settings[1]
+    assert any("traffic-light" in m for m in source["missing"])
+    assert summary["complete"] is True
+    assert "traffic-light states" in (offline / "report.html").read_text()
+
+
+def _fcd(path, steps):
+    """A small fcd-output on the highway's eastbound entry lane: ``steps`` = [(time, [(id, x, lane), ...])]."""
+    body = "".join(f'<timestep time="{t:.2f}">' + "".join(
+        f'<vehicle id="{v}" x="{x}" y="-11.0" z="10.0" angle="90.0" type="DEFAULT_VEHTYPE" speed="20.0" pos="{x}" '
+        f'lane="{lane}" slope="0.0"/>' for v, x, lane in rows) + "</timestep>" for t, rows in steps)
+    text = f'<?xml version="1.0"?><fcd-export>{body}</fcd-export>'
+    if str(path).endswith(".gz"):
+        path.write_bytes(gzip.compress(text.encode()))
+    else:
+        path.write_text(text)
+    return path
+
+
+def _bad_inputs(tmp):
+    good = [(0.1 * k, [("a", 100.0 + 2 * k, "eb_in_0")]) for k in range(20)]
+    back = good[:5] + [(0.2, [("a", 120.0, "eb_in_0")])]
+    coarse = [(float(k), [("a", 100.0 + 20 * k, "eb_in_0")]) for k in range(5)]
+    truncated = tmp / "cut.xml.gz"
+    truncated.write_bytes(gzip.compress(_fcd(tmp / "whole.xml", good).read_bytes())[:-40])
+    far = [(0.1 * k, [("a", 100.0 + 2 * k, "eb_in_0")]) for k in range(5)]
+    far_file = _fcd(tmp / "far.xml", far)
+    far_file.write_text(far_file.read_text().replace('y="-11.0"', 'y="400.0"'))
+    return [
+        (["--network", str(NET), str(_fcd(tmp / "back.xml", back))], "times must increase"),
+        (["--network", str(NET), str(_fcd(tmp / "coarse.xml", coarse))], "0.1 s steps"),
+        (["--network", str(NET), str(repo_root() / "routes" / "capacity.rou.xml")], "no <timestep>"),
+        (["--network", str(repo_root() / "networks" / "calibration" / "calibration.net.xml"),
+          str(_fcd(tmp / "other.xml", good))], "does not have"),
+        (["--network", str(NET), str(far_file)], "from its lane"),
+        (["--network", str(NET), str(truncated)], "cut.xml.gz"),
+        (["--network", str(NET), str(tmp / "missing.xml")], "not found"),
+        ([str(_fcd(tmp / "nonet.xml", good))], "needs its network"),
+    ]
+
+
+def test_bad_input_is_one_line_exit_2_and_no_folder(tmp_path):
+    for args, needle in _bad_inputs(tmp_path):
+        out = tmp_path / "never"
+        proc = subprocess.run([sys.executable, "-m", "sumo_ai2", "analyze", "--out", str(out), "--no-progress",
+                               *args], capture_output=True, text=True, cwd=repo_root())
+        assert proc.returncode == 2, (args, proc.stderr)
+        assert needle in proc.stderr and proc.stderr.strip().count("\n") == 0, (needle, proc.stderr)
+        assert "Traceback" not in proc.stderr and not out.exists(), needle
