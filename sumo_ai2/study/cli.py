@@ -23,6 +23,10 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="local Dask worker processes (default: the study file's, else 2)")
     p.add_argument("--scheduler", default=None, metavar="ADDRESS",
                    help="use a running Dask scheduler (e.g. tcp://host:8786) instead of a local cluster")
+    p.add_argument("--storage", choices=["shared", "return"], default=None,
+                   help="where run folders are written: 'shared' (the workers write into --out, which they must "
+                        "all see) or 'return' (each run comes back through Dask); default shared on a local "
+                        "cluster, return with --scheduler")
     p.add_argument("--timeout", type=float, default=None, metavar="S", help="give up a run after S seconds")
     p.add_argument("--dry-run", action="store_true", help="list the runs and exit")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
@@ -71,7 +75,7 @@ def run(args: argparse.Namespace) -> int:
             tqdm.write(f"sumo-ai2 study: {spec.run_id} failed: {result['error']} (log: {log})", file=sys.stderr)
 
     try:
-        outcome, points = run_study(study, out, workers=args.workers, scheduler=args.scheduler,
+        outcome, points = run_study(study, out, workers=args.workers, scheduler=args.scheduler, storage=args.storage,
                                     timeout_s=args.timeout, on_done=on_done)
     finally:
         bar.close()

@@ -31,10 +31,21 @@ POINT_RATES = ("conflicts_per_veh_h", "tet_s_per_veh_h")
 
 
 def run_complete(folder: Path) -> bool:
-    """True when ``folder`` holds a run whose ``summary.json`` says it completed."""
+    """True when ``folder`` holds a run that completed and whose files can be trusted: ``summary.json`` parses
+    and says ``complete``, every Parquet table of the run opens (its footer reads), and ``hfttc.parquet`` holds
+    the rows the summary counts. A corrupted file makes the run one to rerun, not a row of the tables."""
+    import pyarrow.parquet as pq
+
     try:
-        return bool(json.loads((folder / SUMMARY_JSON).read_text()).get("complete"))
-    except (OSError, ValueError):
+        summary = json.loads((folder / SUMMARY_JSON).read_text())
+        if not (isinstance(summary, dict) and summary.get("complete")):
+            return False
+        for name in ("conflicts.parquet", NETWORK_PARQUET, "hfttc.parquet"):
+            rows = pq.ParquetFile(folder / name).metadata.num_rows
+            if name == "hfttc.parquet" and rows != (summary.get("extra") or {}).get("hfttc_rows", rows):
+                return False
+        return True
+    except (OSError, ValueError, TypeError, AttributeError):  # pyarrow's ArrowInvalid is a ValueError
         return False
 
 

@@ -142,5 +142,5 @@ def test_export_trj_bad_input_is_one_line_and_leaves_no_file(tmp_path, capsys):
     out = tmp_path / "bad.trj"
     assert main(["export-trj", str(bad), "--out", str(out)]) == 2
     err = capsys.readouterr().err.strip().splitlines()
-    assert len(err) == 1 and "bad.xml: not an fcd-output file" in err[0]
+    assert len(err) == 1 and "bad.xml: line 1: not an fcd-output timestep" in err[0]
     assert not out.exists() and not list(tmp_path.glob(".*"))

@@ -103,6 +103,24 @@ def test_an_incomplete_run_runs_again(tiny, capsys):
     assert json.loads(first.read_text())["complete"] is True
 
 
+@pytest.mark.parametrize("name,damage", [
+    ("hfttc.parquet", lambda b: b[: len(b) // 2]),  # a table cut short (its footer lost)
+    ("summary.json", lambda b: b[:-7]),  # a summary cut short
+    ("conflicts.parquet", lambda b: b"PAR1" + bytes(len(b) - 8) + b"PAR1"),  # a table of zeros
+])
+def test_a_run_with_a_corrupted_file_runs_again(tiny, capsys, name, damage):
+    """A study trusts a finished run only when its files read: a damaged one is run again, not tabled."""
+    folder, out = tiny
+    victim = sorted((out / "runs").glob("run-*/"))[1]
+    path = victim / name
+    path.write_bytes(damage(path.read_bytes()))
+    assert main(["study", str(folder / "study_tiny.toml"), "--out", str(out), "--no-progress"]) == 0
+    assert "1 run now, 1 earlier, 0 failed" in capsys.readouterr().err
+    assert json.loads((victim / "summary.json").read_text())["complete"] is True
+    pd.read_parquet(victim / "hfttc.parquet")
+    pd.read_parquet(victim / "conflicts.parquet")
+
+
 def test_ctrl_c_stops_the_runs_in_progress_cleanly(tmp_path):
     """SIGINT to the whole process group (a terminal's Ctrl-C): runs stop once, files valid, incomplete."""
     import glob
