@@ -74,6 +74,20 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print(f"sumo-ai2 {args.command}: interrupted", file=sys.stderr)
         return 130
+    except OSError as exc:
+        if not _disk_full(exc):
+            raise
+        where = f"{exc.filename}: " if exc.filename else ""
+        print(f"sumo-ai2 {args.command}: error: {where}no space left on the output device; files written before "
+              "are kept, and no output under its final name is half written", file=sys.stderr)
+        return UserError.exit_code
+
+
+def _disk_full(exc: OSError) -> bool:
+    """A full disk or exceeded quota (also pyarrow's OSError, which names errno 28 only in its text)."""
+    import errno
+
+    return exc.errno in (errno.ENOSPC, errno.EDQUOT) or "No space left on device" in str(exc)
 
 
 if __name__ == "__main__":  # pragma: no cover
