@@ -27,6 +27,7 @@ from sumo_ai2.analysis.events import EventTracker
 from sumo_ai2.analysis.live_scenes import build_live_scenes, frame_leaders, nearest_on_level
 from sumo_ai2.analysis.selection import HostSelector
 from sumo_ai2.analysis.step import DT_S, analyse
+from sumo_ai2.analysis.straight_lanes import TrafficLanes
 from sumo_ai2.dynamics import Behaviour
 from sumo_ai2.dynamics.grade import GradeProfile
 from sumo_ai2.sim.candidates import EdgeRelations
@@ -85,9 +86,11 @@ class Analyzer:
     def __init__(self, cfg, predictor, outputs, state: RunState, seed: int, grade_map, signals=None,
                  routes=None) -> None:
         self.cfg, self.predictor, self.outputs, self.state = cfg, predictor, outputs, state
-        self.grade_map = grade_map
-        self.lane_paths = LanePaths(grade_map)
-        self.relations = EdgeRelations(grade_map.net) if cfg.candidates == "network" else None
+        self.grade_map = grade_map  # None: no network (a recording without one): flat road, no lane paths
+        self.lane_paths = LanePaths(grade_map) if grade_map is not None else None
+        self.traffic_lanes = TrafficLanes() if grade_map is None else None  # lanes learnt from the recording
+        self.relations = (EdgeRelations(grade_map.net) if cfg.candidates == "network" and grade_map is not None
+                          else None)
         self.follows_lane = any(Behaviour(b).follows_lane for b in cfg.behaviours)
         self.history = HistoryBuffer(1024, HISTORY_STEPS)
         self.selector = HostSelector(cfg.hosts, seed)
@@ -109,6 +112,8 @@ class Analyzer:
     def buffer(self, frame) -> None:
         """Buffer every vehicle's state (every step, warm-up included)."""
         self.history.update(frame)
+        if self.traffic_lanes is not None:
+            self.traffic_lanes.update(frame)
 
     def step(self, frame, leader: np.ndarray, gap_m: np.ndarray) -> None:
         """One step of the analysed window: classic measures, and on the interval grid the HF-TTC analysis."""
@@ -146,6 +151,31 @@ class Analyzer:
                                     valid=slots.valid & (agents.reshape(-1) >= 0))
         return slots.rotated(np.repeat(batch.origin_xy, n, axis=0), np.repeat(batch.origin_heading_rad, n))
 
+    def _roads(self, frame, hosts: np.ndarray, agents: np.ndarray, batch):
+        """The hosts' lanes ahead (None unless a behaviour follows its lane) and grade ahead; for the physics-only
+        predictor also each slot's lane. Without a network: no lanes and a flat road."""
+        if self.grade_map is None:  # lanes learnt from the traffic (analysis/straight_lanes.py), a flat road
+            flat = GradeProfile(1.0, np.zeros((len(hosts), 401)))
+            if getattr(self.predictor, "follows_lanes", False):
+                ref_all = self.traffic_lanes.reference(frame, np.arange(len(frame.ids)))
+                self.predictor.slot_lanes = self._slot_lanes(ref_all, agents, batch)
+                return (ref_all.take(hosts) if self.follows_lane else None), flat
+            return (self.traffic_lanes.reference(frame, hosts) if self.follows_lane else None), flat
+        if getattr(self.predictor, "follows_lanes", False):  # physics-only modes along each slot's lane
+            # every vehicle's lane ahead, once: the hosts' plans and the slots' modes share it
+            ahead_all = self.routes(list(frame.ids), frame.edge_id)
+            ref_all = self.lane_paths.reference(list(frame.lane_id), frame.xyz_m[:, :2], ahead_all,
+                                                length_m=400.0, ds_m=1.0)
+            ahead = [ahead_all[h] for h in hosts]
+            lane = ref_all.take(hosts) if self.follows_lane else None
+            self.predictor.slot_lanes = self._slot_lanes(ref_all, agents, batch)
+        else:
+            ahead = self.routes([frame.ids[h] for h in hosts], [frame.edge_id[h] for h in hosts])
+            lane = self.lane_paths.reference([frame.lane_id[h] for h in hosts], frame.xyz_m[hosts, :2], ahead,
+                                             length_m=400.0, ds_m=1.0) if self.follows_lane else None
+        return lane, GradeProfile(1.0, grade_ahead_of(self.grade_map, frame, hosts, horizon_m=400.0, step_m=1.0,
+                                                      ahead=ahead))
+
     def _analyse(self, frame) -> None:
         cfg = self.cfg
         self.state.analysis_steps += 1
@@ -166,20 +196,7 @@ class Analyzer:
                                    HistoryField.HEADING_RAD, HistoryField.SPEED_MPS,
                                    int(round(frame.time_s / DT_S)), lead_feat=lead)
         host_ids = [frame.ids[h] for h in hosts]
-        physics = getattr(self.predictor, "follows_lanes", False)  # physics-only modes along each slot's lane
-        if physics:  # every vehicle's lane ahead, once: the hosts' plans and the slots' modes share it
-            ahead_all = self.routes(list(frame.ids), frame.edge_id)
-            ref_all = self.lane_paths.reference(list(frame.lane_id), frame.xyz_m[:, :2], ahead_all,
-                                                length_m=400.0, ds_m=1.0)
-            ahead = [ahead_all[h] for h in hosts]
-            lane = ref_all.take(hosts) if self.follows_lane else None
-            self.predictor.slot_lanes = self._slot_lanes(ref_all, agents, scenes.batch)
-        else:
-            ahead = self.routes(host_ids, [frame.edge_id[h] for h in hosts])
-            lane = self.lane_paths.reference([frame.lane_id[h] for h in hosts], frame.xyz_m[hosts, :2], ahead,
-                                             length_m=400.0, ds_m=1.0) if self.follows_lane else None
-        grade = GradeProfile(1.0, grade_ahead_of(self.grade_map, frame, hosts, horizon_m=400.0, step_m=1.0,
-                                                 ahead=ahead))
+        lane, grade = self._roads(frame, hosts, agents, scenes.batch)
         held = stop = None
         if self.signals is not None:  # vehicles held by a red light stop at its line (sim/signals.py)
             held_v, stop_v = self.signals(frame.ids, frame.speed_mps)

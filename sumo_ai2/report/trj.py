@@ -198,3 +198,62 @@ def read_trj(path: str | os.PathLike) -> TrjFile:
         raise UserError(f"{path}: not a valid SSAM .trj file: {exc}") from None
     return TrjFile("little" if o == "<" else "big", version, with_z, units, scale, bounds,
                    np.asarray(times, np.float32), vehicles)
+
+
+FT_M = 0.3048
+
+
+def trj_names(path: str | os.PathLike) -> tuple[dict[int, str], dict[int, str]]:
+    """The side table ``<file>.ids.csv`` our writer leaves beside a ``.trj`` (vehicle and link names by their
+    integer ids), or two empty maps when there is none or it cannot be read."""
+    table = Path(f"{path}.ids.csv")
+    vehicles: dict[int, str] = {}
+    links: dict[int, str] = {}
+    try:
+        with open(table, newline="") as f:
+            for row in csv.DictReader(f):
+                (vehicles if row["kind"] == "vehicle" else links)[int(row["trj_id"])] = row["sumo_id"]
+    except (OSError, KeyError, ValueError, TypeError):
+        return {}, {}
+    return vehicles, links
+
+
+def trj_frames(trj: TrjFile, path: str | os.PathLike = "", step_s: float = 0.1, names=None):
+    """The frames (:class:`~sumo_ai2.sim.state.VehicleFrame`) of a read ``.trj``, in SI units: centre = the
+    middle of the front and rear bumper points, heading from rear to front, x/y times ``scale`` (and feet to
+    metres for units 0), z the front's. No network: edge = ``link<id>``, lane = ``link<id>_<lane>``, lane
+    position = the front's x (the format has none); vehicle class from the length (over 7 m: ``truck``, else ``passenger``; the format has no class). Times must
+    be ``step_s`` apart: otherwise a one-line error naming the file and the time step. ``names``: the
+    (vehicles, links) maps of :func:`trj_names`, whose names replace the integer ids (a round trip of our own
+    files: lane ``<link name>_<lane - 1>`` as SUMO numbers lanes)."""
+    from sumo_ai2.sim.state import VehicleFrame
+
+    vehicle_names, link_names = names or ({}, {})
+
+    unit = FT_M if trj.units == 0 else 1.0
+    xy_scale = unit * (trj.scale or 1.0)
+    prev = None
+    for k, (t, rec) in enumerate(zip(trj.times_s, trj.vehicles)):
+        t = round(float(t), 4)
+        if prev is not None and abs(t - prev - step_s) > 1e-3:
+            raise UserError(f"{path}: time step {k} at {t:g} s follows {prev:g} s; the analysis needs {step_s:g} s "
+                            "steps")
+        prev = t
+        front = np.column_stack([rec["front_x"], rec["front_y"]]).astype(np.float64) * xy_scale
+        rear = np.column_stack([rec["rear_x"], rec["rear_y"]]).astype(np.float64) * xy_scale
+        d = front - rear
+        length = rec["length"].astype(np.float64) * unit
+        z = rec["front_z"].astype(np.float64) * unit if trj.with_z else np.zeros(len(rec))
+        rz = rec["rear_z"].astype(np.float64) * unit if trj.with_z else z
+        run = np.maximum(np.hypot(d[:, 0], d[:, 1]), 1e-9)
+        named = bool(link_names)
+        link = [link_names.get(int(v), f"link{int(v)}") for v in rec["link"]]
+        yield VehicleFrame(
+            ids=tuple(vehicle_names.get(int(v), str(int(v))) for v in rec["id"]), time_s=t,
+            xyz_m=np.column_stack([0.5 * (front + rear), z]), heading_rad=np.arctan2(d[:, 1], d[:, 0]),
+            speed_mps=rec["speed"].astype(np.float64) * unit, accel_mps2=rec["accel"].astype(np.float64) * unit,
+            slope_rad=np.arctan2(z - rz, run), length_m=length, width_m=rec["width"].astype(np.float64) * unit,
+            lane_pos_m=front[:, 0], lat_pos_m=np.zeros(len(rec)), edge_id=tuple(link),
+            lane_id=tuple(f"{e}_{int(n) - named}" for e, n in zip(link, rec["lane"])),
+            vclass=tuple("truck" if v > 7.0 else "passenger" for v in length),
+            lane_index=rec["lane"].astype(np.int64) - named)

@@ -31,7 +31,7 @@ from sumo_ai2.interrupt import StopRequest
 from sumo_ai2.run.outputs import RunOutputs
 from sumo_ai2.run.runner import domain_check, wrap_up
 from sumo_ai2.sim.fcd import read_fcd_frames, scan_fcd, vtype_sizes
-from sumo_ai2.sim.frame_leaders import FrameLeaders
+from sumo_ai2.sim.frame_leaders import FrameLeaders, HeadingLeaders
 from sumo_ai2.sim.grade import GradeMap
 from sumo_ai2.sim.recorded import RecordedRoutes, check_network
 from sumo_ai2.sim.session import SumoSession
@@ -43,10 +43,10 @@ class Recording:
 
     Attributes:
         path: the file.
-        kind: its format (``fcd``).
+        kind: its format (``fcd``, ``trj``, ``ngsim``, ``highd``, ``sumo``).
         frames: a fresh iterator over its frames (in time order, 0.1 s apart).
-        net_file: the network it was recorded on.
-        grade_map: that network read (:class:`~sumo_ai2.sim.grade.GradeMap`).
+        net_file: the network it was recorded on (None: none; a flat road, no lanes ahead, no edge map).
+        grade_map: that network read (:class:`~sumo_ai2.sim.grade.GradeMap`), or None.
         first_s, last_s: its first and last time [s].
         routes: ``(ids, current edges) -> recorded edges ahead``.
         missing: what the file cannot give (said in summary.json and the report).
@@ -55,11 +55,11 @@ class Recording:
     path: Path
     kind: str
     frames: Callable[[], Iterator]
-    net_file: Path
-    grade_map: GradeMap
+    net_file: Path | None
+    grade_map: GradeMap | None
     first_s: float
     last_s: float
-    routes: Callable
+    routes: Callable | None
     missing: list[str] = field(default_factory=list)
 
 
@@ -93,6 +93,48 @@ def open_fcd(path: Path, sumocfg: Path | None, network: Path | None, types: list
                      routes=RecordedRoutes(scan.routes, scan.last_ids, grade_map.net), missing=missing)
 
 
+NO_NETWORK = ["a road network (flat road, no lanes ahead: behaviours keep their heading; no edge map; the "
+              "predictor's training domain is not checked)",
+              "SUMO's leaders (the nearest vehicle ahead with the same lane label: sim/frame_leaders.py)",
+              "traffic-light states (no vehicle is held at a red light)"]
+
+
+def open_trj(path: Path) -> Recording:
+    """An SSAM ``.trj`` (1.04 or 3.0, either byte order, feet or metres), read whole; no network."""
+    from sumo_ai2.report.trj import read_trj, trj_frames, trj_names
+
+    if not path.is_file():
+        raise UserError(f"{path}: trajectory file not found")
+    trj = read_trj(path)
+    if not len(trj.times_s):
+        raise UserError(f"{path}: no time step: nothing to analyse")
+    names = trj_names(path)  # our own writer's side table: the original vehicle and edge names
+    list(trj_frames(trj, path, step_s=DT_S))  # the time steps checked before any output is written
+    missing = NO_NETWORK + ["vehicle classes (from the length: over 7 m a truck)"]
+    if not trj.with_z:
+        missing.append("elevation (one level)")
+    return Recording(path=path, kind="trj", frames=lambda: trj_frames(trj, path, step_s=DT_S, names=names),
+                     net_file=None,
+                     grade_map=None, first_s=float(trj.times_s[0]), last_s=float(trj.times_s[-1]), routes=None,
+                     missing=missing)
+
+
+def open_table(path: Path, kind: str) -> Recording:
+    """A trajectory table (NGSIM raw export, HighD ``NN_tracks.csv``, our Parquet recordings); no network."""
+    from sumo_ai2.data.trajectories import load_trajectories
+    from sumo_ai2.sim.recorded import table_frames
+
+    if not path.is_file():
+        raise UserError(f"{path}: trajectory file not found")
+    table = load_trajectories(kind, path)
+    if not len(table):
+        raise UserError(f"{path}: no trajectory rows: nothing to analyse")
+    missing = list(NO_NETWORK) + (["elevation (one level)"] if not table["z_m"].any() else [])
+    return Recording(path=path, kind=kind, frames=lambda: table_frames(table), net_file=None, grade_map=None,
+                     first_s=float(table["t_s"].min()), last_s=float(table["t_s"].max()), routes=None,
+                     missing=missing)
+
+
 def analyze_recording(rec: Recording, scenario: Scenario, out_dir: Path, predictor, begin_s: float, end_s: float,
                       progress=None) -> tuple[RunState, RunOutputs]:
     """Analyse the frames of ``rec`` with times in ``[begin_s, end_s)`` into ``out_dir`` (module docstring);
@@ -102,13 +144,20 @@ def analyze_recording(rec: Recording, scenario: Scenario, out_dir: Path, predict
     wall0 = time.perf_counter()
     grade_map = rec.grade_map
     outputs = RunOutputs(out_dir, scenario, cfg)
-    outputs.set_network(rec.net_file)
-    outputs.extra["source"] = {"kind": rec.kind, "file": str(rec.path), "network": str(rec.net_file),
+    outputs.extra["source"] = {"kind": rec.kind, "file": str(rec.path),
+                               "network": None if rec.net_file is None else str(rec.net_file),
                                "begin_s": begin_s, "end_s": end_s, "missing": rec.missing}
-    predictor, domain = domain_check(cfg, predictor, grade_map)
+    search_m = max(100.0, cfg.ssm_range_m)
+    if grade_map is not None:
+        outputs.set_network(rec.net_file)
+        predictor, domain = domain_check(cfg, predictor, grade_map)
+        leaders = FrameLeaders(grade_map, rec.routes, search_m=search_m)
+    else:  # the road type is unknown: the model is used as asked (said in source.missing)
+        domain = {"inside": True, "reasons": [], "network": {}, "predictor": "model", "checked": False}
     outputs.extra["domain"] = domain
-    leaders = FrameLeaders(grade_map, rec.routes, search_m=max(100.0, cfg.ssm_range_m))
     analyzer = Analyzer(cfg, predictor, outputs, state, scenario.seed, grade_map, signals=None, routes=rec.routes)
+    if grade_map is None:  # along the road directions the analyzer learns from the traffic
+        leaders = HeadingLeaders(search_m=search_m, direction=analyzer.traffic_lanes.direction)
     error: BaseException | None = None
     checked = False
     with StopRequest() as stop:
@@ -118,7 +167,8 @@ def analyze_recording(rec: Recording, scenario: Scenario, out_dir: Path, predict
                 if frame.time_s >= end_s - 1e-9:
                     break
                 if not checked and len(frame):
-                    check_network(grade_map, frame, rec.path, rec.net_file)
+                    if grade_map is not None:
+                        check_network(grade_map, frame, rec.path, rec.net_file)
                     outputs.open(state)
                     checked = True
                 analyzer.buffer(frame)
@@ -151,4 +201,4 @@ def recording_scenario(base: Scenario, rec: Recording, begin_s: float, end_s: fl
                                auto_warmup=False, sumocfg=rec.path)
 
 
-__all__ = ["Recording", "analyze_recording", "open_fcd", "recording_scenario"]
+__all__ = ["Recording", "analyze_recording", "open_fcd", "open_table", "open_trj", "recording_scenario"]

@@ -6,14 +6,16 @@ import argparse
 import sys
 from pathlib import Path
 
-HELP = "analyse a recorded trajectory file (SUMO fcd-output) into the same run folder as `run`"
+HELP = ("analyse a recorded trajectory file (SUMO fcd-output, SSAM .trj, NGSIM, HighD, our recordings) into the "
+        "same run folder as `run`")
 
-KINDS = ("fcd",)
+KINDS = ("fcd", "trj", "ngsim", "highd", "sumo")
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("trajectories", type=Path, metavar="TRAJECTORIES",
-                   help="the trajectory file: a SUMO fcd-output (.xml or .xml.gz, 0.1 s steps)")
+                   help="the trajectory file (0.1 s steps): a SUMO fcd-output (.xml, .xml.gz), an SSAM .trj, an NGSIM "
+                        "raw export (.csv), a HighD NN_tracks.csv, or a recording of ours (.parquet)")
     p.add_argument("--kind", choices=KINDS, default=None, help="the file's format (default: from its name)")
     p.add_argument("--scenario", default=None, metavar="NAME|FILE",
                    help="take the analysis parameters (and, unless --sumocfg/--network, the network and vehicle "
@@ -46,6 +48,9 @@ def _kind(path: Path, kind: str | None) -> str:
     name = path.name.lower()
     if name.endswith((".xml", ".xml.gz")):
         return "fcd"
+    by_suffix = {".trj": "trj", ".parquet": "sumo", ".csv": "highd" if name.endswith("_tracks.csv") else "ngsim"}
+    if path.suffix.lower() in by_suffix:
+        return by_suffix[path.suffix.lower()]
     raise UserError(f"{path}: cannot tell the file's format from its name; give --kind ({', '.join(KINDS)})")
 
 
@@ -57,20 +62,28 @@ def run(args: argparse.Namespace) -> int:
     stop_with_parent()
     overrides = list(args.overrides) + (["write_trj=true"] if args.trj else [])
     base = load_scenario(args.scenario, overrides)
-    if args.scenario is None and args.sumocfg is None and args.network is None:
+    kind = _kind(args.trajectories, args.kind)
+    if kind != "fcd" and (args.network is not None or args.sumocfg is not None or args.trj):
+        raise UserError(f"{args.trajectories}: --network, --sumocfg and --trj go with an fcd-output only (a {kind} "
+                        "file is analysed without a network)")
+    if kind == "fcd" and args.scenario is None and args.sumocfg is None and args.network is None:
         raise UserError(f"{args.trajectories}: an fcd-output needs its network: give --network NET.net.xml, "
                         "--sumocfg CFG or --scenario NAME")
     sumocfg = args.sumocfg if args.sumocfg is not None else (base.sumocfg if args.network is None else None)
-    _kind(args.trajectories, args.kind)
 
     from tqdm import tqdm
 
     from sumo_ai2.analysis.step import DT_S
     from sumo_ai2.predict.api import Predictor
     from sumo_ai2.report.run_dir import run_dir
-    from sumo_ai2.run.analyze import analyze_recording, open_fcd, recording_scenario
+    from sumo_ai2.run.analyze import analyze_recording, open_fcd, open_table, open_trj, recording_scenario
 
-    rec = open_fcd(args.trajectories, sumocfg, args.network, args.types)
+    if kind == "fcd":
+        rec = open_fcd(args.trajectories, sumocfg, args.network, args.types)
+    elif kind == "trj":
+        rec = open_trj(args.trajectories)
+    else:
+        rec = open_table(args.trajectories, kind)
     begin = rec.first_s if args.begin is None else args.begin
     end = rec.last_s + 0.05 if args.end is None else args.end
     if not end > begin:

@@ -65,3 +65,47 @@ class FrameLeaders:
                     break
                 dist += self.grade_map.lane_profile(nxt)[2]
         return leader, gap
+
+
+class HeadingLeaders:
+    """No network (a ``.trj``, NGSIM or HighD recording): the leader of a vehicle is the nearest vehicle with the
+    same lane label ahead along the road's direction (``direction(edge)``, e.g. learnt from the traffic; the
+    follower's heading where it gives None), its centre within ``half_width_m`` of the follower's axis and at
+    most ``search_m`` ahead; the gap is that distance minus the two half lengths. Lanes are straight over the
+    gap (true of motorway recordings); across a lane label's end (a link boundary) no leader is found.
+
+    Callable: ``frame`` -> (leader index (N,) int64, -1 = none; bumper-to-bumper gap [m] (N,), inf = none).
+    """
+
+    def __init__(self, search_m: float = 100.0, half_width_m: float = 1.8, direction=None) -> None:
+        self.search_m, self.half_width_m = float(search_m), float(half_width_m)
+        self.direction = direction or (lambda edge: None)
+
+    def __call__(self, frame) -> tuple[np.ndarray, np.ndarray]:
+        n = len(frame.ids)
+        leader = np.full(n, -1, dtype=np.int64)
+        gap = np.full(n, np.inf)
+        groups: dict[str, list[int]] = defaultdict(list)
+        for k, lane in enumerate(frame.lane_id):
+            if lane:
+                groups[lane].append(k)
+        xy, length = np.asarray(frame.xyz_m)[:, :2], np.asarray(frame.length_m, float)
+        u = np.column_stack([np.cos(frame.heading_rad), np.sin(frame.heading_rad)])
+        axes = {e: self.direction(e) for e in set(frame.edge_id)}
+        for k, e in enumerate(frame.edge_id):
+            if axes[e] is not None:
+                u[k] = axes[e]
+        for rows in groups.values():
+            if len(rows) < 2:
+                continue
+            r = np.asarray(rows)
+            rel = xy[r][None, :, :] - xy[r][:, None, :]  # (k, k, 2): from follower i to vehicle j
+            lon = np.einsum("ijc,ic->ij", rel, u[r])
+            lat = rel[..., 0] * u[r][:, None, 1] - rel[..., 1] * u[r][:, None, 0]
+            ok = (lon > 0) & (np.abs(lat) <= self.half_width_m) & (lon <= self.search_m)
+            lon = np.where(ok, lon, np.inf)
+            best = lon.argmin(axis=1)
+            has = np.isfinite(lon[np.arange(len(r)), best])
+            leader[r[has]] = r[best[has]]
+            gap[r[has]] = lon[np.arange(len(r)), best][has] - 0.5 * (length[r[has]] + length[r[best[has]]])
+        return leader, gap

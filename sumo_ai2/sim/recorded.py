@@ -98,3 +98,39 @@ def check_network(grade_map, frame, path, net_file) -> None:
         if d > OFF_LANE_M + 0.5 * float(frame.length_m[k]):
             raise UserError(f"{where} is {d:.0f} m from its lane {lane!r} in the network {net_file} (give the "
                             "network the trajectories were recorded on)")
+
+
+#: The trajectory tables' vehicle classes (:class:`~sumo_ai2.data.schema.VehicleClass`) as SUMO names them.
+SUMO_CLASS = {"car": "passenger", "truck": "truck", "motorcycle": "motorcycle", "bus": "bus"}
+
+
+def table_frames(table, step_s: float = 0.1):
+    """The frames of a trajectory table (:mod:`sumo_ai2.data.schema`: NGSIM, HighD, our recordings), in time
+    order. No network: the edge of a vehicle is its track's source (``track_id`` up to its last ``:``, e.g.
+    ``i-80``), its lane ``<edge>_<lane label>`` (SUMO's lane id form), the lane position its x [m], the
+    slope 0 and its class SUMO's name (``car`` is ``passenger``). Times must be ``step_s`` apart (10 Hz tables are)."""
+    from sumo_ai2.sim.state import VehicleFrame
+
+    table = table.sort_values(["frame", "track_id"], kind="stable")
+    track = table["track_id"].to_numpy().astype(str)
+    edge = np.char.rpartition(track, ":")[:, 0]
+    edge = np.where(edge == "", "road", edge)
+    lane_label = table["lane"].to_numpy().astype(str)
+    lane = np.char.add(np.char.add(edge, "_"), lane_label)
+    index = np.array([int(v) if v.isdigit() else -1 for v in lane_label], dtype=np.int64)
+    cols = {c: table[c].to_numpy(np.float64) for c in ("t_s", "x_m", "y_m", "z_m", "heading_rad", "speed_mps",
+                                                       "accel_mps2", "length_m", "width_m")}
+    vclass = np.array([SUMO_CLASS.get(v, v) for v in table["vclass"].to_numpy().astype(str)])
+    frames = table["frame"].to_numpy()
+    cuts = np.flatnonzero(np.diff(frames)) + 1
+    for rows in np.split(np.arange(len(table)), cuts):
+        if not len(rows):
+            continue
+        yield VehicleFrame(
+            ids=tuple(track[rows]), time_s=round(float(cols["t_s"][rows[0]]), 6),
+            xyz_m=np.column_stack([cols["x_m"][rows], cols["y_m"][rows], cols["z_m"][rows]]),
+            heading_rad=cols["heading_rad"][rows], speed_mps=cols["speed_mps"][rows],
+            accel_mps2=cols["accel_mps2"][rows], slope_rad=np.zeros(len(rows)), length_m=cols["length_m"][rows],
+            width_m=cols["width_m"][rows], lane_pos_m=cols["x_m"][rows] + 0.5 * cols["length_m"][rows],
+            lat_pos_m=np.zeros(len(rows)), edge_id=tuple(edge[rows]), lane_id=tuple(lane[rows]),
+            vclass=tuple(vclass[rows]), lane_index=index[rows])

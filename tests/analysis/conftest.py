@@ -18,13 +18,13 @@ def incident_settings():
 @pytest.fixture(scope="session")
 def incident_run(tmp_path_factory):
     """The incident scenario from shortly before the stopped car is reached, hosts on its edge, with SUMO's SSM
-    device alongside and SUMO's fcd-output of the run (``fcd.xml.gz``).
+    device alongside, SUMO's fcd-output of the run (``fcd.xml.gz``) and our SSAM file (``trajectories.trj``).
 
     TTC* = 4 s (here and for SUMO's device) so that following encounters are sampled at several analysis
     steps before drivers swerve round the stopped car (their constant-velocity TTC then turns infinite).
     """
     out = tmp_path_factory.mktemp("incident") / "run"
     rc = main(["run", "--no-progress", "--scenario", "incident", "--out", str(out), "--duration", "25",
-               "--compare-sumo-ssm", "--fcd", "--set", f"warmup_s={INCIDENT_WARMUP_S}", *INCIDENT_SETTINGS])
+               "--compare-sumo-ssm", "--fcd", "--trj", "--set", f"warmup_s={INCIDENT_WARMUP_S}", *INCIDENT_SETTINGS])
     assert rc == 0
     return out

@@ -13,6 +13,8 @@ from sumo_ai2.cli import main
 from sumo_ai2.paths import repo_root
 
 NET = repo_root() / "networks" / "highway" / "highway.net.xml"
+FIXTURES = repo_root() / "tests" / "fixtures"
+FT_M = 0.3048
 
 
 @pytest.fixture(scope="module")
@@ -110,3 +112,60 @@ def test_bad_input_is_one_line_exit_2_and_no_folder(tmp_path):
         assert proc.returncode == 2, (args, proc.stderr)
         assert needle in proc.stderr and proc.stderr.strip().count("\n") == 0, (needle, proc.stderr)
         assert "Traceback" not in proc.stderr and not out.exists(), needle
+
+
+def test_the_runs_own_trj_analysed_without_a_network_finds_its_following_conflicts(incident_run, incident_settings,
+                                                                                    tmp_path):
+    """The `.trj` the run wrote (names restored from its side table) analysed with no network: leaders come
+    from the lane labels and headings, lanes are learnt from the traffic, the road is flat. The classic
+    following conflicts of the straight freeway (approaches to the stopped car) are the live run's, with the
+    same minimum lane TTC."""
+    settings, _ = incident_settings
+    out = tmp_path / "trj"
+    assert main(["analyze", str(incident_run / "trajectories.trj"), "--scenario", "incident", "--out", str(out),
+                 "--no-progress", *settings]) == 0
+    live = pd.read_parquet(incident_run / "conflicts.parquet")
+    off = pd.read_parquet(out / "conflicts.parquet")
+    following = live[live["TTC"].notna() & (live["begin_s"] >= live["begin_s"].min() + 1.0)].copy()
+    assert len(following) >= 3
+    for t in (following, off):  # which of the two is the event's ego may differ: match unordered pairs
+        t["pair"] = [tuple(sorted(p)) for p in zip(t["ego"], t["foe"])]
+    m = following.merge(off, on="pair", suffixes=("_live", "_off"))
+    assert len(m) == len(following), set(following["pair"]) - set(m["pair"])
+    # gaps from bumper points along the learnt road direction, not SUMO's lane positions: within 0.05 s
+    assert np.abs(m["TTC_live"] - m["TTC_off"]).max() < 0.05
+    assert (m["ConflictType_live"] == m["ConflictType_off"]).all()
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["extra"]["source"]["network"] is None
+    assert any("road network" in s for s in summary["extra"]["source"]["missing"])
+
+
+def test_ngsim_following_conflicts_have_the_ttc_of_the_raw_data(tmp_path):
+    """Real NGSIM I-80 (four vehicles following in lane 1): the lane TTC of each follower, computed here from the
+    raw export (front-bumper Local_Y, lengths, speeds; feet to metres), is the analysis' minimum TTC."""
+    raw = pd.read_csv(FIXTURES / "ngsim_pairs_small.csv").set_index(["Vehicle_ID", "Frame_ID"])
+    expect = {}
+    for follower, leader in ((101, 92), (113, 101), (120, 113)):
+        a, b = raw.loc[follower], raw.loc[leader]
+        j = a.index.intersection(b.index)
+        gap = (b.loc[j, "Local_Y"] - b.loc[j, "v_length"] - a.loc[j, "Local_Y"]) * FT_M
+        dv = (a.loc[j, "v_Vel"] - b.loc[j, "v_Vel"]) * FT_M
+        expect[(f"i-80:{follower}", f"i-80:{leader}")] = float(np.where(dv > 0, gap / dv, np.inf).min())
+    out = tmp_path / "ngsim"
+    assert main(["analyze", str(FIXTURES / "ngsim_pairs_small.csv"), "--out", str(out), "--no-progress"]) == 0
+    got = pd.read_parquet(out / "conflicts.parquet").set_index(["ego", "foe"])["TTC"]
+    for pair, ttc in expect.items():
+        if ttc < 3.0:  # the classic threshold: a conflict, with SUMO's TTC rule on the recorded gaps
+            # the learnt road direction is the traffic's (its net lateral drift tilts it by ~1e-3 rad)
+            assert got.loc[pair] == pytest.approx(ttc, abs=1e-4), pair
+        else:
+            assert pair not in got.index or np.isnan(got.loc[pair]), pair
+    assert sum(t < 3.0 for t in expect.values()) == 2
+
+
+def test_highd_tracks_are_analysed(tmp_path):
+    out = tmp_path / "highd"
+    tracks = sorted((FIXTURES / "highd").glob("*_tracks.csv"))[0]
+    assert main(["analyze", str(tracks), "--out", str(out), "--no-progress"]) == 0
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["complete"] and summary["vehicles"] > 0 and summary["extra"]["source"]["kind"] == "highd"
