@@ -33,6 +33,7 @@ from sumo_ai2.dynamics.grade import GradeProfile
 from sumo_ai2.sim.candidates import EdgeRelations
 from sumo_ai2.sim.grade import grade_ahead_of, routes_ahead
 from sumo_ai2.sim.history import HistoryBuffer, HistoryField
+from sumo_ai2.sim.junction_links import JunctionLinks
 from sumo_ai2.sim.lane_paths import LanePaths
 
 HISTORY_STEPS = 30
@@ -91,6 +92,8 @@ class Analyzer:
         self.traffic_lanes = TrafficLanes() if grade_map is None else None  # lanes learnt from the recording
         self.relations = (EdgeRelations(grade_map.net) if cfg.candidates == "network" and grade_map is not None
                           else None)
+        junctions = JunctionLinks(grade_map.net) if cfg.junction_foes and grade_map is not None else None
+        self.junctions = junctions if junctions is not None and junctions.active else None
         self.follows_lane = any(Behaviour(b).follows_lane for b in cfg.behaviours)
         self.history = HistoryBuffer(1024, HISTORY_STEPS)
         self.selector = HostSelector(cfg.hosts, seed)
@@ -151,6 +154,25 @@ class Analyzer:
                                     valid=slots.valid & (agents.reshape(-1) >= 0))
         return slots.rotated(np.repeat(batch.origin_xy, n, axis=0), np.repeat(batch.origin_heading_rad, n))
 
+    def _pair_filter(self, frame):
+        """``can_meet(h, o)`` over index arrays: related edges (:mod:`~sumo_ai2.sim.candidates`) and, at a shared
+        junction, conflicting links (:mod:`~sumo_ai2.sim.junction_links`); None when neither applies."""
+        rel, junctions = self.relations, self.junctions
+        if rel is None and junctions is None:
+            return None
+        edges = np.asarray(frame.edge_id, dtype=object)
+        links = None if junctions is None else junctions.links(frame.lane_id,
+                                                                self.routes(list(frame.ids), frame.edge_id))
+
+        def can_meet(h, o):
+            ok = rel.allowed(edges[h], edges[o]) if rel is not None else np.ones(len(h), dtype=bool)
+            if links is not None:
+                for k in np.nonzero(ok & (edges[h] != edges[o]))[0]:
+                    ok[k] = junctions.can_meet(links[h[k]], links[o[k]])
+            return ok
+
+        return can_meet
+
     def _roads(self, frame, hosts: np.ndarray, agents: np.ndarray, batch):
         """The hosts' lanes ahead (None unless a behaviour follows its lane) and grade ahead; for the physics-only
         predictor also each slot's lane. Without a network: no lanes and a flat road."""
@@ -185,10 +207,8 @@ class Analyzer:
         hosts = self.selector(frame.ids, frame.edge_id, eligible)
         if hosts.size == 0:
             return
-        edges = np.asarray(frame.edge_id, dtype=object)
-        rel = self.relations
-        can_meet = None if rel is None else (lambda h, o: rel.allowed(edges[h], edges[o]))
-        agents = nearest_on_level(frame.xyz_m, hosts, cfg.radius_m, cfg.dz_max_m, cfg.max_ambient, can_meet)
+        agents = nearest_on_level(frame.xyz_m, hosts, cfg.radius_m, cfg.dz_max_m, cfg.max_ambient,
+                                  self._pair_filter(frame))
         size = np.column_stack([frame.length_m, frame.width_m])
         lead = frame_leaders(states, valid, frame.length_m, HistoryField.X_M, HistoryField.Y_M, HistoryField.Z_M,
                              HistoryField.HEADING_RAD, HistoryField.SPEED_MPS)

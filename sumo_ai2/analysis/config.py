@@ -70,6 +70,9 @@ class AnalysisConfig:
         signals: vehicles held by a red traffic light (it shows red for their link and they can stop before
             its line at 9 m/s^2 or less) are planned and predicted to stop at the line instead of running into
             the junction (default true; :mod:`sumo_ai2.sim.signals`).
+        junction_foes: two vehicles on different edges approaching the same junction are HF-TTC candidates only
+            when their links through it conflict in the network's right-of-way table (default true;
+            :mod:`sumo_ai2.sim.junction_links`).
         outside_domain: what a run outside the checkpoint's training domain does (its model card's ``domain``;
             :func:`~sumo_ai2.predict.model_card.domain_verdict`): "physics" (default: ambient vehicles get the
             physics-only constant-acceleration modes, :mod:`sumo_ai2.predict.physics`) or "model" (use the
@@ -109,6 +112,7 @@ class AnalysisConfig:
     num_threads: int = _f(1, 1, 64, "torch threads")
     device: str = _f("auto", doc='"auto", "cpu" or "cuda"')
     signals: bool = _f(True, doc="vehicles held by a red light stop at its line")
+    junction_foes: bool = _f(True, doc="at a shared junction only vehicles on conflicting links are candidates")
     outside_domain: str = _f("physics", doc='"physics" or "model" outside the training domain')
     critical_pairs: int = _f(5, 0, 50, "pairs plotted in report.html")
     write_distributions: str = _f("breach", doc='"breach" or "all"')
