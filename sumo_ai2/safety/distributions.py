@@ -62,9 +62,10 @@ def pmf(values, prob, edges) -> np.ndarray:
 
 def p_conflict(ttc_s, prob, horizon_s: float) -> np.ndarray:
     """P(HF-TTC <= horizon) = sum of the probabilities of breaching modes (...). A mode without a breach
-    (HF-TTC inf) never counts, also for ``horizon_s = inf`` (then: P(any breach within the extended horizon))."""
+    (HF-TTC inf) never counts, also for ``horizon_s = inf`` (then: P(any breach within the extended horizon)).
+    The sum is clipped at 1: six modes of 1/6 add up to 1 + 2e-16 in floating point."""
     ttc, p = _checked(ttc_s, prob)
-    return (p * ((ttc <= horizon_s) & np.isfinite(ttc))).sum(axis=-1)
+    return np.minimum((p * ((ttc <= horizon_s) & np.isfinite(ttc))).sum(axis=-1), 1.0)
 
 
 def atoms(values, prob):
