@@ -30,10 +30,10 @@ from sumo_ai2.errors import UserError
 from sumo_ai2.interrupt import StopRequest
 from sumo_ai2.run.outputs import RunOutputs
 from sumo_ai2.run.runner import domain_check, wrap_up
-from sumo_ai2.sim.fcd import read_fcd_frames, scan_fcd, vtype_sizes
+from sumo_ai2.sim.fcd import read_fcd_frames, read_vehroutes, scan_fcd, vtype_sizes
 from sumo_ai2.sim.frame_leaders import FrameLeaders, HeadingLeaders
 from sumo_ai2.sim.grade import GradeMap
-from sumo_ai2.sim.recorded import RecordedRoutes, check_network
+from sumo_ai2.sim.recorded import RecordedRoutes, check_network, mark_parked
 from sumo_ai2.sim.session import SumoSession
 
 
@@ -88,9 +88,15 @@ def open_fcd(path: Path, sumocfg: Path | None, network: Path | None, types: list
     if not types and sumocfg is None:
         missing.append("vehicle sizes (SUMO's defaults per vehicle class)")
     grade_map = GradeMap(Path(network))
+    given = path.with_name("vehroutes.xml.gz")  # written beside it by `sumo-ai2 run --fcd`
+    if given.is_file():
+        routes = RecordedRoutes({**scan.routes, **read_vehroutes(given)}, net=grade_map.net)
+        del missing[2]  # the routes are SUMO's own
+    else:
+        routes = RecordedRoutes(scan.routes, scan.last_ids, grade_map.net)
     return Recording(path=path, kind="fcd", frames=lambda: read_fcd_frames(path, sizes, step_s=DT_S),
                      net_file=Path(network), grade_map=grade_map, first_s=scan.first_s, last_s=scan.last_s,
-                     routes=RecordedRoutes(scan.routes, scan.last_ids, grade_map.net), missing=missing)
+                     routes=routes, missing=missing)
 
 
 NO_NETWORK = ["a road network (flat road, no lanes ahead: behaviours keep their heading; no edge map; the "
@@ -166,6 +172,9 @@ def analyze_recording(rec: Recording, scenario: Scenario, out_dir: Path, predict
                 stop.check()
                 if frame.time_s >= end_s - 1e-9:
                     break
+                if grade_map is not None:
+                    rec.routes.observe(frame.ids, frame.edge_id)  # every vehicle's place on its route
+                    frame = mark_parked(grade_map, frame)  # vehicles in off-road parking areas are obstacles
                 if not checked and len(frame):
                     if grade_map is not None:
                         check_network(grade_map, frame, rec.path, rec.net_file)

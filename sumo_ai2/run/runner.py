@@ -106,10 +106,13 @@ FCD_LEAD_S = 5.0
 def fcd_args(path: Path, scenario: Scenario) -> tuple[str, ...]:
     """SUMO arguments for the fcd-output of a run: acceleration included, 6 decimals (SUMO's default 2 would
     round positions to 1 cm), from ``FCD_LEAD_S`` before the analysed window (from the start with an automatic
-    warm-up)."""
+    warm-up); and beside it ``vehroutes.xml.gz``, every vehicle's route (also of those still running at the
+    end), which ``sumo-ai2 analyze`` reads for the lanes ahead."""
     begin = 0.0 if scenario.auto_warmup else max(0.0, scenario.analysis.warmup_s - FCD_LEAD_S)
+    routes = Path(path).with_name("vehroutes.xml.gz")
     return ("--fcd-output", str(path), "--fcd-output.acceleration", "--precision", "6",
-            "--device.fcd.begin", f"{begin:g}")
+            "--device.fcd.begin", f"{begin:g}", "--vehroute-output", str(routes), "--vehroute-output.last-route",
+            "--vehroute-output.write-unfinished")
 
 
 def wrap_up(analyzer: Analyzer | None, domain: dict | None, outputs: RunOutputs, state: RunState) -> None:

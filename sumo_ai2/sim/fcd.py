@@ -87,6 +87,22 @@ class FcdScan:
     last_ids: frozenset[str]
 
 
+def read_vehroutes(path: Path) -> dict[str, tuple[str, ...]]:
+    """Vehicle id -> route edges of a SUMO ``--vehroute-output`` (plain or ``.gz``; the last route of each)."""
+    refuse_entities(path, "vehroute-output")
+    routes: dict[str, tuple[str, ...]] = {}
+    try:
+        with _open(Path(path)) as f:
+            for _, el in etree.iterparse(f, tag="vehicle", resolve_entities=False, no_network=True):
+                edges = [r.get("edges", "") for r in el.iter("route")]
+                if edges and edges[-1]:
+                    routes[el.get("id")] = tuple(edges[-1].split())
+                el.clear()
+    except (etree.XMLSyntaxError, OSError, EOFError) as exc:
+        raise UserError(f"{path}: cannot read the vehicle routes: {' '.join(str(exc).split())}") from None
+    return routes
+
+
 def _check_step(path: Path, line: int, prev_t: float | None, t: float, step_s: float | None) -> None:
     """Times must increase, by ``step_s`` when given: otherwise a one-line error naming the file and line."""
     if prev_t is None:

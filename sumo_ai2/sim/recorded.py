@@ -2,8 +2,9 @@
 and a check that the file was recorded on this network.
 
 Routes: a recording shows the edges a vehicle drove (:func:`~sumo_ai2.sim.fcd.scan_fcd`), not the route it was
-given. The edges after the current one are the recorded ones; for a vehicle still on the road when the
-recording ends, the route goes on straight ahead (documented choice: at each edge's end the successor reached
+given; SUMO's vehroute-output beside it (``sumo-ai2 run --fcd`` writes one) gives the given routes, which then
+replace the recorded ones. Otherwise the edges after the current one are the recorded ones; for a vehicle still
+on the road when the recording ends, the route goes on straight ahead (documented choice: at each edge's end the successor reached
 by a connection of direction ``s``, straight, else the first successor in the network's order) until it covers
 ``reach_m``, so a vehicle's lanes ahead do not end where the file does. A vehicle that left the recording
 before its end left the network there: its route ends.
@@ -26,36 +27,54 @@ class RecordedRoutes:
     """Callable ``(ids, edges)`` -> the route edges after each vehicle's current one (module docstring).
 
     Args:
-        routes: vehicle id -> recorded edges (junction-internal edges left out), in driving order.
+        routes: vehicle id -> route edges (junction-internal edges left out), in driving order.
         open_ended: the vehicles still on the road at the recording's end (their routes go on straight ahead).
         net: the sumolib network (internal edges included); None: no continuation.
         reach_m: how far a continuation reaches beyond the recorded route [m].
 
-    ``edges`` are the vehicles' current edges (internal ones included); a vehicle's place on its route only
-    moves forward.
+    ``edges`` are the vehicles' current edges (internal ones included). A vehicle's place on its route only
+    moves forward; :meth:`observe` every frame keeps it through junctions and parking (where the frame shows no
+    normal edge). A vehicle first seen inside a junction is placed on the route edge that ends there.
     """
 
     def __init__(self, routes: dict[str, tuple[str, ...]], open_ended=frozenset(), net=None,
                  reach_m: float = 500.0) -> None:
         self._routes = dict(routes)
         self._at: dict[str, int] = {}
+        self._net = net
         if net is not None:
             for vid in open_ended:
                 if self._routes.get(vid):
                     self._routes[vid] = self._routes[vid] + straight_on(net, self._routes[vid][-1], reach_m)
 
+    def _place(self, vid: str, edge: str) -> int:
+        route = self._routes.get(vid, ())
+        at = self._at.get(vid)
+        if edge and not edge.startswith(":"):
+            try:
+                at = route.index(edge, at or 0)
+            except ValueError:
+                pass
+        elif at is None and edge.startswith(":") and self._net is not None:  # inside a junction, first seen
+            node = edge[1:].rpartition("_")[0]
+            for k, e in enumerate(route):
+                if self._net.hasEdge(e) and self._net.getEdge(e).getToNode().getID() == node:
+                    at = k
+                    break
+        if at is not None:
+            self._at[vid] = at
+        return at or 0
+
+    def observe(self, ids: Sequence[str], edges: Sequence[str]) -> None:
+        """Follow every vehicle's place on its route (call with every frame, in time order)."""
+        for vid, edge in zip(ids, edges):
+            self._place(vid, edge)
+
     def __call__(self, ids: Sequence[str], edges: Sequence[str]) -> list[tuple[str, ...]]:
         out = []
         for vid, edge in zip(ids, edges):
-            route = self._routes.get(vid, ())
-            at = self._at.get(vid, 0)
-            if edge and not edge.startswith(":"):
-                try:
-                    at = route.index(edge, at)
-                except ValueError:
-                    pass
-                self._at[vid] = at
-            out.append(route[at + 1:])
+            at = self._place(vid, edge)
+            out.append(self._routes.get(vid, ())[at + 1:])
         return out
 
 
@@ -134,3 +153,30 @@ def table_frames(table, step_s: float = 0.1):
             width_m=cols["width_m"][rows], lane_pos_m=cols["x_m"][rows] + 0.5 * cols["length_m"][rows],
             lat_pos_m=np.zeros(len(rows)), edge_id=tuple(edge[rows]), lane_id=tuple(lane[rows]),
             vclass=tuple(vclass[rows]), lane_index=index[rows])
+
+
+def mark_parked(grade_map, frame, still_mps: float = 0.1):
+    """The frame with vehicles parked off the road given lane and edge ``''`` (what libsumo reports for a parked
+    vehicle, so they are obstacles and not hosts): an fcd-output names the lane of the parking area, but the
+    position of a vehicle standing in an off-road area lies more than half the lane's width (+0.5 m) from the
+    lane's centre line."""
+    import dataclasses
+
+    import sumolib
+
+    rows = np.nonzero(np.asarray(frame.speed_mps) < still_mps)[0]
+    parked = []
+    for k in rows:
+        lane = frame.lane_id[k]
+        if not lane or not grade_map.has_lane(lane):
+            continue
+        obj = grade_map.net.getLane(lane)
+        d = float(sumolib.geomhelper.distancePointToPolygon(tuple(np.asarray(frame.xyz_m[k, :2])), obj.getShape()))
+        if d > 0.5 * float(obj.getWidth()) + 0.5:
+            parked.append(k)
+    if not parked:
+        return frame
+    lanes, edges = list(frame.lane_id), list(frame.edge_id)
+    for k in parked:
+        lanes[k] = edges[k] = ""
+    return dataclasses.replace(frame, lane_id=tuple(lanes), edge_id=tuple(edges))
