@@ -173,6 +173,19 @@ class Analyzer:
 
         return can_meet
 
+    @staticmethod
+    def _oncoming(frame, agents: np.ndarray) -> np.ndarray:
+        """(S, N) scene slots driving the other way (headings more than 150 degrees apart) in another lane than
+        their host (:func:`~sumo_ai2.analysis.step._oncoming_cap`)."""
+        slot = np.maximum(agents, 0)
+        host = slot[:, :1]
+        heading = np.asarray(frame.heading_rad)
+        apart = np.abs(np.angle(np.exp(1j * (heading[slot] - heading[host]))))
+        lanes = np.asarray(frame.lane_id, dtype=object)
+        out = (agents >= 0) & (apart > np.radians(150.0)) & (lanes[slot] != lanes[host])
+        out[:, 0] = False
+        return out
+
     def _roads(self, frame, hosts: np.ndarray, agents: np.ndarray, batch):
         """The hosts' lanes ahead (None unless a behaviour follows its lane) and grade ahead; for the physics-only
         predictor also each slot's lane. Without a network: no lanes and a flat road."""
@@ -224,7 +237,7 @@ class Analyzer:
             held, stop = np.where(agents >= 0, held_v[slot], False), stop_v[slot]
             self.state.held_slots += int(held.sum())
         res = analyse(scenes, scenes.history[:, 0, :, HistoryField.SLOPE_RAD], self.predictor, cfg, grade=grade,
-                      lane=lane, held=held, stop_m=stop)
+                      lane=lane, held=held, stop_m=stop, oncoming=self._oncoming(frame, agents))
         mask = observe.conflict_mask(res, scenes, cfg)
         flagged = mask.copy()  # the HF-TTC values of pairs with an open event (e.g. a classic one) are recorded too
         ids = frame.ids

@@ -114,7 +114,7 @@ def _hold_slots(traj_xy: np.ndarray, batch, held: np.ndarray, stop_m: np.ndarray
 
 def analyse(scenes, slope_hist: np.ndarray, predictor, config, grade=None,
             lane: LaneReference | None = None, held: np.ndarray | None = None,
-            stop_m: np.ndarray | None = None) -> StepResult:
+            stop_m: np.ndarray | None = None, oncoming: np.ndarray | None = None) -> StepResult:
     """Run steps 1-5 on one step's scenes (see module docstring).
 
     Args:
@@ -126,6 +126,8 @@ def analyse(scenes, slope_hist: np.ndarray, predictor, config, grade=None,
         lane: the hosts' lanes ahead in the world frame (:class:`~sumo_ai2.dynamics.LaneReference`), or None.
         held, stop_m: (S, N) vehicles held by a red light and their distance to its stop line [m], or None:
             held hosts' plans and held slots' modes stop at the line (:func:`_hold_hosts`, :func:`_hold_slots`).
+        oncoming: (S, N) slots driving the other way in another lane than the host, or None: their lateral
+            threshold is at most ``ONCOMING_LAT_SHARE`` of their lateral separation now (:func:`_oncoming_cap`).
     """
     batch = scenes.batch
     behaviours = tuple(config.behaviours)
@@ -151,6 +153,8 @@ def analyse(scenes, slope_hist: np.ndarray, predictor, config, grade=None,
     size = batch.size_m.astype(float)
     r_long, r_lat = default_thresholds(size[:, :1, 0], size[:, :1, 1], size[..., 0], size[..., 1],
                                        config.margin_long_m, config.margin_lat_m)  # (S, N)
+    if oncoming is not None:
+        r_lat = _oncoming_cap(r_lat, batch, oncoming)
     host_path = plans[..., :3]  # (S, B, 51 + E, 3) [x, y, heading]
     ttc = hf_ttc(host_path[:, :, None, :FUTURE_STEPS + 1], modes, DT_S, r_long[:, None, :, None],
                  r_lat[:, None, :, None])
@@ -163,6 +167,24 @@ def analyse(scenes, slope_hist: np.ndarray, predictor, config, grade=None,
     p_hor = p_conflict(ttc, prob, np.inf)
     cv_ttc, lon, lat = classic_measures(batch)
     return StepResult(behaviours, plans, modes, prob, pred.incidence, ttc, p_thr, p_hor, cv_ttc, lon, lat)
+
+
+ONCOMING_LAT_SHARE = 0.9
+
+
+def _oncoming_cap(r_lat: np.ndarray, batch, oncoming: np.ndarray) -> np.ndarray:
+    """Lateral thresholds (S, N) of oncoming slots in another lane capped at ``ONCOMING_LAT_SHARE`` of their
+    lateral separation from the host now (scene frame: the host at the origin heading +x).
+
+    Documented choice: SUMO moves two vehicles in opposite lanes past each other whatever their widths (a
+    lane-based model has no lateral collisions between lanes), and old streets have lanes narrower than a car
+    and a bus side by side; the |dy| <= (W_i + W_j) / 2 test then reads every such passing as a collision at
+    t0 (Bologna: most near-head-on "crossing" HF-TTC conflicts, HF-TTC 0.03 s). With the cap such a pair is a
+    conflict only when its predicted paths close in sideways by a tenth of their gap or more; on lanes wide
+    enough for both (the shipped highway's 3.5 m) the cap never binds.
+    """
+    lat0 = np.abs(np.asarray(batch.hist_xy[:, :, -1, 1], dtype=float))
+    return np.where(oncoming, np.minimum(r_lat, ONCOMING_LAT_SHARE * lat0), r_lat)
 
 
 def _extend_breaches(ttc, host_path, modes, r_long, r_lat, n_ext: int, valid: np.ndarray) -> None:

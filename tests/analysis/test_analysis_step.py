@@ -109,3 +109,27 @@ def test_pruning_the_extension_loses_no_breach(seed):
     full = np.where(valid[:, None, :, None], full, np.inf)
     assert np.isfinite(full).sum() > np.isfinite(ttc).sum()  # some breaches lie past the horizon
     np.testing.assert_allclose(pruned, full, atol=1e-9)
+
+
+def test_oncoming_vehicles_passing_in_narrow_lanes_are_no_collision():
+    """A car and an oncoming bus 2.0 m apart sideways in their own lanes (narrower than both half widths, 2.15 m):
+    without the cap the |dy| test reads their passing as a collision when they meet, HF-TTC = (gap - r_long) /
+    (v_1 + v_2); with the oncoming cap (0.9 x 2.0 = 1.8 m) they pass, as SUMO moves them."""
+    from types import SimpleNamespace
+
+    from sumo_ai2.analysis.step import _oncoming_cap
+    from sumo_ai2.safety import default_thresholds, hf_ttc
+
+    t = np.arange(51) * 0.1
+    v_car, v_bus, gap0 = 10.0, 8.0, 60.0
+    host = np.stack([v_car * t, np.zeros_like(t), np.zeros_like(t)], axis=-1)  # along +x
+    bus = np.stack([gap0 - v_bus * t, np.full_like(t, 2.0)], axis=-1)  # the other way, 2.0 m to the left
+    r_long, r_lat = default_thresholds(4.5, 1.8, 12.0, 2.5)
+    assert r_lat == pytest.approx(2.15)
+    bus = bus[None]  # one mode (M=1, T, 2)
+    plain = float(hf_ttc(host, bus, 0.1, r_long, r_lat)[0])
+    assert plain == pytest.approx((gap0 - r_long) / (v_car + v_bus), abs=1e-6)
+    batch = SimpleNamespace(hist_xy=np.array([[[[0.0, 0.0]], [[gap0, 2.0]]]]))  # (S=1, N=2, T=1, 2)
+    capped = _oncoming_cap(np.array([[r_lat, r_lat]]), batch, np.array([[False, True]]))
+    assert capped[0, 1] == pytest.approx(1.8) and capped[0, 0] == pytest.approx(r_lat)
+    assert np.isinf(hf_ttc(host, bus, 0.1, r_long, capped[0, 1])[0])
