@@ -178,10 +178,11 @@ def _oncoming_cap(r_lat: np.ndarray, batch, oncoming: np.ndarray) -> np.ndarray:
 
     Documented choice: SUMO moves two vehicles in opposite lanes past each other whatever their widths (a
     lane-based model has no lateral collisions between lanes), and old streets have lanes narrower than a car
-    and a bus side by side; the |dy| <= (W_i + W_j) / 2 test then reads every such passing as a collision at
-    t0 (Bologna: most near-head-on "crossing" HF-TTC conflicts, HF-TTC 0.03 s). With the cap such a pair is a
-    conflict only when its predicted paths close in sideways by a tenth of their gap or more; on lanes wide
-    enough for both (the shipped highway's 3.5 m) the cap never binds.
+    and a bus side by side; the |dy| <= (W_i + W_j) / 2 test then reads such a passing as a collision. With the
+    cap such a pair is a conflict only when its predicted paths close in sideways by a tenth of their gap or
+    more; on lanes wide enough for both (the shipped highway's 3.5 m) the cap never binds. Measured on Bologna
+    (120 s): HF-TTC set 776 -> 771, near-head-on (> 150 degrees) "crossing" conflicts 82 -> 77: most of those
+    are not narrow-lane passings (not explained yet).
     """
     lat0 = np.abs(np.asarray(batch.hist_xy[:, :, -1, 1], dtype=float))
     return np.where(oncoming, np.minimum(r_lat, ONCOMING_LAT_SHARE * lat0), r_lat)
