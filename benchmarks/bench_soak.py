@@ -10,7 +10,10 @@ Every simulated minute: resident memory (VmRSS), open file descriptors, the run 
 JSON object: the samples, the RSS slope over the second half (least squares, MB per simulated hour), the
 output sizes, the wall time.
 
-Usage: ``python benchmarks/bench_soak.py [--hours 1] [--share 0.05] [--warmup 300] [--out DIR]``
+``--count-only`` runs bare SUMO on the same demand and prints the number of vehicles in the network every
+simulated minute of the analysed hour (what the memory figures are read against).
+
+Usage: ``python benchmarks/bench_soak.py [--hours 1] [--share 0.05] [--warmup 300] [--out DIR] [--count-only]``
 """
 
 from __future__ import annotations
@@ -57,13 +60,36 @@ def folder_mb(folder: Path) -> float:
     return sum(p.stat().st_size for p in folder.rglob("*") if p.is_file()) / 1e6
 
 
+def count_vehicles(args) -> None:
+    from sumo_ai2.sim.session import SumoSession
+    from sumo_ai2.sim.state import FramePuller
+
+    span = 3600.0 * args.hours
+    start = RAMP_S + args.warmup
+    with tempfile.TemporaryDirectory() as tmp:
+        cfg = hour_demand(Path(tmp), span + args.warmup)
+        counts = {}
+        with SumoSession(sumocfg=cfg, seed=42, step_length_s=0.1) as s:
+            pull = FramePuller()
+            while True:
+                t = s.step()
+                if t >= start and abs((t - start) / 60.0 - round((t - start) / 60.0)) < 1e-6:
+                    counts[round((t - start) / 60.0)] = len(pull().ids)
+                if t >= start + span:
+                    break
+    print(json.dumps({"vehicles_per_analysed_minute": counts}))
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--hours", type=float, default=1.0, help="simulated hours analysed")
     ap.add_argument("--share", type=float, default=0.05, help="host share (hosts.share)")
     ap.add_argument("--warmup", type=float, default=300.0, help="warm-up after the ramp-up [s]")
     ap.add_argument("--out", type=Path, default=None, help="run folder (default: a temporary one)")
+    ap.add_argument("--count-only", action="store_true", help="bare SUMO: vehicles in the network per minute")
     args = ap.parse_args()
+    if args.count_only:
+        return count_vehicles(args)
 
     from sumo_ai2.analysis.scenario import load_scenario
     from sumo_ai2.predict.api import Predictor

@@ -11,7 +11,8 @@ from scipy import stats as sps
 
 from sumo_ai2.errors import UserError
 from sumo_ai2.records.schema import NETWORK_FORMAT
-from sumo_ai2.report.tables import write_parquet
+from sumo_ai2.report.hfttc_parquet import HfttcParquetWriter
+from sumo_ai2.report.tables import write_conflicts, write_parquet
 from sumo_ai2.study.collect import points_frame, runs_frame, run_complete
 from sumo_ai2.study.plan import load_study
 
@@ -74,10 +75,15 @@ def test_duplicate_seeds_and_a_folder_as_study_file(tmp_path):
 
 
 def fake_run(folder, complete: bool, conflicts: int, hours: float):
-    """A run folder as `sumo-ai2 run` leaves it: summary.json and network.parquet."""
+    """A run folder as `sumo-ai2 run` leaves it: summary.json, network.parquet, and (empty) conflict and HF-TTC
+    tables written by the run's own writers."""
     folder.mkdir(parents=True)
     (folder / "summary.json").write_text(json.dumps(
-        {"complete": complete, "vehicles": 10, "simulated_s": 60.0, "wall_s": 1.0, "conflicts": conflicts}))
+        {"complete": complete, "vehicles": 10, "simulated_s": 60.0, "wall_s": 1.0, "conflicts": conflicts,
+         "extra": {"hfttc_rows": 0}}))
+    write_conflicts([], folder / "conflicts.parquet", folder / "conflicts.csv")
+    with HfttcParquetWriter(folder / "hfttc.parquet"):
+        pass
     net = pd.DataFrame({"edge": ["e"], "lane": ["e_0"], "vehicle_seconds": [hours * 3600.0],
                         "conflicts": [conflicts], "conflicts_rear_end": [conflicts], "conflicts_lane_change": [0],
                         "conflicts_crossing": [0], "tet_s": [2.0 * conflicts], "tit_s2": [0.0],
