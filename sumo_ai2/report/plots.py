@@ -51,7 +51,7 @@ def plot_network_map(lanes: Sequence[Lane], conflicts: pd.DataFrame | None = Non
         lc.set_array(heat)
         lc.set_clim(0, max(1.0, heat.max(initial=0.0)))
         ax.add_collection(lc)
-        fig.colorbar(lc, ax=ax, label="conflicts on edge", shrink=0.8)
+        fig.colorbar(lc, ax=ax, label="conflicts on edge [count]", shrink=0.8)
         ax.autoscale()
     if conflicts is not None and len(conflicts):
         for kind, (marker, colour) in _TYPE_STYLE.items():
@@ -76,7 +76,7 @@ def plot_timeline(timeline: pd.DataFrame) -> bytes:
     t_min = timeline["t_begin_s"].to_numpy(float) / 60.0
     width = float(np.diff(t_min).min()) * 0.8 if len(t_min) > 1 else 1.0
     top.plot(t_min, timeline["vehicles"], marker=".", color="tab:blue")
-    top.set_ylabel("vehicles")
+    top.set_ylabel("vehicles [count]")
     bottom.bar(t_min, timeline["conflicts"], width=width, align="edge", color="tab:red", label="conflicts")
     if "tet_s" in timeline:
         ax2 = bottom.twinx()
@@ -85,7 +85,7 @@ def plot_timeline(timeline: pd.DataFrame) -> bytes:
             ax2.plot(t_min, timeline["expected_tet_s"], color="tab:green", marker=".", label="expected TET")
         ax2.set_ylabel("TET [s]")
         ax2.legend(loc="upper right", fontsize=8)
-    bottom.set_ylabel("conflicts")
+    bottom.set_ylabel("conflicts [count per bin]")
     bottom.set_xlabel("simulation time [min] (bin start)")
     top.set_title("Vehicles and conflicts over time")
     return png_bytes(fig)
@@ -134,7 +134,8 @@ def plot_incidence(snap: CriticalPairSnapshot) -> bytes:
     ax.imshow(snap.incidence.astype(float), cmap="Greys", vmin=0, vmax=1, aspect="auto")
     ax.set_yticks(range(n), [str(v) for v in snap.incidence_ids], fontsize=7)
     ax.set_xticks(range(e), [f"u{k + 1}" for k in range(e)], fontsize=7)
-    ax.set_xlabel("hyperedge")
+    ax.set_xlabel("hyperedge [index]")
+    ax.set_ylabel("vehicle [id]")
     ax.set_title(f"Incidence matrix H ({n} x {e})")
     return png_bytes(fig)
 

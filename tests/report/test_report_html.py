@@ -22,10 +22,16 @@ CHROMIUM = next((p for p in map(shutil.which, ("chromium", "chromium-browser", "
 needs_chromium = pytest.mark.skipif(CHROMIUM is None, reason="chromium is not installed (apt-get install chromium)")
 
 #: Marks every <img> with whether it decoded, once the page has loaded.
+ERROR_SCRIPT = """<script>
+window.__errors = 0;
+window.addEventListener("error", () => { window.__errors += 1; }, true);
+</script>"""
+
 CHECK_SCRIPT = """<script>
 window.addEventListener("load", () => {
   for (const img of document.images) img.setAttribute("data-ok", String(img.complete && img.naturalWidth > 0));
   document.body.setAttribute("data-images", String(document.images.length));
+  document.body.setAttribute("data-errors", String(window.__errors));
 });
 </script>"""
 
@@ -95,12 +101,16 @@ def test_self_contained(report):
 @needs_chromium
 def test_renders_in_chromium_with_all_images(report, tmp_path):
     checked = tmp_path / "checked.html"
-    checked.write_text(report.read_text().replace("</body>", CHECK_SCRIPT + "</body>"))
+    checked.write_text(report.read_text().replace("<head>", "<head>" + ERROR_SCRIPT, 1)
+                       .replace("</body>", CHECK_SCRIPT + "</body>"))
     dom = _chromium(tmp_path, "--dump-dom", checked.as_uri()).stdout
     doc = lxml_html.fromstring(dom)
     imgs = list(doc.iter("img"))
     assert doc.body.get("data-images") == "9" and len(imgs) == 9
     assert [img.get("data-ok") for img in imgs] == ["true"] * 9
+    assert doc.body.get("data-errors") == "0"  # no script or resource error on the page
+    alts = [img.get("alt") for img in imgs]
+    assert all(alts) and len(set(alts)) == len(alts)  # every image says what it is
     shot = tmp_path / "report.png"
     _chromium(tmp_path, f"--screenshot={shot}", "--window-size=1200,3000", report.as_uri())
     import matplotlib.image
@@ -133,3 +143,26 @@ def test_the_first_screen_holds_the_findings_and_the_map(report, events):
     hours = 12 * 300.0 / 3600.0
     hf = sum(e.criterion in ("hfttc", "both") for e in events)
     assert float(rows["HF-TTC set"][0]) == hf and float(rows["HF-TTC set"][1]) == pytest.approx(hf / hours, 1e-3)
+
+
+def test_every_plot_axis_says_its_unit(events, lane_shapes, make_snapshot, tmp_path, monkeypatch):
+    """Every labelled axis of every figure in the report (colour bars included) names its unit in brackets."""
+    import matplotlib.figure
+
+    labels = []
+    save = matplotlib.figure.Figure.savefig
+
+    def record(fig, *args, **kwargs):
+        for ax in fig.axes:
+            labels.extend(label for label in (ax.get_xlabel(), ax.get_ylabel()) if label)
+        return save(fig, *args, **kwargs)
+
+    monkeypatch.setattr(matplotlib.figure.Figure, "savefig", record)
+    stats = _stats(events)
+    summary = RunSummary("units", 3, collect_versions(), simulated_s=300.0, vehicles=19, conflicts=len(events),
+                         complete=True)
+    write_report(tmp_path / "report.html", summary, conflicts_frame(events), stats.to_frame(),
+                 stats.timeline_frame(), lane_shapes, [make_snapshot(12.0)], validation_card=shipped_card())
+    assert len(labels) >= 10
+    assert all(re.search(r"\[[^\]]+\]", label) for label in labels), [lb for lb in labels
+                                                                       if not re.search(r"\[[^\]]+\]", lb)]
