@@ -13,7 +13,8 @@ output sizes, the wall time.
 ``--count-only`` runs bare SUMO on the same demand and prints the number of vehicles in the network every
 simulated minute of the analysed hour (what the memory figures are read against).
 
-Usage: ``python benchmarks/bench_soak.py [--hours 1] [--share 0.05] [--warmup 300] [--out DIR] [--count-only]``
+Usage: ``python benchmarks/bench_soak.py [--hours 1] [--share 0.05] [--warmup 300] [--scale 1] [--out DIR]
+[--count-only]``
 """
 
 from __future__ import annotations
@@ -69,7 +70,8 @@ def count_vehicles(args) -> None:
     with tempfile.TemporaryDirectory() as tmp:
         cfg = hour_demand(Path(tmp), span + args.warmup)
         counts = {}
-        with SumoSession(sumocfg=cfg, seed=42, step_length_s=0.1) as s:
+        extra = ("--scale", repr(args.scale)) if args.scale != 1.0 else ()
+        with SumoSession(sumocfg=cfg, seed=42, step_length_s=0.1, extra_args=extra) as s:
             pull = FramePuller()
             while True:
                 t = s.step()
@@ -87,6 +89,8 @@ def main() -> None:
     ap.add_argument("--warmup", type=float, default=300.0, help="warm-up after the ramp-up [s]")
     ap.add_argument("--out", type=Path, default=None, help="run folder (default: a temporary one)")
     ap.add_argument("--count-only", action="store_true", help="bare SUMO: vehicles in the network per minute")
+    ap.add_argument("--scale", type=float, default=1.0,
+                    help="demand factor (SUMO's --scale); below about 0.7 the network does not fill up")
     args = ap.parse_args()
     if args.count_only:
         return count_vehicles(args)
@@ -101,6 +105,7 @@ def main() -> None:
         cfg = hour_demand(tmp, span + args.warmup)
         toml = tmp / "soak.toml"
         toml.write_text(f'[scenario]\nname = "soak"\nsumocfg = "{cfg}"\nduration_s = {span}\nseed = 42\n'
+                        f'scale = {args.scale}\n'
                         f'[analysis]\nwarmup_s = {RAMP_S + args.warmup}\n[analysis.hosts]\nshare = {args.share}\n')
         sc = load_scenario(str(toml))
         predictor = Predictor.load(sc.analysis.checkpoint, num_threads=sc.analysis.num_threads,
@@ -125,7 +130,7 @@ def main() -> None:
             len(half) >= 3) else float("nan")
         sizes = {p.name: round(p.stat().st_size / 1e6, 2) for p in sorted(out.iterdir()) if p.is_file()}
         print(json.dumps({
-            "simulated_hours": args.hours, "host_share": args.share, "warmup_s": start,
+            "simulated_hours": args.hours, "host_share": args.share, "scale": args.scale, "warmup_s": start,
             "vehicles": len(state.vehicles), "analysis_steps": state.analysis_steps, "conflicts": state.conflicts,
             "wall_s": round(wall, 1), "rss_start_mb": samples[0]["rss_mb"] if samples else None,
             "rss_end_mb": samples[-1]["rss_mb"] if samples else None,
