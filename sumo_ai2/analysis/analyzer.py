@@ -21,6 +21,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from sumo_ai2.arrays import wrap_angle
+
 from sumo_ai2.analysis import observe
 from sumo_ai2.analysis.encounters import ClassicMonitor
 from sumo_ai2.analysis.events import EventTracker
@@ -111,6 +113,7 @@ class Analyzer:
         # (ids, current edges) -> each vehicle's route edges after its current one: libsumo's routes in a live
         # run, a recording's own later edges offline (sim/fcd.py RecordedRoutes)
         self.routes = routes or (lambda ids, edges: routes_ahead(ids))
+        self._ahead: tuple[float, list] | None = None  # (frame time, every vehicle's route ahead)
 
     def buffer(self, frame) -> None:
         """Buffer every vehicle's state (every step, warm-up included)."""
@@ -154,6 +157,13 @@ class Analyzer:
                                     valid=slots.valid & (agents.reshape(-1) >= 0))
         return slots.rotated(np.repeat(batch.origin_xy, n, axis=0), np.repeat(batch.origin_heading_rad, n))
 
+    def _routes_all(self, frame) -> list:
+        """Every vehicle's route ahead at this frame, looked up once (the junction filter and the physics-only
+        lanes both use it)."""
+        if self._ahead is None or self._ahead[0] != frame.time_s:
+            self._ahead = (frame.time_s, self.routes(list(frame.ids), frame.edge_id))
+        return self._ahead[1]
+
     def _pair_filter(self, frame):
         """``can_meet(h, o)`` over index arrays: related edges (:mod:`~sumo_ai2.sim.candidates`) and, at a shared
         junction, conflicting links (:mod:`~sumo_ai2.sim.junction_links`); None when neither applies."""
@@ -161,8 +171,7 @@ class Analyzer:
         if rel is None and junctions is None:
             return None
         edges = np.asarray(frame.edge_id, dtype=object)
-        links = None if junctions is None else junctions.links(frame.lane_id,
-                                                                self.routes(list(frame.ids), frame.edge_id))
+        links = None if junctions is None else junctions.links(frame.lane_id, self._routes_all(frame))
 
         def can_meet(h, o):
             ok = rel.allowed(edges[h], edges[o]) if rel is not None else np.ones(len(h), dtype=bool)
@@ -180,7 +189,7 @@ class Analyzer:
         slot = np.maximum(agents, 0)
         host = slot[:, :1]
         heading = np.asarray(frame.heading_rad)
-        apart = np.abs(np.angle(np.exp(1j * (heading[slot] - heading[host]))))
+        apart = np.abs(wrap_angle(heading[slot] - heading[host]))
         lanes = np.asarray(frame.lane_id, dtype=object)
         out = (agents >= 0) & (apart > np.radians(150.0)) & (lanes[slot] != lanes[host])
         out[:, 0] = False
@@ -198,7 +207,7 @@ class Analyzer:
             return (self.traffic_lanes.reference(frame, hosts) if self.follows_lane else None), flat
         if getattr(self.predictor, "follows_lanes", False):  # physics-only modes along each slot's lane
             # every vehicle's lane ahead, once: the hosts' plans and the slots' modes share it
-            ahead_all = self.routes(list(frame.ids), frame.edge_id)
+            ahead_all = self._routes_all(frame)
             ref_all = self.lane_paths.reference(list(frame.lane_id), frame.xyz_m[:, :2], ahead_all,
                                                 length_m=400.0, ds_m=1.0)
             ahead = [ahead_all[h] for h in hosts]
