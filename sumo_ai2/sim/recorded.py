@@ -100,11 +100,17 @@ def straight_on(net, edge_id: str, reach_m: float) -> tuple[str, ...]:
     return tuple(out)
 
 
+def _off_lane_m(grade_map, lane_id: str, xy) -> float:
+    """Distance [m] of a point from a lane's centre line (its shape)."""
+    import sumolib
+
+    shape = grade_map.net.getLane(lane_id).getShape()
+    return float(sumolib.geomhelper.distancePointToPolygon(tuple(np.asarray(xy, dtype=float)), shape))
+
+
 def check_network(grade_map, frame, path, net_file) -> None:
     """A one-line error naming the file, time and vehicle when the frame's vehicles are not on ``grade_map``'s
     lanes: a lane the network lacks, or a position more than ``OFF_LANE_M`` from its lane (another network)."""
-    import sumolib
-
     for k, lane in enumerate(frame.lane_id):
         if not lane:
             continue
@@ -112,8 +118,7 @@ def check_network(grade_map, frame, path, net_file) -> None:
         if not grade_map.has_lane(lane):
             raise UserError(f"{where} is on lane {lane!r}, which the network {net_file} does not have (give the "
                             "network the trajectories were recorded on)")
-        shape = grade_map.net.getLane(lane).getShape()
-        d = float(sumolib.geomhelper.distancePointToPolygon(tuple(np.asarray(frame.xyz_m[k, :2])), shape))
+        d = _off_lane_m(grade_map, lane, frame.xyz_m[k, :2])
         if d > OFF_LANE_M + 0.5 * float(frame.length_m[k]):
             raise UserError(f"{where} is {d:.0f} m from its lane {lane!r} in the network {net_file} (give the "
                             "network the trajectories were recorded on)")
@@ -162,17 +167,14 @@ def mark_parked(grade_map, frame, still_mps: float = 0.1):
     lane's centre line."""
     import dataclasses
 
-    import sumolib
-
     rows = np.nonzero(np.asarray(frame.speed_mps) < still_mps)[0]
     parked = []
     for k in rows:
         lane = frame.lane_id[k]
         if not lane or not grade_map.has_lane(lane):
             continue
-        obj = grade_map.net.getLane(lane)
-        d = float(sumolib.geomhelper.distancePointToPolygon(tuple(np.asarray(frame.xyz_m[k, :2])), obj.getShape()))
-        if d > 0.5 * float(obj.getWidth()) + 0.5:
+        width = float(grade_map.net.getLane(lane).getWidth())
+        if _off_lane_m(grade_map, lane, frame.xyz_m[k, :2]) > 0.5 * width + 0.5:
             parked.append(k)
     if not parked:
         return frame
