@@ -10,8 +10,9 @@ Every simulated minute: resident memory (VmRSS), open file descriptors, the run 
 JSON object: the samples, the RSS slope over the second half (least squares, MB per simulated hour), the
 output sizes, the wall time.
 
-``--count-only`` runs bare SUMO on the same demand and prints the number of vehicles in the network every
-simulated minute of the analysed hour (what the memory figures are read against).
+``--count-only`` runs bare SUMO on the same demand and prints the number of vehicles in the network and the
+process's RSS every simulated minute of the analysed hour (what the memory figures are read against: SUMO's
+own memory is part of the analyzer process's RSS).
 
 Usage: ``python benchmarks/bench_soak.py [--hours 1] [--share 0.05] [--warmup 300] [--scale 1] [--out DIR]
 [--count-only]``
@@ -21,6 +22,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import re
 import sys
@@ -69,7 +71,7 @@ def count_vehicles(args) -> None:
     start = RAMP_S + args.warmup
     with tempfile.TemporaryDirectory() as tmp:
         cfg = hour_demand(Path(tmp), span + args.warmup)
-        counts = {}
+        counts, rss = {}, {}
         extra = ("--scale", repr(args.scale)) if args.scale != 1.0 else ()
         with SumoSession(sumocfg=cfg, seed=42, step_length_s=0.1, extra_args=extra) as s:
             pull = FramePuller()
@@ -77,9 +79,13 @@ def count_vehicles(args) -> None:
                 t = s.step()
                 if t >= start and abs((t - start) / 60.0 - round((t - start) / 60.0)) < 1e-6:
                     counts[round((t - start) / 60.0)] = len(pull().ids)
+                    rss[round((t - start) / 60.0)] = round(rss_mb(), 1)
                 if t >= start + span:
                     break
-    print(json.dumps({"vehicles_per_analysed_minute": counts}))
+    half = [m for m in rss if m >= len(rss) / 2]
+    slope = float(np.polyfit([m / 60.0 for m in half], [rss[m] for m in half], 1)[0]) if len(half) >= 3 else math.nan
+    print(json.dumps({"vehicles_per_analysed_minute": counts, "bare_sumo_rss_mb_per_minute": rss,
+                      "bare_sumo_rss_slope_second_half_mb_per_h": round(slope, 1)}))
 
 
 def main() -> None:

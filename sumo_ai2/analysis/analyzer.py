@@ -8,7 +8,7 @@ and each frame's leaders along the lanes; where they come from (a live libsumo r
 or a recorded file, :mod:`~sumo_ai2.run.analyze`) is not its business.
 
 Per analysis step (every ``interval_s``): hosts (vehicles with at least 0.5 s of history that are not parked)
-get scenes of their nearest candidate neighbours; vehicles held by a red light (``signals``, e.g.
+get scenes of their nearest candidate neighbours; vehicles held by a red light or a right of way they must yield (``signals``, e.g.
 :class:`~sumo_ai2.sim.signals.SignalReader`) are planned and predicted to stop at its line; :func:`~sumo_ai2.analysis.step.analyse` gives the HF-TTC
 distributions, pairs in conflict (and pairs with an open event) feed the tracker, distributions go to
 ``hfttc.parquet``, exposure to the network statistics; events of ended encounters are written.
@@ -22,6 +22,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from sumo_ai2.arrays import wrap_angle
+from sumo_ai2.memory import release_free_memory
 
 from sumo_ai2.analysis import observe
 from sumo_ai2.analysis.encounters import ClassicMonitor
@@ -31,7 +32,9 @@ from sumo_ai2.analysis.selection import HostSelector
 from sumo_ai2.analysis.step import DT_S, analyse
 from sumo_ai2.analysis.straight_lanes import TrafficLanes
 from sumo_ai2.dynamics import Behaviour
+from sumo_ai2.dynamics.class_limits import class_limits
 from sumo_ai2.dynamics.grade import GradeProfile
+from sumo_ai2.dynamics.lane_extend import FramedLanes
 from sumo_ai2.sim.candidates import EdgeRelations
 from sumo_ai2.sim.grade import grade_ahead_of, routes_ahead
 from sumo_ai2.sim.history import HistoryBuffer, HistoryField
@@ -39,6 +42,8 @@ from sumo_ai2.sim.junction_links import JunctionLinks
 from sumo_ai2.sim.lane_paths import LanePaths
 
 HISTORY_STEPS = 30
+TRIM_EVERY_S = 60.0
+"""Freed heap memory is handed back to the OS this often (simulated seconds of analysis; sumo_ai2/memory.py)."""
 MIN_HISTORY_STEPS = 5
 """Hosts need this many buffered samples (0.5 s) before they are analysed."""
 
@@ -53,7 +58,9 @@ class RunState:
     vehicles: set = field(default_factory=set)
     interrupted: str | None = None
     warmup_s: float | None = None
-    held_slots: int = 0
+    held_slots: int = 0  # scene slots planned to stop at a red light
+    yield_slots: int = 0  # scene slots planned to stop at a line where they must yield
+    persons_max: int = 0  # most persons (pedestrians, passengers) in the network at once: never analysed
 
 
 class CriticalPairs:
@@ -87,7 +94,7 @@ class Analyzer:
     """
 
     def __init__(self, cfg, predictor, outputs, state: RunState, seed: int, grade_map, signals=None,
-                 routes=None) -> None:
+                 routes=None, accel_limits=None) -> None:
         self.cfg, self.predictor, self.outputs, self.state = cfg, predictor, outputs, state
         self.grade_map = grade_map  # None: no network (a recording without one): flat road, no lane paths
         self.lane_paths = LanePaths(grade_map) if grade_map is not None else None
@@ -97,6 +104,7 @@ class Analyzer:
         junctions = JunctionLinks(grade_map.net) if cfg.junction_foes and grade_map is not None else None
         self.junctions = junctions if junctions is not None and junctions.active else None
         self.follows_lane = any(Behaviour(b).follows_lane for b in cfg.behaviours)
+        self._extends_along_lanes = cfg.ambient_extension == "lane" and cfg.extension_s > 0
         self.history = HistoryBuffer(1024, HISTORY_STEPS)
         self.selector = HostSelector(cfg.hosts, seed)
         self.monitor = ClassicMonitor(cfg.ssm_range_m, cfg.dz_max_m, cfg.ttc_threshold_s, cfg.drac_threshold_mps2,
@@ -108,12 +116,16 @@ class Analyzer:
         self.interval_s = self.every * DT_S
         self._previous: set[str] = set()
         self.classes: set[str] = set()  # vehicle classes seen in the analysed window
-        # ids, speeds -> (held (N,), distance to the stop line (N,)): vehicles held by a red light, or None
+        # (frame, yields) -> (held (N,), distance to the stop line (N,)): vehicles held by a red light or by a
+        # right of way they must yield (yields: only where the network has junction foes), or None
         self.signals = signals if cfg.signals else None
         # (ids, current edges) -> each vehicle's route edges after its current one: libsumo's routes in a live
         # run, a recording's own later edges offline (sim/fcd.py RecordedRoutes)
         self.routes = routes or (lambda ids, edges: routes_ahead(ids))
         self._ahead: tuple[float, list] | None = None  # (frame time, every vehicle's route ahead)
+        # (frame, host index) -> (accel_max, decel_max) [m/s^2] per host: the vTypes' in a live run
+        # (sim/vtype_limits.py), SUMO's class defaults otherwise (dynamics/class_limits.py)
+        self.accel_limits = accel_limits or (lambda frame, hosts: class_limits([frame.vclass[h] for h in hosts]))
 
     def buffer(self, frame) -> None:
         """Buffer every vehicle's state (every step, warm-up included)."""
@@ -139,6 +151,8 @@ class Analyzer:
         self.state.conflicts += self.outputs.write_events(self.tracker.close_stale(t, gone))
         self.monitor.prune(t, gone)
         self._previous = ids
+        if self.state.analysis_steps % max(1, int(round(TRIM_EVERY_S / self.interval_s))) == 0:
+            release_free_memory()  # fragmentation, not a leak: without it RSS ratchets up over an hour
 
     def finish(self) -> None:
         """Close every open encounter and write its event."""
@@ -196,29 +210,40 @@ class Analyzer:
         return out
 
     def _roads(self, frame, hosts: np.ndarray, agents: np.ndarray, batch):
-        """The hosts' lanes ahead (None unless a behaviour follows its lane) and grade ahead; for the physics-only
-        predictor also each slot's lane. Without a network: no lanes and a flat road."""
+        """The hosts' lanes ahead (None unless a behaviour follows its lane), grade ahead, and every vehicle's lane
+        (world frame; None unless something needs it); for the physics-only predictor also each slot's lane.
+        Without a network: lanes learnt from the traffic and a flat road."""
+        needs_all = getattr(self.predictor, "follows_lanes", False) or self._extends_along_lanes
         if self.grade_map is None:  # lanes learnt from the traffic (analysis/straight_lanes.py), a flat road
             flat = GradeProfile(1.0, np.zeros((len(hosts), 401)))
-            if getattr(self.predictor, "follows_lanes", False):
-                ref_all = self.traffic_lanes.reference(frame, np.arange(len(frame.ids)))
-                self.predictor.slot_lanes = self._slot_lanes(ref_all, agents, batch)
-                return (ref_all.take(hosts) if self.follows_lane else None), flat
-            return (self.traffic_lanes.reference(frame, hosts) if self.follows_lane else None), flat
-        if getattr(self.predictor, "follows_lanes", False):  # physics-only modes along each slot's lane
-            # every vehicle's lane ahead, once: the hosts' plans and the slots' modes share it
+            if not needs_all:
+                return (self.traffic_lanes.reference(frame, hosts) if self.follows_lane else None), flat, None
+            ref_all = self.traffic_lanes.reference(frame, np.arange(len(frame.ids)))
+            lane, ahead = (ref_all.take(hosts) if self.follows_lane else None), None
+        elif needs_all:  # every vehicle's lane ahead, once: the hosts' plans and the slots' modes share it
             ahead_all = self._routes_all(frame)
             ref_all = self.lane_paths.reference(list(frame.lane_id), frame.xyz_m[:, :2], ahead_all,
                                                 length_m=400.0, ds_m=1.0)
             ahead = [ahead_all[h] for h in hosts]
             lane = ref_all.take(hosts) if self.follows_lane else None
-            self.predictor.slot_lanes = self._slot_lanes(ref_all, agents, batch)
         else:
+            ref_all = None
             ahead = self.routes([frame.ids[h] for h in hosts], [frame.edge_id[h] for h in hosts])
             lane = self.lane_paths.reference([frame.lane_id[h] for h in hosts], frame.xyz_m[hosts, :2], ahead,
                                              length_m=400.0, ds_m=1.0) if self.follows_lane else None
+        if getattr(self.predictor, "follows_lanes", False):  # physics-only modes along each slot's lane
+            self.predictor.slot_lanes = self._slot_lanes(ref_all, agents, batch)
+        if self.grade_map is None:
+            return lane, GradeProfile(1.0, np.zeros((len(hosts), 401))), ref_all
         return lane, GradeProfile(1.0, grade_ahead_of(self.grade_map, frame, hosts, horizon_m=400.0, step_m=1.0,
-                                                      ahead=ahead))
+                                                      ahead=ahead)), ref_all
+
+    def _extension_lanes(self, ref_all, agents: np.ndarray, batch) -> FramedLanes | None:
+        """The slots' lanes for extending ambient modes along them (``ambient_extension = "lane"``), or None."""
+        if not self._extends_along_lanes or ref_all is None:
+            return None
+        return FramedLanes(ref_all, agents, np.asarray(batch.origin_xy, float),
+                           np.asarray(batch.origin_heading_rad, float))
 
     def _analyse(self, frame) -> None:
         cfg = self.cfg
@@ -238,15 +263,20 @@ class Analyzer:
                                    HistoryField.HEADING_RAD, HistoryField.SPEED_MPS,
                                    int(round(frame.time_s / DT_S)), lead_feat=lead)
         host_ids = [frame.ids[h] for h in hosts]
-        lane, grade = self._roads(frame, hosts, agents, scenes.batch)
+        lane, grade, ref_all = self._roads(frame, hosts, agents, scenes.batch)
         held = stop = None
-        if self.signals is not None:  # vehicles held by a red light stop at its line (sim/signals.py)
-            held_v, stop_v = self.signals(frame.ids, frame.speed_mps)
+        if self.signals is not None:  # vehicles held by a red light or a yield stop at the line (sim/signals.py)
+            held_v, stop_v = self.signals(frame, yields=self.junctions is not None)
             slot = np.maximum(agents, 0)
             held, stop = np.where(agents >= 0, held_v[slot], False), stop_v[slot]
-            self.state.held_slots += int(held.sum())
+            by = getattr(self.signals, "held_by", None)
+            yielding = held & (by[slot] == "yield") if by is not None and len(by) == len(frame.ids) else held & False
+            self.state.held_slots += int(held.sum() - yielding.sum())
+            self.state.yield_slots += int(yielding.sum())
         res = analyse(scenes, scenes.history[:, 0, :, HistoryField.SLOPE_RAD], self.predictor, cfg, grade=grade,
-                      lane=lane, held=held, stop_m=stop, oncoming=self._oncoming(frame, agents))
+                      lane=lane, held=held, stop_m=stop, oncoming=self._oncoming(frame, agents),
+                      accel_bounds=self.accel_limits(frame, hosts),
+                      slot_lanes=self._extension_lanes(ref_all, agents, scenes.batch))
         mask = observe.conflict_mask(res, scenes, cfg)
         flagged = mask.copy()  # the HF-TTC values of pairs with an open event (e.g. a classic one) are recorded too
         ids = frame.ids

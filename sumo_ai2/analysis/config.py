@@ -47,6 +47,10 @@ class AnalysisConfig:
             last_step, average, self_prediction (road-aware), traditional, and the paper forms
             last_step_held_yaw, average_held_yaw, self_prediction_path.
         extension_s: beyond-horizon extension of predicted modes past the 5 s horizon [s] (default 2).
+        ambient_extension: how ambient modes are extended past the horizon: "lane" (default: along their
+            vehicle's lane, keeping only the longitudinal control, :mod:`sumo_ai2.dynamics.lane_extend`; modes
+            off any known lane keep their controls) or "controls" (the paper's eq. state_space_horizon: last
+            acceleration and yaw rate held). Hosts always extend by their own plan.
         hf_ttc_threshold_s: HF-TTC threshold for conflicts [s] (default 3.0, SUMO's TTC default).
         p_conflict_level: a pair is an HF-TTC conflict while P(conflict), the mean over the behaviour
             hypotheses of P(HF-TTC <= threshold) (:mod:`sumo_ai2.analysis.rule`), exceeds this (default 0.5).
@@ -68,8 +72,10 @@ class AnalysisConfig:
         checkpoint: predictor checkpoint, a shipped name (highway, ngsim) or a file (default highway).
         num_threads: torch threads (default 1; the analysis is sized for 2 shared cores).
         signals: vehicles held by a red traffic light (it shows red for their link and they can stop before
-            its line at 9 m/s^2 or less) are planned and predicted to stop at the line instead of running into
-            the junction (default true; :mod:`sumo_ai2.sim.signals`).
+            its line at 9 m/s^2 or less), and vehicles SUMO makes yield (a minor link that is not open for them
+            while a foe with the right of way approaches; networks with junction foes only), are planned and
+            predicted to stop at the line instead of running into the junction (default true; live runs only;
+            :mod:`sumo_ai2.sim.signals`).
         junction_foes: two vehicles on different edges approaching the same junction are HF-TTC candidates only
             when their links through it conflict in the network's right-of-way table (default true;
             :mod:`sumo_ai2.sim.junction_links`).
@@ -96,6 +102,7 @@ class AnalysisConfig:
     behaviours: tuple[str, ...] = _f(("self_prediction", "traditional"),
                                      doc="host behaviour hypotheses")
     extension_s: float = _f(2.0, 0.0, 10.0, "beyond-horizon extension of the modes [s]")
+    ambient_extension: str = _f("lane", doc='"lane" or "controls": how ambient modes are extended')
     hf_ttc_threshold_s: float = _f(3.0, 0.1, 10.0, "HF-TTC conflict threshold [s]")
     p_conflict_level: float = _f(0.5, 0.0, 1.0, "P(HF-TTC <= threshold) above which a pair is in conflict")
     ttc_threshold_s: float = _f(3.0, 0.1, 10.0, "lane TTC conflict threshold [s]")
@@ -111,7 +118,7 @@ class AnalysisConfig:
     checkpoint: str = _f("highway", doc="predictor checkpoint name or file")
     num_threads: int = _f(1, 1, 64, "torch threads")
     device: str = _f("auto", doc='"auto", "cpu" or "cuda"')
-    signals: bool = _f(True, doc="vehicles held by a red light stop at its line")
+    signals: bool = _f(True, doc="vehicles held by a red light or a right of way they must yield stop at the line")
     junction_foes: bool = _f(True, doc="at a shared junction only vehicles on conflicting links are candidates")
     outside_domain: str = _f("physics", doc='"physics" or "model" outside the training domain')
     critical_pairs: int = _f(5, 0, 50, "pairs plotted in report.html")
@@ -131,6 +138,8 @@ class AnalysisConfig:
             raise ValueError(f"outside_domain must be 'physics' or 'model', got {self.outside_domain!r}")
         if self.device not in ("auto", "cpu", "cuda"):
             raise ValueError(f"device must be 'auto', 'cpu' or 'cuda', got {self.device!r}")
+        if self.ambient_extension not in ("lane", "controls"):
+            raise ValueError(f"ambient_extension must be 'lane' or 'controls', got {self.ambient_extension!r}")
         if self.candidates not in ("network", "radius"):
             raise ValueError(f"candidates must be 'network' or 'radius', got {self.candidates!r}")
         if self.write_distributions not in ("breach", "all"):

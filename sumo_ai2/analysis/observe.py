@@ -79,7 +79,10 @@ def exposure(res, scenes, lat_band_m: np.ndarray, config):
 
 
 def snapshot(res, scenes, frame, s: int, n: int) -> CriticalPairSnapshot:
-    """The paper's plot data for pair (host of scene s, slot n), in the host's scene frame."""
+    """The paper's plot data for pair (host of scene s, slot n), in the host's scene frame.
+
+    Every array is a copy: a view would keep the whole step's results alive (at 720 hosts the modes alone are
+    about 63 MB a step) for as long as the run keeps the snapshot."""
     batch = scenes.batch
     ids = frame.ids
     mask = batch.agent_mask[s]
@@ -89,9 +92,9 @@ def snapshot(res, scenes, frame, s: int, n: int) -> CriticalPairSnapshot:
     return CriticalPairSnapshot(
         time_s=frame.time_s, host_id=ids[scenes.agents[s, 0]], ambient_id=ids[scenes.agents[s, n]],
         behaviours=res.behaviours,
-        host_history_xy_m=batch.hist_xy[s, 0][hv[0]], host_plans_xy_m=res.host_plans[s, :, :, :2],
-        ambient_history_xy_m=batch.hist_xy[s, n][hv[n]], ambient_modes_xy_m=res.modes_xy[s, :, n],
-        probability=res.prob[s, :, n], hfttc_s=res.hfttc_s[s, :, n],
+        host_history_xy_m=batch.hist_xy[s, 0][hv[0]], host_plans_xy_m=res.host_plans[s, :, :, :2].copy(),
+        ambient_history_xy_m=batch.hist_xy[s, n][hv[n]], ambient_modes_xy_m=res.modes_xy[s, :, n].copy(),
+        probability=res.prob[s, :, n].copy(), hfttc_s=res.hfttc_s[s, :, n].copy(),
         others_xy_m=batch.hist_xy[s, others, -1].reshape(-1, 2),
         others_ids=tuple(ids[scenes.agents[s, k]] for k in others),
         incidence=np.asarray(res.incidence[s])[np.ix_(inc_rows, inc_rows)],

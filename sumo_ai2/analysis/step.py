@@ -25,7 +25,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from sumo_ai2.dynamics import Behaviour, LaneReference, plan_hosts
+from sumo_ai2.dynamics.class_limits import limit_acceleration
 from sumo_ai2.dynamics.extend import extension
+from sumo_ai2.dynamics.lane_extend import FramedLanes
 from sumo_ai2.dynamics.stopping import stop_profile
 from sumo_ai2.safety import default_thresholds, hf_ttc, p_conflict, ttc_rectangles
 from sumo_ai2.safety.hfttc import hf_ttc_rows
@@ -114,7 +116,9 @@ def _hold_slots(traj_xy: np.ndarray, batch, held: np.ndarray, stop_m: np.ndarray
 
 def analyse(scenes, slope_hist: np.ndarray, predictor, config, grade=None,
             lane: LaneReference | None = None, held: np.ndarray | None = None,
-            stop_m: np.ndarray | None = None, oncoming: np.ndarray | None = None) -> StepResult:
+            stop_m: np.ndarray | None = None, oncoming: np.ndarray | None = None,
+            accel_bounds: tuple[np.ndarray, np.ndarray] | None = None,
+            slot_lanes: FramedLanes | None = None) -> StepResult:
     """Run steps 1-5 on one step's scenes (see module docstring).
 
     Args:
@@ -128,6 +132,11 @@ def analyse(scenes, slope_hist: np.ndarray, predictor, config, grade=None,
             held hosts' plans and held slots' modes stop at the line (:func:`_hold_hosts`, :func:`_hold_slots`).
         oncoming: (S, N) slots driving the other way in another lane than the host, or None: their lateral
             threshold is at most ``ONCOMING_LAT_SHARE`` of their lateral separation now (:func:`_oncoming_cap`).
+        accel_bounds: ((S,) largest acceleration, (S,) largest braking) of each host [m/s^2], or None: every
+            plan's speed profile is kept within them (:func:`~sumo_ai2.dynamics.class_limits.limit_acceleration`).
+        slot_lanes: the lanes of the scenes' slot vehicles, or None: ambient modes are extended past the
+            horizon along their lanes where a lane applies (:func:`~sumo_ai2.dynamics.lane_extend.lane_extension`),
+            else by their last controls.
     """
     batch = scenes.batch
     behaviours = tuple(config.behaviours)
@@ -137,6 +146,8 @@ def analyse(scenes, slope_hist: np.ndarray, predictor, config, grade=None,
     plans = host_plans(batch.host_hist_state, batch.hist_valid[:, 0], slope_hist, behaviours, grade,
                        predictor.self_predictor(batch.host_lead_feat, batch.hist_valid[:, 0]) if wants_self else None,
                        FUTURE_STEPS + n_ext, scene_lane)
+    if accel_bounds is not None:  # the vehicle's own bounds (a bus does not pull away at 5 m/s^2)
+        plans = limit_acceleration(plans, DT_S, *accel_bounds)
     if held is not None and held[:, 0].any():  # before the prediction: the plans condition it
         _hold_hosts(plans, batch, held[:, 0], stop_m)
     pred = predictor.predict(batch, plans[:, :, 1:FUTURE_STEPS + 1, :2])
@@ -162,7 +173,7 @@ def analyse(scenes, slope_hist: np.ndarray, predictor, config, grade=None,
     valid[:, 0] = False
     ttc = np.where(valid[:, None, :, None], ttc, np.inf)
     if n_ext:
-        _extend_breaches(ttc, host_path, modes, r_long, r_lat, n_ext, valid)
+        _extend_breaches(ttc, host_path, modes, r_long, r_lat, n_ext, valid, slot_lanes)
     p_thr = p_conflict(ttc, prob, config.hf_ttc_threshold_s)
     p_hor = p_conflict(ttc, prob, np.inf)
     cv_ttc, lon, lat = classic_measures(batch)
@@ -188,7 +199,11 @@ def _oncoming_cap(r_lat: np.ndarray, batch, oncoming: np.ndarray) -> np.ndarray:
     return np.where(oncoming, np.minimum(r_lat, ONCOMING_LAT_SHARE * lat0), r_lat)
 
 
-def _extend_breaches(ttc, host_path, modes, r_long, r_lat, n_ext: int, valid: np.ndarray) -> None:
+LANE_REACH_M = 7.0
+
+
+def _extend_breaches(ttc, host_path, modes, r_long, r_lat, n_ext: int, valid: np.ndarray,
+                     slot_lanes: FramedLanes | None = None) -> None:
     """Fill in HF-TTC past the horizon (in place) for the pair-modes that can still breach there.
 
     A pair-mode with no breach within the horizon is extended (eq. state_space_horizon) only if its vehicles
@@ -203,6 +218,11 @@ def _extend_breaches(ttc, host_path, modes, r_long, r_lat, n_ext: int, valid: np
     gathered and extended (:func:`~sumo_ai2.dynamics.extend.extension`), and only the extension is scanned
     (:func:`~sumo_ai2.safety.hfttc.hf_ttc_rows`). ``valid`` (S, N) marks real ambient slots (not the host, not
     padding).
+
+    With ``slot_lanes`` the ambient modes follow their lanes (:func:`~sumo_ai2.dynamics.lane_extend.lane_extension`)
+    where one applies: their path is no longer bounded by the clipped controls but by the distance travelled
+    (the same v t + 2.5 t^2) plus the move sideways to a lane centre, at most 1.5 lane widths plus the
+    cubic's rate term; ``LANE_REACH_M`` = 7 m (two 3.5 m lanes) is added to the reach for it.
     """
     t_ext = n_ext * DT_S
     t_end = modes.shape[-2] - 1
@@ -213,7 +233,7 @@ def _extend_breaches(ttc, host_path, modes, r_long, r_lat, n_ext: int, valid: np
     reach_abs = (np.linalg.norm(vel_host, axis=-1) + np.linalg.norm(vel_amb, axis=-1) + 2 * slack) * t_ext \
         + 5.0 * t_ext**2
     reach_rel = (np.linalg.norm(vel_amb - vel_host, axis=-1) + 2 * slack) * t_ext + np.hypot(9.0, 6.0) * t_ext**2
-    reach = np.minimum(reach_abs, reach_rel)
+    reach = np.minimum(reach_abs, reach_rel) if slot_lanes is None else reach_abs + LANE_REACH_M
     gap = np.linalg.norm(modes[..., -1, :] - end_host, axis=-1)
     near = np.isinf(ttc) & (gap - reach < (r_long + r_lat)[:, None, :, None]) & valid[:, None, :, None]
     idx = np.nonzero(near)  # (s, b, n, m) of the pair-modes to extend
@@ -222,7 +242,14 @@ def _extend_breaches(ttc, host_path, modes, r_long, r_lat, n_ext: int, valid: np
     s_, b_ = ttc.shape[:2]
     last = modes[idx[0], idx[1], idx[2], idx[3], -3:]  # (K, 3, 2)
     # only the extension is scanned: the horizon had no breach (the interval ending at its last sample included)
-    amb = np.concatenate([last[:, None, -1:], extension(last[:, None], DT_S, n_ext)], axis=2)[:, 0]  # (K, E+1, 2)
+    if slot_lanes is None:
+        ext = extension(last[:, None], DT_S, n_ext)[:, 0]  # (K, E, 2)
+    else:
+        ext, used = slot_lanes.extend(last, idx[0], idx[2], DT_S, n_ext)
+        off = np.nonzero(~used)[0]  # modes off any known lane keep their controls
+        if off.size:
+            ext[off] = extension(last[off, None], DT_S, n_ext)[:, 0]
+    amb = np.concatenate([last[:, -1:], ext], axis=1)  # (K, E+1, 2)
     host_tail = host_path[:, :, t_end:t_end + n_ext + 1].reshape(s_ * b_, n_ext + 1, 3)
     tail = hf_ttc_rows(host_tail, idx[0] * b_ + idx[1], amb, r_long[idx[0], idx[2]], r_lat[idx[0], idx[2]], DT_S)
     ttc[idx] = t_end * DT_S + tail

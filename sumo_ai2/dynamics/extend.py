@@ -47,12 +47,11 @@ def extend_modes(modes_xy: np.ndarray, dt_s: float, n_extra: int, grade: GradeLi
     return np.concatenate([xy, extension(xy[..., -3:, :], dt_s, n_extra, grade, limits)], axis=-2)
 
 
-def extension(last_xy: np.ndarray, dt_s: float, n_extra: int, grade: GradeLike = None,
-              limits: ControlLimits = DEFAULT_LIMITS) -> np.ndarray:
-    """The ``n_extra`` positions past the horizon end only (module docstring), from each mode's last two or
-    three positions ``last_xy`` (..., M, 2 or 3, 2) -> (..., M, n_extra, 2). :func:`extend_modes` appends
-    them; the analysis step extends only the pair-modes that need it from a gathered (K, 1, 3, 2) array."""
-    seg = np.diff(last_xy[..., -3:, :], axis=-2)  # (..., M, 2 or 1, 2)
+def end_state(last_xy: np.ndarray, dt_s: float, limits: ControlLimits = DEFAULT_LIMITS):
+    """State and controls at the horizon end (module docstring) from each mode's last two or three positions
+    ``last_xy`` (..., 2 or 3, 2): x0 (..., 4) = [x, y, psi, v] at the last position, and the observed
+    acceleration a and yaw rate omega (...,) (0 from two positions)."""
+    seg = np.diff(last_xy[..., -3:, :], axis=-2)  # (..., 2 or 1, 2)
     speed = np.linalg.norm(seg, axis=-1) / dt_s
     heading = np.arctan2(seg[..., 1], seg[..., 0])
     if seg.shape[-2] == 2:
@@ -65,6 +64,16 @@ def extension(last_xy: np.ndarray, dt_s: float, n_extra: int, grade: GradeLike =
     v_end = np.maximum(speed[..., -1] + 0.5 * accel * dt_s, 0.0)
     psi_end = heading[..., -1] + 0.5 * omega * dt_s
     x0 = np.stack([last_xy[..., -1, 0], last_xy[..., -1, 1], psi_end, v_end], axis=-1)
+    return x0, accel, omega
+
+
+def extension(last_xy: np.ndarray, dt_s: float, n_extra: int, grade: GradeLike = None,
+              limits: ControlLimits = DEFAULT_LIMITS) -> np.ndarray:
+    """The ``n_extra`` positions past the horizon end only (module docstring), from each mode's last two or
+    three positions ``last_xy`` (..., M, 2 or 3, 2) -> (..., M, n_extra, 2). :func:`extend_modes` appends
+    them; the analysis step extends only the pair-modes that need it from a gathered (K, 1, 3, 2) array."""
+    x0, accel, omega = end_state(last_xy, dt_s, limits)
+    v_end = x0[..., 3]
     if grade is None:
         u = clip_controls(np.stack([accel, omega], axis=-1), v_end, limits)
         return constant_control_positions(x0, u, np.arange(1, n_extra + 1) * dt_s)

@@ -45,12 +45,17 @@ class LaneFollowing:
         accel_relax_s: time constant with which the road-aware ``last_step`` / ``average`` acceleration relaxes
             to the speed-holding command (:func:`~sumo_ai2.dynamics.behaviours.plan_host`) [s]; None holds it.
         rate_threshold_mps: lateral speed from which a move away from the lane centre is a lane change [m/s].
+            0.6 m/s, chosen by measurement (issue 18): on the NGSIM I-80 car-following subset, which holds no
+            lane change, the rule fired on 2.18 % of samples at 0.4 m/s and 0.54 % at 0.6 (0.18 % at 0.8),
+            while on a SUMO recording (incident, seed 7) the share of samples 4 s before a sideways move of
+            2 m or more that it caught went from 0.397 to 0.385 (0.362), precision 0.93 throughout: SUMO's
+            changes run at over 1 m/s, real ones (about 4-5 s for 3.7 m) at 0.7-1.2 m/s.
         min_duration_s: shortest time to reach the target offset [s].
         max_duration_s: longest time to reach it [s] (3 s: the shipped scenarios' ``lanechange.duration``).
     """
 
     accel_relax_s: float | None = 2.0
-    rate_threshold_mps: float = 0.4
+    rate_threshold_mps: float = 0.6
     min_duration_s: float = 0.5
     max_duration_s: float = 3.0
 

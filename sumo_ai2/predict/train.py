@@ -12,6 +12,7 @@ get the true host future (the host's action is what tells their two arms apart).
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 import sys
@@ -126,6 +127,12 @@ def train(cfg: TrainConfig, resume: bool = True, progress: bool = True) -> Path:
     torch.set_num_threads(cfg.num_threads)
     torch.manual_seed(cfg.seed)
     rng = torch.Generator().manual_seed(cfg.seed)
+    base = None
+    if cfg.init_from:  # fine-tuning: the checkpoint's architecture and weights, its scenes under the user's keys
+        base, base_cfg, _ = checkpoint.load(cfg.init_from)
+        cfg = dataclasses.replace(cfg, model=checkpoint.model_config_from_dict(base_cfg["model"], f"checkpoint {cfg.init_from}"),
+                                  scenes={**base_cfg.get("scenes", {}), **cfg.scenes})
+        print(f"fine-tuning from {cfg.init_from}", file=sys.stderr)
     _record_missing(cfg, progress)
     table = load_table(cfg.data_kind, cfg.data_path)
     train_set = scene_set(frame_slice(table, cfg.train_frames), cfg.scenes, "training slice")
@@ -140,6 +147,8 @@ def train(cfg: TrainConfig, resume: bool = True, progress: bool = True) -> Path:
           f"{len(train_set) - n_main} branch scenes), validation: {len(val_set)} scenes", file=sys.stderr)
 
     model = HGT(cfg.model)
+    if base is not None:
+        model.load_state_dict(base.state_dict())
     opt = torch.optim.Adam(model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
     out = Path(cfg.out_dir)
     last, best_path = out / "last.pt", out / "best.pt"

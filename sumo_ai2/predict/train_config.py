@@ -78,6 +78,10 @@ class TrainConfig:
         num_threads: torch CPU threads.
         out_dir: folder for ``last.pt`` (resumable) and ``best.pt``; a relative path is taken relative to the
             TOML file's folder.
+        init_from: fine-tuning: a checkpoint (a shipped name such as ``highway``, or a file; relative to the
+            TOML file's folder) whose weights start the training; its model settings replace the ``[model]``
+            table (the architecture must be the checkpoint's) and its scene settings are the defaults of the
+            ``[scenes]`` table. Empty: random initial weights.
     """
 
     data_kind: str = "ngsim"
@@ -110,6 +114,7 @@ class TrainConfig:
     seed: int = 0
     num_threads: int = 1
     out_dir: str = "runs/hgt"
+    init_from: str = ""
 
     def __post_init__(self):
         for name in ("true_plan_fraction", "neighbour_dropout", "host_dropout", "flip_lateral"):
@@ -202,6 +207,9 @@ def config_from_dict(doc: dict, base_dir: str = ".", where: str = "config") -> T
     if kw.get("record_sumocfg"):
         kw["record_sumocfg"] = beside_toml(str(kw["record_sumocfg"]))
     kw["out_dir"] = beside_toml(str(kw.get("out_dir", TrainConfig.out_dir)))
+    init = str(kw.get("init_from", ""))
+    if init and ("/" in init or os.sep in init or init.endswith(".pt")):  # a file, not a shipped name
+        kw["init_from"] = beside_toml(init)
     try:
         model = model_config_from_dict(doc.get("model", {}), f"{where} [model]")
     except TypeError as exc:

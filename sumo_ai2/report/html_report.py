@@ -67,6 +67,9 @@ def _findings_section(summary: RunSummary, conflicts: pd.DataFrame, network: pd.
         warn += (f'<p class="note">Analysed offline from the {html.escape(source.get("kind", ""))} file '
                  f'{html.escape(str(source.get("file", "")))}. Not in the file: '
                  f"{html.escape('; '.join(source.get('missing', [])))}.</p>")
+    persons = (summary.extra or {}).get("persons")
+    if persons:  # pedestrians and passengers are in SUMO's run but not in the analysis
+        warn += f'<p class="note">{html.escape(persons.get("note", ""))}</p>'
     head = (f"<p>{summary.vehicles} vehicles, {hours:.1f} vehicle-hours analysed over {summary.simulated_s:.0f} s "
             f"of simulated time; {summary.conflicts} conflicts (details, parameters and versions in the appendix "
             "at the end).</p>")

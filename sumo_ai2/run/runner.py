@@ -29,6 +29,7 @@ from sumo_ai2.sim.leaders import LeaderReader
 from sumo_ai2.sim.network_profile import profile
 from sumo_ai2.sim.session import SumoSession
 from sumo_ai2.sim.signals import SignalReader
+from sumo_ai2.sim.vtype_limits import VTypeLimits
 from sumo_ai2.sim.state import FramePuller
 from sumo_ai2.sim.sumocfg import read_sumocfg
 
@@ -78,6 +79,13 @@ def _loop(session, scenario, analyzer: Analyzer, state: RunState, progress, stop
                   f"{' or the bound was reached' if t >= WARMUP_MAX_S else ''})", file=sys.stderr)
         if t < warmup_s - 1e-9:
             continue
+        if k % 10 == 0:  # persons are SUMO's, not the analysis' (said once, and in the summary)
+            persons = session.person_count
+            if persons > state.persons_max:
+                if state.persons_max == 0:
+                    print(f"persons in the network ({persons} at {t:.0f} s): pedestrians and passengers are not "
+                          "analysed (no host, no ambient vehicle)", file=sys.stderr)
+                state.persons_max = persons
         analyzer.step(frame, *leaders(frame.ids))
 
 
@@ -126,6 +134,13 @@ def wrap_up(analyzer: Analyzer | None, domain: dict | None, outputs: RunOutputs,
     domain["inside"] = domain["inside"] and late["inside"]
     domain["vehicle_classes"] = sorted(analyzer.classes)
     outputs.extra["held_at_signals"] = state.held_slots  # scene slots planned to stop at a red light
+    outputs.extra["held_to_yield"] = state.yield_slots  # ... at a line where they must yield (sim/signals.py)
+    if state.persons_max:
+        outputs.extra["persons"] = {
+            "max_in_network": state.persons_max,
+            "note": f"Up to {state.persons_max} persons (pedestrians, passengers) were in the network at once; "
+                    "persons are not analysed: no person is a host or an ambient vehicle, and conflicts with "
+                    "pedestrians are not measured."}
 
 
 def _adapted(scenario: Scenario, settings) -> dict:
@@ -177,8 +192,9 @@ def run_scenario(scenario: Scenario, out_dir: Path, predictor, progress=None,
         predictor, domain = domain_check(cfg, predictor, grade_map)
         outputs.extra["domain"] = domain
         try:
-            signals = SignalReader() if domain["network"]["traffic_lights"] else None
-            analyzer = Analyzer(cfg, predictor, outputs, state, scenario.seed, grade_map, signals)
+            signals = SignalReader(red=bool(domain["network"]["traffic_lights"]))
+            analyzer = Analyzer(cfg, predictor, outputs, state, scenario.seed, grade_map, signals,
+                                accel_limits=VTypeLimits())
             _loop(session, scenario, analyzer, state, progress, stop)
         except KeyboardInterrupt:
             state.interrupted = "interrupted by the user"

@@ -45,6 +45,7 @@ def record_if_missing(out: Path, sumocfg: Path, duration_s: float, seed: int, pr
     if out.exists():
         return
     partial = out.with_name(out.name + ".partial")
+    out.parent.mkdir(parents=True, exist_ok=True)  # a training config may name a folder that is still to be made
     print(f"recording {out} from {sumocfg} ({duration_s:g} s, seed {seed})", file=sys.stderr)
     try:
         recorder(Path(sumocfg), duration_s, seed, partial, progress=progress)

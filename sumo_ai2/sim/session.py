@@ -232,6 +232,11 @@ class SumoSession:
         return float(libsumo().simulation.getTime()) if self._started else 0.0
 
     @property
+    def person_count(self) -> int:
+        """Persons (pedestrians, passengers) in the network now; 0 before the start."""
+        return int(libsumo().person.getIDCount()) if self._started else 0
+
+    @property
     def min_expected_vehicles(self) -> int:
         """Vehicles running plus still to depart; 0 when the scenario is exhausted."""
         return libsumo().simulation.getMinExpectedNumber() if self._started else 0

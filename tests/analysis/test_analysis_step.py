@@ -78,10 +78,13 @@ def test_exposure_uses_the_leader_ttc_and_p_below_ttc_star():
     assert p5[0] == pytest.approx(1.0)  # slot 1: both modes (1.0 s and 4.0 s) are below TTC* = 5 s
 
 
+@pytest.mark.parametrize("along_lanes", [False, True])
 @pytest.mark.parametrize("seed", range(3))
-def test_pruning_the_extension_loses_no_breach(seed):
-    """Extending every pair-mode and extending only the unpruned ones give the same HF-TTC."""
-    from sumo_ai2.dynamics import extend_modes, rollout
+def test_pruning_the_extension_loses_no_breach(seed, along_lanes):
+    """Extending every pair-mode and extending only the unpruned ones give the same HF-TTC (modes extended by
+    their controls, or along straight lanes at the slots' lane centres)."""
+    from sumo_ai2.dynamics import LaneReference, extend_modes, rollout
+    from sumo_ai2.dynamics.lane_extend import FramedLanes, lane_extension
     from sumo_ai2.safety import hf_ttc
 
     rng = np.random.default_rng(seed)
@@ -103,8 +106,25 @@ def test_pruning_the_extension_loses_no_breach(seed):
                  r_lat[:, None, :, None])
     ttc = np.where(valid[:, None, :, None], ttc, np.inf)
     pruned = ttc.copy()
-    _extend_breaches(pruned, host_ext, modes, r_long, r_lat, 20, valid)
-    full = hf_ttc(host_ext[:, :, None], extend_modes(modes, DT_S, 20), DT_S, r_long[:, None, :, None],
+    lanes = None
+    extended = extend_modes(modes, DT_S, 20)
+    if along_lanes:  # each slot's lane: straight along x at its lane centre, from 50 m behind it
+        k = s_ * n_
+        centre = np.zeros((k, 401, 2))
+        centre[..., 0] = a0[:, 0, :, 0, 0].reshape(-1, 1) - 50.0 + np.arange(401)
+        centre[..., 1] = a0[:, 0, :, 0, 1].reshape(-1, 1)
+        lanes = LaneReference(1.0, centre, np.zeros(k), np.full(k, 3.6), np.ones(k, bool), np.ones(k, bool),
+                              np.ones(k, bool))
+        last = modes[..., -3:, :].reshape(-1, 3, 2)
+        rows = np.broadcast_to(np.arange(s_)[:, None, None, None] * n_ + np.arange(n_)[None, None, :, None],
+                               modes.shape[:4]).reshape(-1)
+        along, used = lane_extension(last, lanes.take(rows), DT_S, 20)
+        tail = np.where(used[:, None, None], along, extended[..., 51:, :].reshape(-1, 20, 2))
+        extended = np.concatenate([modes, tail.reshape(modes.shape[:4] + (20, 2))], axis=-2)
+    framed = None if lanes is None else FramedLanes(lanes, np.arange(s_ * n_).reshape(s_, n_), np.zeros((s_, 2)),
+                                                    np.zeros(s_))
+    _extend_breaches(pruned, host_ext, modes, r_long, r_lat, 20, valid, framed)
+    full = hf_ttc(host_ext[:, :, None], extended, DT_S, r_long[:, None, :, None],
                   r_lat[:, None, :, None])
     full = np.where(valid[:, None, :, None], full, np.inf)
     assert np.isfinite(full).sum() > np.isfinite(ttc).sum()  # some breaches lie past the horizon

@@ -1,39 +1,23 @@
 """The predictor's training domain: a signalised urban junction is outside it, the shipped highway inside."""
 
 import json
-import subprocess
 
 import numpy as np
 import pandas as pd
 
 from sumo_ai2.cli import main
 from sumo_ai2.predict.model_card import domain_verdict
-from sumo_ai2.sim._libsumo import sumo_binary
 
 
-def signalised_cross(folder):
-    """A four-arm junction with traffic lights, 200 m arms at 50 km/h, and eight cars crossing it."""
-    folder.mkdir(parents=True, exist_ok=True)
-    (folder / "n.nod.xml").write_text(
-        '<nodes><node id="c" x="0" y="0" type="traffic_light"/><node id="w" x="-200" y="0"/>'
-        '<node id="e" x="200" y="0"/><node id="s" x="0" y="-200"/><node id="n" x="0" y="200"/></nodes>')
-    arms = "".join(f'<edge id="{a}{b}" from="{a}" to="{b}" numLanes="1" speed="13.89"/>'
-                   for a, b in [("w", "c"), ("c", "e"), ("s", "c"), ("c", "n"), ("e", "c"), ("c", "w")])
-    (folder / "n.edg.xml").write_text(f"<edges>{arms}</edges>")
-    subprocess.run([str(sumo_binary("netconvert")), "-n", str(folder / "n.nod.xml"), "-e", str(folder / "n.edg.xml"),
-                    "-o", str(folder / "n.net.xml"), "--no-warnings", "--no-turnarounds"], check=True,
-                   capture_output=True)
-    trips = "".join(f'<trip id="v{k}" depart="{k}" from="{["wc", "sc"][k % 2]}" to="{["ce", "cn"][k % 2]}"/>'
-                    for k in range(8))
-    (folder / "r.rou.xml").write_text(f"<routes>{trips}</routes>")
-    cfg = folder / "cross.sumocfg"
-    cfg.write_text('<configuration><input><net-file value="n.net.xml"/><route-files value="r.rou.xml"/></input>'
-                   "</configuration>")
-    return cfg
+def signalised_cross(build, folder):
+    """A junction with traffic lights (three arms in, three out), 200 m arms at 50 km/h, and eight cars crossing
+    it."""
+    cars = "".join(f'<vehicle id="v{k}" depart="{k}" route="{["we", "sn"][k % 2]}"/>' for k in range(8))
+    return build(folder, "traffic_light", cars, edges=("wc", "ce", "sc", "cn", "ec", "cw"))
 
 
-def test_a_signalised_junction_is_outside_and_falls_back_to_physics(tmp_path):
-    cfg = signalised_cross(tmp_path / "cross")
+def test_a_signalised_junction_is_outside_and_falls_back_to_physics(tmp_path, cross_junction):
+    cfg = signalised_cross(cross_junction, tmp_path / "cross")
     out = tmp_path / "run"
     assert main(["run", "--no-progress", "--scenario", str(cfg), "--duration", "20", "--out", str(out),
                  "--set", "warmup_s=0"]) == 0
@@ -58,11 +42,11 @@ def test_verdict_rules():
         "1 signalised junctions (trained without traffic lights)"]
 
 
-def test_vehicles_held_by_a_red_light_make_no_crossing_conflicts(tmp_path):
+def test_vehicles_held_by_a_red_light_make_no_crossing_conflicts(tmp_path, cross_junction):
     """The signal serves the west and the south arm in turn, so two crossing flows never both have green: every
     crossing conflict is an artefact of a car waiting at red predicted to run into the junction. With the
     signal rule (default) there is none; without it the same run has some. The queue's rear-end conflicts stay."""
-    cfg = signalised_cross(tmp_path / "cross")
+    cfg = signalised_cross(cross_junction, tmp_path / "cross")
     kinds = {}
     for rule in ("true", "false"):
         out = tmp_path / f"run-{rule}"

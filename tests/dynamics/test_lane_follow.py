@@ -36,6 +36,8 @@ def test_offset_cubic_meets_its_end_conditions():
     (0.3, 1.0, True, 3.2),    # moving left, away from the centre: completes into the left lane
     (-1.0, 1.0, True, 0.0),   # past the middle of a change (already on the new lane): back to its centre
     (0.3, 0.2, True, 0.0),    # lane-keeping sway: stays in the lane
+    (0.3, 0.5, True, 0.0),    # 0.5 m/s: under the 0.6 m/s threshold measured on NGSIM sway, stays
+    (0.3, 0.6, True, 3.2),    # at the threshold: a lane change
     (0.3, 1.0, False, 0.0),   # no lane on the left: stays
     (-0.3, -1.0, True, -3.2),  # moving right: the right lane
 ])

@@ -183,3 +183,23 @@ def test_select_keeps_the_best_or_the_final_epoch(tmp_path, select):
     assert last["epoch"] == 3 and best["epoch"] == want
     same = all(torch.equal(a, b) for a, b in zip(best_model.state_dict().values(), last_model.state_dict().values()))
     assert same == (want == 3)
+
+
+def test_fine_tuning_starts_from_the_checkpoints_weights(tmp_path):
+    """``train.init_from``: the checkpoint's architecture replaces the [model] table and its weights start the
+    training. With a learning rate of 1e-12 one epoch of Adam moves no weight by more than about 1e-12, so the
+    fine-tuned model equals its base; from random weights (no init_from) it does not."""
+    cfg = _write(tmp_path)
+    assert main(["train", str(cfg), "--no-progress", "--export", str(tmp_path / "base.pt")]) == 0
+    base, base_config, _ = checkpoint.load(tmp_path / "base.pt")
+    (tmp_path / "ft").mkdir()
+    wide = _write(tmp_path / "ft", TOML.replace("d_model = 16", "d_model = 24"))  # ignored: the base's architecture
+    for init, same in (("../base.pt", True), ("", False)):
+        assert main(["train", str(wide), "--no-progress", "--no-resume", "--set", "train.lr=1e-12",
+                     "--set", f"train.init_from='{init}'", "--export", str(tmp_path / "tuned.pt")]) == 0
+        tuned, tuned_config, _ = checkpoint.load(tmp_path / "tuned.pt")
+        assert (tuned_config["model"] == base_config["model"]) is same
+        if same:
+            for a, b in zip(base.state_dict().values(), tuned.state_dict().values()):
+                torch.testing.assert_close(a, b, rtol=0, atol=1e-9)
+            assert tuned_config["init_from"] == str(tmp_path / "base.pt")
