@@ -9,6 +9,11 @@ Rows are buffered and written as a row group every ``row_group_rows`` rows throu
 :class:`pyarrow.parquet.ParquetWriter` into a temporary file that is renamed on close. If the ``with``
 body raises, the buffered rows are written, the footer is closed and the file is renamed, so an
 interrupted run still leaves a readable file (``summary.json`` says ``complete: false``).
+
+Every ``MERGE_BATCHES`` buffered batches are merged into one (:meth:`HfttcParquetWriter.write_batch`): each
+small batch holds Arrow's per-array objects and the NumPy arrays it wraps, about 19 KB of RSS for a step
+with a pair or two (measured: 7,200 two-pair steps, an hour of 0.5 s steps in light traffic, +138 MB RSS
+unmerged, +20 MB merged, for 8 MB of rows), while row groups stay ``row_group_rows`` long.
 """
 
 from __future__ import annotations
@@ -28,6 +33,7 @@ from sumo_ai2.safety import distributions
 
 #: Arrow schema of hfttc.parquet.
 HFTTC_SCHEMA = pa.schema([(name, pa.type_for_alias(t)) for name, t in HFTTC_COLUMNS.items()])
+MERGE_BATCHES = 128
 
 
 def hfttc_batch(
@@ -123,6 +129,8 @@ class HfttcParquetWriter:
             self._buffered += batch.num_rows
         if self._buffered >= self.row_group_rows:
             self.flush()
+        elif len(self._buffer) >= MERGE_BATCHES:  # one contiguous batch instead of many small ones
+            self._buffer = pa.Table.from_batches(self._buffer).combine_chunks().to_batches()
 
     def flush(self) -> None:
         """Write the buffered rows as one row group."""

@@ -91,3 +91,26 @@ def test_overwrite_replaces_a_good_run_only_when_the_new_one_finishes(tmp_path):
         (d / "summary.json").write_text("new")
     assert (out / "summary.json").read_text() == "new"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["run", failed.name]  # no hidden leftovers
+
+
+def test_many_small_steps_are_merged_in_memory_and_read_back_in_order(tmp_path):
+    """An hour of light traffic: thousands of one-pair steps are held as a few merged batches (each small
+    batch costs Arrow objects far beyond its rows), and the file holds every row in the order written."""
+    import numpy as np
+    import pyarrow.parquet as pq
+
+    from sumo_ai2.report.hfttc_parquet import MERGE_BATCHES, HfttcParquetWriter
+
+    steps = 3 * MERGE_BATCHES + 5
+    with HfttcParquetWriter(tmp_path / "hfttc.parquet") as out:
+        for k in range(steps):
+            out.write(0.5 * k, [f"h{k}"], [f"a{k}"], ["traditional"], np.full((1, 1, 2), 0.5),
+                      np.array([[[1.0 + k, np.inf]]]))
+            assert len(out._buffer) <= MERGE_BATCHES
+        # merged at every MERGE_BATCHES-th batch into one: one batch plus the steps since the last merge
+        assert len(out._buffer) == 1 + (steps - MERGE_BATCHES) % (MERGE_BATCHES - 1)
+    table = pq.read_table(tmp_path / "hfttc.parquet")
+    assert table.num_rows == 2 * steps
+    assert table.column("time_s").to_pylist() == [0.5 * k for k in range(steps) for _ in range(2)]
+    assert table.column("host").to_pylist()[::2] == [f"h{k}" for k in range(steps)]
+    assert table.column("hfttc_s").to_pylist()[::2] == [1.0 + k for k in range(steps)]
