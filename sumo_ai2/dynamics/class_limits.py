@@ -8,7 +8,7 @@ distances along the plan's own path (its geometry is kept; past its end, along i
 
 The bounds (:data:`CLASS_LIMITS`) are SUMO's vehicle-class defaults (``accel`` and ``emergencyDecel`` of
 the vType documentation, "Vehicle Type Parameter Defaults"); a live run takes each vehicle's own vType values
-from libsumo instead (``sim/vtype_limits.py``), so a user's vTypes count.
+from the simulation instead (``sim/vtype_limits.py``), so a user's vTypes count.
 """
 
 from __future__ import annotations
