@@ -8,10 +8,11 @@ and each frame's leaders along the lanes; where they come from (a live libsumo r
 or a recorded file, :mod:`~sumo_ai2.run.analyze`) is not its business.
 
 Per analysis step (every ``interval_s``): hosts (vehicles with at least 0.5 s of history that are not parked)
-get scenes of their nearest candidate neighbours; vehicles held by a red light or a right of way they must yield (``signals``, e.g.
-:class:`~sumo_ai2.sim.signals.SignalReader`) are planned and predicted to stop at its line; :func:`~sumo_ai2.analysis.step.analyse` gives the HF-TTC
-distributions, pairs in conflict (and pairs with an open event) feed the tracker, distributions go to
-``hfttc.parquet``, exposure to the network statistics; events of ended encounters are written.
+get scenes of their nearest candidate neighbours; vehicles held by a red light or a right of way they must
+yield (``signals``, e.g. :class:`~sumo_ai2.sim.signals.SignalReader`) are planned and predicted to stop at the
+line; :func:`~sumo_ai2.analysis.step.analyse` gives the HF-TTC distributions, pairs in conflict (and pairs with
+an open event) feed the tracker, distributions go to ``hfttc.parquet``, exposure to the network statistics;
+events of ended encounters are written.
 """
 
 from __future__ import annotations
@@ -214,12 +215,13 @@ class Analyzer:
         (world frame; None unless something needs it); for the physics-only predictor also each slot's lane.
         Without a network: lanes learnt from the traffic and a flat road."""
         needs_all = getattr(self.predictor, "follows_lanes", False) or self._extends_along_lanes
-        if self.grade_map is None:  # lanes learnt from the traffic (analysis/straight_lanes.py), a flat road
-            flat = GradeProfile(1.0, np.zeros((len(hosts), 401)))
-            if not needs_all:
-                return (self.traffic_lanes.reference(frame, hosts) if self.follows_lane else None), flat, None
-            ref_all = self.traffic_lanes.reference(frame, np.arange(len(frame.ids)))
-            lane, ahead = (ref_all.take(hosts) if self.follows_lane else None), None
+        ref_all = ahead = None
+        if self.grade_map is None:  # lanes learnt from the traffic (analysis/straight_lanes.py)
+            if needs_all:
+                ref_all = self.traffic_lanes.reference(frame, np.arange(len(frame.ids)))
+                lane = ref_all.take(hosts) if self.follows_lane else None
+            else:
+                lane = self.traffic_lanes.reference(frame, hosts) if self.follows_lane else None
         elif needs_all:  # every vehicle's lane ahead, once: the hosts' plans and the slots' modes share it
             ahead_all = self._routes_all(frame)
             ref_all = self.lane_paths.reference(list(frame.lane_id), frame.xyz_m[:, :2], ahead_all,
@@ -227,13 +229,12 @@ class Analyzer:
             ahead = [ahead_all[h] for h in hosts]
             lane = ref_all.take(hosts) if self.follows_lane else None
         else:
-            ref_all = None
             ahead = self.routes([frame.ids[h] for h in hosts], [frame.edge_id[h] for h in hosts])
             lane = self.lane_paths.reference([frame.lane_id[h] for h in hosts], frame.xyz_m[hosts, :2], ahead,
                                              length_m=400.0, ds_m=1.0) if self.follows_lane else None
         if getattr(self.predictor, "follows_lanes", False):  # physics-only modes along each slot's lane
             self.predictor.slot_lanes = self._slot_lanes(ref_all, agents, batch)
-        if self.grade_map is None:
+        if self.grade_map is None:  # a flat road
             return lane, GradeProfile(1.0, np.zeros((len(hosts), 401))), ref_all
         return lane, GradeProfile(1.0, grade_ahead_of(self.grade_map, frame, hosts, horizon_m=400.0, step_m=1.0,
                                                       ahead=ahead)), ref_all
@@ -269,14 +270,14 @@ class Analyzer:
             held_v, stop_v = self.signals(frame, yields=self.junctions is not None)
             slot = np.maximum(agents, 0)
             held, stop = np.where(agents >= 0, held_v[slot], False), stop_v[slot]
-            by = getattr(self.signals, "held_by", None)
-            yielding = held & (by[slot] == "yield") if by is not None and len(by) == len(frame.ids) else held & False
+            by = getattr(self.signals, "held_by", None)  # set by each call (sim/signals.py)
+            yielding = held & (by[slot] == "yield") if by is not None else np.zeros_like(held)
             self.state.held_slots += int(held.sum() - yielding.sum())
             self.state.yield_slots += int(yielding.sum())
         res = analyse(scenes, scenes.history[:, 0, :, HistoryField.SLOPE_RAD], self.predictor, cfg, grade=grade,
                       lane=lane, held=held, stop_m=stop, oncoming=self._oncoming(frame, agents),
                       accel_bounds=self.accel_limits(frame, hosts),
-                      slot_lanes=self._extension_lanes(ref_all, agents, scenes.batch))
+                      ambient_lanes=self._extension_lanes(ref_all, agents, scenes.batch))
         mask = observe.conflict_mask(res, scenes, cfg)
         flagged = mask.copy()  # the HF-TTC values of pairs with an open event (e.g. a classic one) are recorded too
         ids = frame.ids

@@ -118,7 +118,7 @@ def analyse(scenes, slope_hist: np.ndarray, predictor, config, grade=None,
             lane: LaneReference | None = None, held: np.ndarray | None = None,
             stop_m: np.ndarray | None = None, oncoming: np.ndarray | None = None,
             accel_bounds: tuple[np.ndarray, np.ndarray] | None = None,
-            slot_lanes: FramedLanes | None = None) -> StepResult:
+            ambient_lanes: FramedLanes | None = None) -> StepResult:
     """Run steps 1-5 on one step's scenes (see module docstring).
 
     Args:
@@ -134,7 +134,7 @@ def analyse(scenes, slope_hist: np.ndarray, predictor, config, grade=None,
             threshold is at most ``ONCOMING_LAT_SHARE`` of their lateral separation now (:func:`_oncoming_cap`).
         accel_bounds: ((S,) largest acceleration, (S,) largest braking) of each host [m/s^2], or None: every
             plan's speed profile is kept within them (:func:`~sumo_ai2.dynamics.class_limits.limit_acceleration`).
-        slot_lanes: the lanes of the scenes' slot vehicles, or None: ambient modes are extended past the
+        ambient_lanes: the lanes of the scenes' slot vehicles, or None: ambient modes are extended past the
             horizon along their lanes where a lane applies (:func:`~sumo_ai2.dynamics.lane_extend.lane_extension`),
             else by their last controls.
     """
@@ -173,7 +173,7 @@ def analyse(scenes, slope_hist: np.ndarray, predictor, config, grade=None,
     valid[:, 0] = False
     ttc = np.where(valid[:, None, :, None], ttc, np.inf)
     if n_ext:
-        _extend_breaches(ttc, host_path, modes, r_long, r_lat, n_ext, valid, slot_lanes)
+        _extend_breaches(ttc, host_path, modes, r_long, r_lat, n_ext, valid, ambient_lanes)
     p_thr = p_conflict(ttc, prob, config.hf_ttc_threshold_s)
     p_hor = p_conflict(ttc, prob, np.inf)
     cv_ttc, lon, lat = classic_measures(batch)
@@ -203,7 +203,7 @@ LANE_REACH_M = 7.0
 
 
 def _extend_breaches(ttc, host_path, modes, r_long, r_lat, n_ext: int, valid: np.ndarray,
-                     slot_lanes: FramedLanes | None = None) -> None:
+                     ambient_lanes: FramedLanes | None = None) -> None:
     """Fill in HF-TTC past the horizon (in place) for the pair-modes that can still breach there.
 
     A pair-mode with no breach within the horizon is extended (eq. state_space_horizon) only if its vehicles
@@ -219,10 +219,11 @@ def _extend_breaches(ttc, host_path, modes, r_long, r_lat, n_ext: int, valid: np
     (:func:`~sumo_ai2.safety.hfttc.hf_ttc_rows`). ``valid`` (S, N) marks real ambient slots (not the host, not
     padding).
 
-    With ``slot_lanes`` the ambient modes follow their lanes (:func:`~sumo_ai2.dynamics.lane_extend.lane_extension`)
-    where one applies: their path is no longer bounded by the clipped controls but by the distance travelled
-    (the same v t + 2.5 t^2) plus the move sideways to a lane centre, at most 1.5 lane widths plus the
-    cubic's rate term; ``LANE_REACH_M`` = 7 m (two 3.5 m lanes) is added to the reach for it.
+    With ``ambient_lanes`` the ambient modes follow their lanes
+    (:func:`~sumo_ai2.dynamics.lane_extend.lane_extension`) where one applies: their path is no longer bounded
+    by the clipped controls but by the distance travelled (the same v t + 2.5 t^2) plus the move sideways to a
+    lane centre, at most 1.5 lane widths plus the cubic's rate term; ``LANE_REACH_M`` = 7 m (two 3.5 m lanes)
+    is added to the reach for it.
     """
     t_ext = n_ext * DT_S
     t_end = modes.shape[-2] - 1
@@ -233,7 +234,7 @@ def _extend_breaches(ttc, host_path, modes, r_long, r_lat, n_ext: int, valid: np
     reach_abs = (np.linalg.norm(vel_host, axis=-1) + np.linalg.norm(vel_amb, axis=-1) + 2 * slack) * t_ext \
         + 5.0 * t_ext**2
     reach_rel = (np.linalg.norm(vel_amb - vel_host, axis=-1) + 2 * slack) * t_ext + np.hypot(9.0, 6.0) * t_ext**2
-    reach = np.minimum(reach_abs, reach_rel) if slot_lanes is None else reach_abs + LANE_REACH_M
+    reach = np.minimum(reach_abs, reach_rel) if ambient_lanes is None else reach_abs + LANE_REACH_M
     gap = np.linalg.norm(modes[..., -1, :] - end_host, axis=-1)
     near = np.isinf(ttc) & (gap - reach < (r_long + r_lat)[:, None, :, None]) & valid[:, None, :, None]
     idx = np.nonzero(near)  # (s, b, n, m) of the pair-modes to extend
@@ -242,10 +243,10 @@ def _extend_breaches(ttc, host_path, modes, r_long, r_lat, n_ext: int, valid: np
     s_, b_ = ttc.shape[:2]
     last = modes[idx[0], idx[1], idx[2], idx[3], -3:]  # (K, 3, 2)
     # only the extension is scanned: the horizon had no breach (the interval ending at its last sample included)
-    if slot_lanes is None:
+    if ambient_lanes is None:
         ext = extension(last[:, None], DT_S, n_ext)[:, 0]  # (K, E, 2)
     else:
-        ext, used = slot_lanes.extend(last, idx[0], idx[2], DT_S, n_ext)
+        ext, used = ambient_lanes.extend(last, idx[0], idx[2], DT_S, n_ext)
         off = np.nonzero(~used)[0]  # modes off any known lane keep their controls
         if off.size:
             ext[off] = extension(last[off, None], DT_S, n_ext)[:, 0]

@@ -34,8 +34,8 @@ import numpy as np
 from sumo_ai2.arrays import wrap_angle
 from sumo_ai2.dynamics.controls import DEFAULT_LIMITS, ControlLimits
 from sumo_ai2.dynamics.extend import end_state
-from sumo_ai2.dynamics.lane_follow import (DEFAULT_LANE_FOLLOWING, LaneFollowing, LaneReference, lane_change_target,
-                                           lateral_offsets)
+from sumo_ai2.dynamics.lane_follow import (DEFAULT_LANE_FOLLOWING, LaneFollowing, LaneReference, centreline_at,
+                                           lane_change_target, lateral_offsets)
 
 MAX_OFFSET_LANES = 2.5
 
@@ -106,18 +106,6 @@ def project(centre_xy: np.ndarray, ds_m: float, point_xy: np.ndarray,
     return best[0], best[1], best[2]
 
 
-def _centreline_at(centre_xy: np.ndarray, ds_m: float, rows: np.ndarray, s_m: np.ndarray):
-    """:func:`~sumo_ai2.dynamics.lane_follow.centreline_at` of centrelines ``rows`` (K,) at ``s_m`` (K, T),
-    gathering only the samples it needs: points and unit tangents (K, T, 2)."""
-    pos = s_m / ds_m
-    i0 = np.clip(np.floor(pos).astype(np.int64), 0, centre_xy.shape[1] - 2)
-    a, b = _gather(centre_xy, rows, i0), _gather(centre_xy, rows, i0 + 1)  # (K, T, 2) each
-    seg = b - a
-    norm = np.sqrt(seg[..., 0] ** 2 + seg[..., 1] ** 2)[..., None]
-    tangent = np.where(norm > 1e-9, seg / np.maximum(norm, 1e-12), np.array([1.0, 0.0]))
-    return a + (pos - i0)[..., None] * seg, tangent
-
-
 def lane_extension(last_xy: np.ndarray, ref: LaneReference, dt_s: float, n_extra: int,
                    limits: ControlLimits = DEFAULT_LIMITS, settings: LaneFollowing = DEFAULT_LANE_FOLLOWING,
                    rows: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
@@ -150,7 +138,7 @@ def lane_extension(last_xy: np.ndarray, ref: LaneReference, dt_s: float, n_extra
     target, duration = lane_change_target(d_e - c, rate, w, np.where(own, np.asarray(ref.has_left)[rows], True),
                                           np.where(own, np.asarray(ref.has_right)[rows], True), settings)
     d = c[:, None] + lateral_offsets(d_e - c, rate, target, duration, t)  # (K, E)
-    xy, tangent = _centreline_at(ref.centre_xy, ref.ds_m, rows, s_e[:, None] + s)
+    xy, tangent = centreline_at(ref.centre_xy, ref.ds_m, s_e[:, None] + s, rows)
     normal = np.stack([-tangent[..., 1], tangent[..., 0]], axis=-1)
     used = np.asarray(ref.valid, bool)[rows] & (np.abs(d_e) <= MAX_OFFSET_LANES * w)
     return xy + d[..., None] * normal, used
