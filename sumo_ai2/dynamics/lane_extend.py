@@ -27,39 +27,77 @@ follows the lanes of its vehicle's road. Documented choices:
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 
 from sumo_ai2.arrays import wrap_angle
 from sumo_ai2.dynamics.controls import DEFAULT_LIMITS, ControlLimits
 from sumo_ai2.dynamics.extend import end_state
-from sumo_ai2.dynamics.lane_follow import (DEFAULT_LANE_FOLLOWING, LaneFollowing, LaneReference, centreline_at,
-                                           lane_change_target, lateral_offsets)
+from sumo_ai2.dynamics.lane_follow import (DEFAULT_LANE_FOLLOWING, LaneFollowing, LaneReference, lane_change_target,
+                                           lateral_offsets)
 
 MAX_OFFSET_LANES = 2.5
 
 
-COARSE_SAMPLES = 8
+@njit(cache=True, nogil=True)
+def _project(centre, ds_m, rows, points, out):
+    """Kernel of :func:`project`: out[k] = (s, d, theta) of points[k] on centreline rows[k]."""
+    p = centre.shape[1]
+    for k in range(points.shape[0]):
+        r, px, py = rows[k], points[k, 0], points[k, 1]
+        guess = int(round(math.hypot(px - centre[r, 0, 0], py - centre[r, 0, 1]) / ds_m))
+        lo, hi = max(guess - 4, 0), min(guess + 20, p - 1)
+        best, i = np.inf, lo
+        for j in range(lo, hi + 1):
+            d2 = (centre[r, j, 0] - px) ** 2 + (centre[r, j, 1] - py) ** 2
+            if d2 < best:
+                best, i = d2, j
+        if (i == lo and lo > 0) or (i == hi and hi < p - 1):  # at the window's edge (a bend): every sample
+            for j in range(p):
+                d2 = (centre[r, j, 0] - px) ** 2 + (centre[r, j, 1] - py) ** 2
+                if d2 < best:
+                    best, i = d2, j
+        best = np.inf
+        for j in (max(i - 1, 0), min(i, p - 2)):  # the segments before and after sample i
+            ax, ay = centre[r, j, 0], centre[r, j, 1]
+            sx, sy = centre[r, j + 1, 0] - ax, centre[r, j + 1, 1] - ay
+            length = max(math.hypot(sx, sy), 1e-12)
+            tx, ty = sx / length, sy / length
+            rx, ry = px - ax, py - ay
+            along = rx * tx + ry * ty
+            if j > 0:
+                along = max(along, 0.0)
+            if j < p - 2:
+                along = min(along, length)
+            dist = math.hypot(rx - along * tx, ry - along * ty)
+            if dist < best:
+                best = dist
+                cross = tx * ry - ty * rx
+                out[k, 0] = j * ds_m + along * ds_m / length
+                out[k, 1] = dist if cross > 0 else (-dist if cross < 0 else 0.0)
+                out[k, 2] = math.atan2(ty, tx)
 
 
-def _gather(centre_xy: np.ndarray, rows: np.ndarray, idx: np.ndarray) -> np.ndarray:
-    """centre_xy[rows[k], idx[k, ...]] (K, ..., 2) without copying whole centrelines."""
-    flat = centre_xy.reshape(-1, 2)
-    return np.take(flat, rows.reshape((-1,) + (1,) * (idx.ndim - 1)) * centre_xy.shape[1] + idx, axis=0)
-
-
-def _nearest(centre_xy, rows, point_xy, window, edges: bool = True) -> np.ndarray:
-    """The sample nearest each point among ``window`` (K, J) sample indices (clipped to the centreline);
-    with ``edges``, -1 where it is at an end of the window that is not an end of the centreline."""
-    p = centre_xy.shape[1]
-    window = np.clip(window, 0, p - 1)
-    j = np.argmin(np.sum((_gather(centre_xy, rows, window) - point_xy[:, None]) ** 2, axis=-1), axis=1)
-    i = window[np.arange(len(window)), j]
-    if edges:
-        at_edge = ((j == 0) & (window[:, 0] > 0)) | ((j == window.shape[1] - 1) & (window[:, -1] < p - 1))
-        i = np.where(at_edge, -1, i)
-    return i
+@njit(cache=True, nogil=True)
+def _along(centre, ds_m, rows, s_m, d_m, out):
+    """Kernel of :func:`lane_extension`: out[k, e] = C(s) + d n(s) on centreline rows[k], s = s_m[k, e],
+    d = d_m[k, e] (the segment holding s; the end segments extended)."""
+    p = centre.shape[1]
+    for k in range(s_m.shape[0]):
+        r = rows[k]
+        for e in range(s_m.shape[1]):
+            pos = s_m[k, e] / ds_m
+            i0 = min(max(int(math.floor(pos)), 0), p - 2)
+            ax, ay = centre[r, i0, 0], centre[r, i0, 1]
+            sx, sy = centre[r, i0 + 1, 0] - ax, centre[r, i0 + 1, 1] - ay
+            n = math.hypot(sx, sy)
+            tx, ty = (sx / n, sy / n) if n > 1e-9 else (1.0, 0.0)
+            f = pos - i0
+            out[k, e, 0] = ax + f * sx - d_m[k, e] * ty
+            out[k, e, 1] = ay + f * sy + d_m[k, e] * tx
 
 
 def project(centre_xy: np.ndarray, ds_m: float, point_xy: np.ndarray,
@@ -74,36 +112,15 @@ def project(centre_xy: np.ndarray, ds_m: float, point_xy: np.ndarray,
     Returns:
         s, d, theta, each (K,): the nearest point of the polyline. The nearest sample is looked for from 4
         samples before to 20 after the point's distance from the centreline's start (the chord, at most the arc
-        length); where it is at that window's edge (a bend), among every ``COARSE_SAMPLES``-th sample and then
-        its neighbours (a lane does not come back within 8 m of itself). The segments either side of it are
-        projected on; before the first sample or past the last the end segments are extended.
+        length); where it is at that window's edge (a bend), among all samples. The segments either side of it
+        are projected on; before the first sample or past the last the end segments are extended.
     """
-    k, p = len(point_xy), centre_xy.shape[1]
-    rows = np.arange(k) if rows is None else np.asarray(rows)
-    # first guess: the chord from the centreline's start (at most the arc length), a window mostly ahead of it
-    chord = np.linalg.norm(point_xy - centre_xy[rows, 0], axis=-1) / ds_m
-    i = _nearest(centre_xy, rows, point_xy, np.round(chord).astype(np.int64)[:, None] + np.arange(-4, 21))
-    lost = np.nonzero(i < 0)[0]  # the nearest sample at the window's edge (a bend): every 8th sample, then around
-    if lost.size:
-        coarse = np.broadcast_to(np.arange(0, p, COARSE_SAMPLES), (lost.size, -(-p // COARSE_SAMPLES)))
-        near = np.abs(_nearest(centre_xy, rows[lost], point_xy[lost], coarse, edges=False))
-        i[lost] = np.abs(_nearest(centre_xy, rows[lost], point_xy[lost],
-                                  near[:, None] + np.arange(-COARSE_SAMPLES, COARSE_SAMPLES + 1), edges=False))
-    best = None
-    for j in (np.clip(i - 1, 0, p - 2), np.clip(i, 0, p - 2)):  # the segment before and after sample i
-        a, b = centre_xy[rows, j], centre_xy[rows, j + 1]
-        seg = b - a
-        length = np.maximum(np.linalg.norm(seg, axis=-1), 1e-12)
-        tangent = seg / length[:, None]
-        rel = point_xy - a
-        along = np.clip(np.sum(rel * tangent, axis=-1), np.where(j == 0, -np.inf, 0.0),
-                        np.where(j == p - 2, np.inf, length))
-        dist = np.linalg.norm(point_xy - (a + along[:, None] * tangent), axis=-1)
-        cross = tangent[:, 0] * rel[:, 1] - tangent[:, 1] * rel[:, 0]
-        cand = (j * ds_m + along * ds_m / length, np.sign(cross) * dist, np.arctan2(tangent[:, 1], tangent[:, 0]),
-                dist)
-        best = cand if best is None else tuple(np.where(cand[3] < best[3], c, o) for c, o in zip(cand, best))
-    return best[0], best[1], best[2]
+    k = len(point_xy)
+    rows = np.arange(k) if rows is None else np.asarray(rows, dtype=np.int64)
+    out = np.zeros((k, 3))
+    _project(np.ascontiguousarray(centre_xy, dtype=np.float64), float(ds_m), rows,
+             np.ascontiguousarray(point_xy, dtype=np.float64), out)
+    return out[:, 0], out[:, 1], out[:, 2]
 
 
 def lane_extension(last_xy: np.ndarray, ref: LaneReference, dt_s: float, n_extra: int,
@@ -138,10 +155,11 @@ def lane_extension(last_xy: np.ndarray, ref: LaneReference, dt_s: float, n_extra
     target, duration = lane_change_target(d_e - c, rate, w, np.where(own, np.asarray(ref.has_left)[rows], True),
                                           np.where(own, np.asarray(ref.has_right)[rows], True), settings)
     d = c[:, None] + lateral_offsets(d_e - c, rate, target, duration, t)  # (K, E)
-    xy, tangent = centreline_at(ref.centre_xy, ref.ds_m, s_e[:, None] + s, rows)
-    normal = np.stack([-tangent[..., 1], tangent[..., 0]], axis=-1)
+    xy = np.empty(d.shape + (2,))
+    _along(np.ascontiguousarray(ref.centre_xy, dtype=np.float64), float(ref.ds_m), rows.astype(np.int64),
+           s_e[:, None] + s, d, xy)
     used = np.asarray(ref.valid, bool)[rows] & (np.abs(d_e) <= MAX_OFFSET_LANES * w)
-    return xy + d[..., None] * normal, used
+    return xy, used
 
 
 @dataclass(frozen=True)

@@ -99,15 +99,12 @@ class LaneReference:
                              self.valid)
 
 
-def centreline_at(centre_xy: np.ndarray, ds_m: float, s_m: np.ndarray,
-                  rows: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+def centreline_at(centre_xy: np.ndarray, ds_m: float, s_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Points and unit tangents of sampled centrelines at arc lengths ``s_m``.
 
     Args:
         centre_xy: (..., P, 2) samples every ``ds_m`` (P >= 2). s_m: (..., T) arc lengths from the first [m];
             beyond the last sample the last segment is extended, before the first the first one.
-        rows: with ``centre_xy`` (R, P, 2) and ``s_m`` (K, T): the centreline of each of the K rows (K,);
-            only the samples needed are gathered (no (K, P, 2) copy).
 
     Returns:
         xy (..., T, 2) and tangent (..., T, 2) (the direction of the segment holding each point).
@@ -115,17 +112,13 @@ def centreline_at(centre_xy: np.ndarray, ds_m: float, s_m: np.ndarray,
     p = centre_xy.shape[-2]
     pos = np.asarray(s_m, dtype=float) / ds_m
     i0 = np.clip(np.floor(pos).astype(np.int64), 0, p - 2)
-    if rows is None:
-        a = np.take_along_axis(centre_xy, i0[..., None].repeat(2, -1), axis=-2)
-        b = np.take_along_axis(centre_xy, (i0 + 1)[..., None].repeat(2, -1), axis=-2)
-    else:
-        flat = centre_xy.reshape(-1, 2)
-        at = np.asarray(rows)[:, None] * p + i0
-        a, b = np.take(flat, at, axis=0), np.take(flat, at + 1, axis=0)
+    frac = (pos - i0)[..., None]
+    a = np.take_along_axis(centre_xy, i0[..., None].repeat(2, -1), axis=-2)
+    b = np.take_along_axis(centre_xy, (i0 + 1)[..., None].repeat(2, -1), axis=-2)
     seg = b - a
     norm = np.linalg.norm(seg, axis=-1, keepdims=True)
     tangent = np.where(norm > 1e-9, seg / np.maximum(norm, 1e-12), np.array([1.0, 0.0]))
-    return a + (pos - i0)[..., None] * seg, tangent
+    return a + frac * seg, tangent
 
 
 def lateral_rate(speed_mps: np.ndarray, heading_rad: np.ndarray, centre_xy: np.ndarray) -> np.ndarray:
