@@ -33,6 +33,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 
 from sumo_ai2.arrays import check_array, wrap_angle
 
@@ -142,14 +143,27 @@ def lane_change_target(offset_m: np.ndarray, rate_mps: np.ndarray, lane_width_m:
     return target, np.clip(duration, settings.min_duration_s, settings.max_duration_s)
 
 
+@njit(cache=True, nogil=True)
+def _hermite(d0, r, d_t, big_t, t_s, out):
+    """Kernel of :func:`lateral_offsets` on flat inputs (K,) and times (T,) -> out (K, T)."""
+    for k in range(d0.shape[0]):
+        for j in range(t_s.shape[0]):
+            tau = min(max(t_s[j] / big_t[k], 0.0), 1.0)
+            tau2 = tau * tau
+            tau3 = tau2 * tau
+            h01 = 3.0 * tau2 - 2.0 * tau3  # h00 = 1 - h01
+            h10 = tau3 - 2.0 * tau2 + tau if tau < 1.0 else 0.0
+            out[k, j] = d0[k] + h01 * (d_t[k] - d0[k]) + h10 * big_t[k] * r[k]
+
+
 def lateral_offsets(offset_m, rate_mps, target_m, duration_s, t_s: np.ndarray) -> np.ndarray:
     """d(t) (..., T) of the Hermite cubic (module docstring) at times ``t_s`` (T,) [s]; inputs (...,)."""
-    d0, r, dt_, big_t = (np.asarray(v, float)[..., None] for v in (offset_m, rate_mps, target_m, duration_s))
-    tau = np.clip(np.asarray(t_s, float) / big_t, 0.0, 1.0)
-    h00 = 2 * tau**3 - 3 * tau**2 + 1
-    h10 = np.where(tau < 1.0, tau**3 - 2 * tau**2 + tau, 0.0)
-    h01 = 3 * tau**2 - 2 * tau**3
-    return h00 * d0 + h10 * big_t * r + h01 * dt_
+    d0, r, d_t, big_t = np.broadcast_arrays(*(np.asarray(v, float) for v in (offset_m, rate_mps, target_m,
+                                                                            duration_s)))
+    t = np.ascontiguousarray(t_s, dtype=float).reshape(-1)
+    out = np.empty((d0.size, t.size))
+    _hermite(*(np.ascontiguousarray(v).reshape(-1) for v in (d0, r, d_t, big_t)), t, out)
+    return out.reshape(d0.shape + (t.size,))
 
 
 def lane_reference_path(plans: np.ndarray, ref: LaneReference, dt_s: float,
