@@ -7,6 +7,15 @@ though nothing is kept: measured on a constant-load soak (``benchmarks/bench_soa
 370 vehicles), RSS rose by about 22 MB per simulated minute while ``malloc_trim(0)`` brought it back to
 within a few MB of where it was. :func:`release_free_memory` calls ``malloc_trim(0)`` (glibc only; a no-op
 elsewhere); the analyzer calls it every simulated minute of analysis.
+
+Between those trims freed memory should be *reused*, not returned: by default glibc gives the top of the heap
+back as soon as more than twice its (adaptive) mmap threshold is free, and serves large arrays by fresh
+``mmap`` calls, so every step's temporaries come from new pages that the kernel must zero: on the default
+scenario a quarter of the analysis' CPU time was system time (33 s of 118 s for 40 steps) and two processes
+side by side (time windows on two workers) slowed each other by 1.4x. :func:`reuse_freed_memory` (called when
+an analyzer is made) keeps freed memory in the heap (trim threshold 4 GiB, top pad 256 MiB) and puts arrays up
+to 32 MiB there (glibc's largest mmap threshold), measured 118 -> 96 s wall and 33 -> 3 s system time on that
+run; the trim every simulated minute still hands back what a step no longer needs.
 """
 
 from __future__ import annotations
@@ -31,3 +40,20 @@ def release_free_memory() -> bool:
     """Return the free pages of every malloc arena to the OS (``malloc_trim(0)``); True if memory was released."""
     trim = _malloc_trim()
     return bool(trim(0)) if trim is not None else False
+
+
+M_TRIM_THRESHOLD, M_TOP_PAD, M_MMAP_THRESHOLD = -1, -2, -3  # glibc's mallopt parameters (malloc.h)
+TRIM_THRESHOLD_B, TOP_PAD_B, MMAP_THRESHOLD_B = 4 << 30, 256 << 20, 32 << 20
+
+
+@functools.cache
+def reuse_freed_memory() -> bool:
+    """Keep freed heap memory for reuse (module docstring); once per process; True where glibc took it."""
+    try:
+        mallopt = ctypes.CDLL(ctypes.util.find_library("c") or "libc.so.6").mallopt
+    except (OSError, AttributeError):
+        return False
+    mallopt.argtypes, mallopt.restype = [ctypes.c_int, ctypes.c_int], ctypes.c_int
+    return all(mallopt(param, value) == 1 for param, value in
+               ((M_TRIM_THRESHOLD, TRIM_THRESHOLD_B - 1), (M_TOP_PAD, TOP_PAD_B), (M_MMAP_THRESHOLD, MMAP_THRESHOLD_B)))
+

@@ -25,3 +25,36 @@ def test_fragmented_free_memory_is_returned():
     after = rss_bytes()
     assert before - after > 0.5 * 150e6
     assert len(kept) == 800
+
+
+CHURN = """
+import resource, sys
+import numpy as np
+from sumo_ai2.memory import reuse_freed_memory
+if sys.argv[1] == "reuse":
+    assert reuse_freed_memory()
+faults = []
+for cycle in range(5):
+    before = resource.getrusage(resource.RUSAGE_SELF).ru_minflt
+    arrays = [np.ones(1_000_000) for _ in range(10)]  # 10 x 8 MB, touched
+    del arrays
+    faults.append(resource.getrusage(resource.RUSAGE_SELF).ru_minflt - before)
+print(sum(faults[2:]))
+"""
+
+
+def test_freed_memory_is_reused_instead_of_faulted_in_again():
+    """An analysis step's pattern: many large temporaries, all freed at the end. By default glibc returns the
+    freed top of the heap beyond its trim threshold, so the next step faults part of it in again (measured
+    about 5,200 minor faults, 20 MB, a cycle); with reuse_freed_memory the pages stay and later cycles fault
+    none."""
+    import subprocess
+    import sys
+
+    def faults(mode):
+        return int(subprocess.run([sys.executable, "-c", CHURN, mode], check=True, capture_output=True,
+                                  text=True).stdout.split()[-1])
+
+    default, reused = faults("default"), faults("reuse")
+    assert default > 3 * 2_000  # three cycles of about 5,200 pages each
+    assert reused < 0.05 * default

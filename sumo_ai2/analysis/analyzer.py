@@ -23,7 +23,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from sumo_ai2.arrays import wrap_angle
-from sumo_ai2.memory import release_free_memory
+from sumo_ai2.memory import release_free_memory, reuse_freed_memory
 
 from sumo_ai2.analysis import observe
 from sumo_ai2.analysis.encounters import ClassicMonitor
@@ -83,6 +83,10 @@ class CriticalPairs:
         if len(self._best) > self.k:
             del self._best[min(self._best, key=lambda p: self._best[p][0])]
 
+    def scored(self) -> dict:
+        """``{pair: (score, snapshot)}`` of the pairs kept."""
+        return dict(self._best)
+
     def best_first(self):
         return [snap for _, snap in sorted(self._best.values(), key=lambda v: v[0], reverse=True)]
 
@@ -92,10 +96,19 @@ class Analyzer:
 
     Use: ``buffer(frame)`` after every simulation step (warm-up included), ``step(frame, leader, gap)`` after
     every step of the analysed window, ``finish()`` at the end (also after an interruption).
+
+    One time window of a longer analysis (``window = (lo, hi)``, :mod:`~sumo_ai2.run.windows`): the analysis
+    runs from the start of the analysed span, but up to ``lo`` only the classic monitor's encounters
+    (:meth:`classic_step`: they can begin long before an event and set its begin), from ``lo`` fully; what is
+    reported (hfttc rows, exposure, critical pairs, counters) is what a whole run reports for the steps in
+    ``[lo, hi)``, and the events are those opened then (:class:`~sumo_ai2.analysis.events.EventTracker`),
+    kept running past ``hi`` until they close (:attr:`claims_open`), with only the vehicles of those events as
+    hosts (a host's scene, plans and predictions do not depend on the other hosts).
     """
 
     def __init__(self, cfg, predictor, outputs, state: RunState, seed: int, grade_map, signals=None,
-                 routes=None, accel_limits=None) -> None:
+                 routes=None, accel_limits=None, window: tuple[float, float] | None = None) -> None:
+        reuse_freed_memory()  # each step's temporaries from reused heap pages, not fresh ones (sumo_ai2/memory.py)
         self.cfg, self.predictor, self.outputs, self.state = cfg, predictor, outputs, state
         self.grade_map = grade_map  # None: no network (a recording without one): flat road, no lane paths
         self.lane_paths = LanePaths(grade_map) if grade_map is not None else None
@@ -111,11 +124,14 @@ class Analyzer:
         self.monitor = ClassicMonitor(cfg.ssm_range_m, cfg.dz_max_m, cfg.ttc_threshold_s, cfg.drac_threshold_mps2,
                                       cfg.pet_threshold_s, cfg.merge_gap_s)
         self.tracker = EventTracker(cfg.merge_gap_s, cfg.p_conflict_level, cfg.ttc_threshold_s,
-                                    cfg.drac_threshold_mps2, cfg.pet_threshold_s, encounters=self.monitor)
+                                    cfg.drac_threshold_mps2, cfg.pet_threshold_s, encounters=self.monitor,
+                                    claim=window)
+        self.window = window
         self.critical = CriticalPairs(cfg.critical_pairs)
         self.every = max(1, int(round(cfg.interval_s / DT_S)))
         self.interval_s = self.every * DT_S
         self._previous: set[str] = set()
+        self._steps = 0  # analysis steps done (in a time window also those outside it)
         self.classes: set[str] = set()  # vehicle classes seen in the analysed window
         # (frame, yields) -> (held (N,), distance to the stop line (N,)): vehicles held by a red light or by a
         # right of way they must yield (yields: only where the network has junction foes), or None
@@ -134,25 +150,49 @@ class Analyzer:
         if self.traffic_lanes is not None:
             self.traffic_lanes.update(frame)
 
+    def _reports(self, t: float) -> bool:
+        """Whether the step at ``t`` is reported (always, but in a time window only inside it)."""
+        return self.window is None or self.window[0] - 1e-9 <= t < self.window[1] - 1e-9
+
+    @property
+    def claims_open(self) -> bool:
+        """Whether an event of this analysis (of its window) is still open."""
+        return self.tracker.claims_open()
+
+    def classic_step(self, frame, leader: np.ndarray, gap_m: np.ndarray) -> None:
+        """A step before a time window (class docstring): the encounters as :meth:`step` keeps them, no
+        observation, no output."""
+        ids = set(frame.ids)
+        self.monitor.step(frame, leader, gap_m)
+        if int(round(frame.time_s / DT_S)) % self.every:
+            return
+        gone = self._previous - ids
+        self.monitor.prune(frame.time_s, gone)
+        self._previous = ids
+
     def step(self, frame, leader: np.ndarray, gap_m: np.ndarray) -> None:
         """One step of the analysed window: classic measures, and on the interval grid the HF-TTC analysis."""
         t = frame.time_s
         ids = set(frame.ids)
-        self.state.vehicles.update(ids)
-        self.classes.update(frame.vclass)
-        self.outputs.write_frame(frame)
+        self.tracker.now_s = t
+        reports = self._reports(t)
+        if reports:
+            self.state.vehicles.update(ids)
+            self.classes.update(frame.vclass)
+            self.outputs.write_frame(frame)
         for obs in self.monitor.step(frame, leader, gap_m):
             self.tracker.observe(obs)
         if int(round(t / DT_S)) % self.every:
             return
-        self._analyse(frame)
+        self._analyse(frame, reports)
         gone = self._previous - ids
         for obs in self.monitor.ended(t, gone):  # measured PET of crossing encounters that ended
             self.tracker.observe(obs)
         self.state.conflicts += self.outputs.write_events(self.tracker.close_stale(t, gone))
         self.monitor.prune(t, gone)
         self._previous = ids
-        if self.state.analysis_steps % max(1, int(round(TRIM_EVERY_S / self.interval_s))) == 0:
+        self._steps += 1
+        if self._steps % max(1, int(round(TRIM_EVERY_S / self.interval_s))) == 0:
             release_free_memory()  # fragmentation, not a leak: without it RSS ratchets up over an hour
 
     def finish(self) -> None:
@@ -246,13 +286,16 @@ class Analyzer:
         return FramedLanes(ref_all, agents, np.asarray(batch.origin_xy, float),
                            np.asarray(batch.origin_heading_rad, float))
 
-    def _analyse(self, frame) -> None:
+    def _analyse(self, frame, reports: bool = True) -> None:
         cfg = self.cfg
-        self.state.analysis_steps += 1
+        self.state.analysis_steps += reports
         states, valid = self.history.window(frame.ids, HISTORY_STEPS)
         # A parked vehicle (lane '') is an obstacle, not a host: it stays an ambient vehicle of the others.
         eligible = (valid.sum(axis=1) >= MIN_HISTORY_STEPS) & (np.asarray(frame.lane_id, dtype=object) != "")
         hosts = self.selector(frame.ids, frame.edge_id, eligible)
+        if not reports:  # past a time window's end only its open events' pairs matter (each host's scene is its own)
+            keep = self.tracker.claimed_vehicles()
+            hosts = hosts[np.fromiter((frame.ids[h] in keep for h in hosts), bool, len(hosts))]
         if hosts.size == 0:
             return
         agents = nearest_on_level(frame.xyz_m, hosts, cfg.radius_m, cfg.dz_max_m, cfg.max_ambient,
@@ -272,8 +315,9 @@ class Analyzer:
             held, stop = np.where(agents >= 0, held_v[slot], False), stop_v[slot]
             by = getattr(self.signals, "held_by", None)  # set by each call (sim/signals.py)
             yielding = held & (by[slot] == "yield") if by is not None else np.zeros_like(held)
-            self.state.held_slots += int(held.sum() - yielding.sum())
-            self.state.yield_slots += int(yielding.sum())
+            if reports:
+                self.state.held_slots += int(held.sum() - yielding.sum())
+                self.state.yield_slots += int(yielding.sum())
         res = analyse(scenes, scenes.history[:, 0, :, HistoryField.SLOPE_RAD], self.predictor, cfg, grade=grade,
                       lane=lane, held=held, stop_m=stop, oncoming=self._oncoming(frame, agents),
                       accel_bounds=self.accel_limits(frame, hosts),
@@ -284,13 +328,15 @@ class Analyzer:
         for s, n in zip(*np.nonzero(scenes.batch.agent_mask[:, 1:])):
             if self.tracker.tracks(ids[scenes.agents[s, 0]], ids[scenes.agents[s, n + 1]]):
                 mask[s, n + 1] = True
-        for s, n in zip(*np.nonzero(flagged)):
+        for s, n in zip(*np.nonzero(flagged)) if reports else ():
             score = (float(res.p_threshold[s, :, n].max()), -float(res.ttc_s[s, n]))
             pair = tuple(sorted((frame.ids[scenes.agents[s, 0]], frame.ids[scenes.agents[s, n]])))
             if self.critical.would_keep(pair, score):
                 self.critical.push(pair, score, lambda s=s, n=n: observe.snapshot(res, scenes, frame, s, n))
         for obs in observe.observations(res, scenes, frame, mask, self.monitor.leader_of):
             self.tracker.observe(obs)
+        if not reports:
+            return
         self.outputs.write_distributions(frame.time_s, *observe.distribution_rows(
             res, scenes, frame, cfg.write_distributions == "all"))
         r_lat = 0.5 * (scenes.batch.size_m[:, :1, 1] + scenes.batch.size_m[..., 1]) + cfg.margin_lat_m

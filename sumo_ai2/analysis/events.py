@@ -147,6 +147,7 @@ class Thresholds:
 
 @dataclass
 class _Open:
+    opened_s: float  # the tracker's clock when the event was opened (a window's claim: see EventTracker)
     begin_s: float
     last_s: float
     worst: PairObservation
@@ -235,14 +236,21 @@ class EventTracker:
     An event ends when its pair has not been observed, nor been in range of the ``encounters`` monitor (a
     :class:`~sumo_ai2.analysis.encounters.ClassicMonitor`, or None: observations only), for more than
     ``merge_gap_s``, or when one of its vehicles left. Events flagged by neither definition are dropped.
+
+    Time windows (a sharded analysis, :mod:`~sumo_ai2.run.windows`): with ``claim = (lo, hi)`` only the events
+    *opened* while the clock ``now_s`` (the current frame's time, set by the analyzer) was in ``[lo, hi)`` are
+    returned; :meth:`claims_open` says whether such an event is still open (the window then runs on).
     """
 
     def __init__(self, merge_gap_s: float, p_level: float = 0.5, ttc_threshold_s: float = 3.0,
-                 drac_threshold_mps2: float = 3.0, pet_threshold_s: float = 2.0, encounters=None):
+                 drac_threshold_mps2: float = 3.0, pet_threshold_s: float = 2.0, encounters=None,
+                 claim: tuple[float, float] | None = None):
         self.merge_gap_s = float(merge_gap_s)
         self.thresholds = Thresholds(float(p_level), float(ttc_threshold_s), float(drac_threshold_mps2),
                                      float(pet_threshold_s))
         self.encounters = encounters
+        self.claim = claim
+        self.now_s = -math.inf
         self._open: dict[tuple[str, str], _Open] = {}
 
     def __len__(self) -> int:
@@ -252,7 +260,7 @@ class EventTracker:
         key = (o.host, o.ambient) if o.host < o.ambient else (o.ambient, o.host)
         ev = self._open.get(key)
         if ev is None:
-            ev = self._open[key] = _Open(o.time_s, o.time_s, o, o, o)
+            ev = self._open[key] = _Open(self.now_s, o.time_s, o.time_s, o, o, o)
         ev.add(o, self.thresholds)
 
     def tracks(self, a: str, b: str) -> bool:
@@ -262,11 +270,22 @@ class EventTracker:
     def _span(self, key) -> tuple[float, float] | None:
         return None if self.encounters is None else self.encounters.span(*key)
 
+    def _claims(self, ev: _Open) -> bool:
+        return self.claim is None or self.claim[0] <= ev.opened_s < self.claim[1]
+
+    def claims_open(self) -> bool:
+        """Whether an event this tracker claims (class docstring) is still open."""
+        return any(self._claims(ev) for ev in self._open.values())
+
+    def claimed_vehicles(self) -> set[str]:
+        """The vehicles of the open events this tracker claims."""
+        return {v for key, ev in self._open.items() if self._claims(ev) for v in key}
+
     def _done(self, keys) -> list[ConflictEvent]:
         out = []
         for k in sorted(keys):
             ev = self._open.pop(k)
-            if ev.hf_flagged or ev.classic_flagged:
+            if (ev.hf_flagged or ev.classic_flagged) and self._claims(ev):
                 out.append(ev.event(self._span(k)))
         return out
 

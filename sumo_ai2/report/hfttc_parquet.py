@@ -132,6 +132,11 @@ class HfttcParquetWriter:
         elif len(self._buffer) >= MERGE_BATCHES:  # one contiguous batch instead of many small ones
             self._buffer = pa.Table.from_batches(self._buffer).combine_chunks().to_batches()
 
+    def write_table(self, table: pa.Table) -> None:
+        """Append the rows of another hfttc.parquet (e.g. a time window's, read with pyarrow)."""
+        for batch in table.cast(HFTTC_SCHEMA).to_batches():
+            self.write_batch(batch)
+
     def flush(self) -> None:
         """Write the buffered rows as one row group."""
         if self._buffer and self._writer is not None:

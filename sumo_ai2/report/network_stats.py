@@ -60,13 +60,26 @@ class NetworkStatsConfig:
 _SUMS = ("vehicle_seconds", "tet_s", "tit_s2", "expected_tet_s")
 
 
-class NetworkStats:
-    """Streaming accumulator of :mod:`network.parquet <sumo_ai2.report.network_stats>` rows."""
+def _zero_sums() -> np.ndarray:  # module functions, not lambdas: an accumulator pickles (a window's, to merge)
+    return np.zeros(len(_SUMS))
 
-    def __init__(self, config: NetworkStatsConfig = NetworkStatsConfig()):
+
+def _counts() -> defaultdict:
+    return defaultdict(int)
+
+
+class NetworkStats:
+    """Streaming accumulator of :mod:`network.parquet <sumo_ai2.report.network_stats>` rows.
+
+    ``keep_open``: keep every bin's vehicle ids (no bin is closed), so that accumulators of parts of a run (its
+    time windows) can be merged exactly (:meth:`merge`: a bin cut by a window's edge counts each vehicle once).
+    """
+
+    def __init__(self, config: NetworkStatsConfig = NetworkStatsConfig(), keep_open: bool = False):
         self.config = config
-        self._sums: dict[tuple[str, str, int], np.ndarray] = defaultdict(lambda: np.zeros(len(_SUMS)))
-        self._conflicts: dict[tuple[str, str, int], dict[str, int]] = defaultdict(lambda: defaultdict(int))
+        self.keep_open = keep_open
+        self._sums: dict[tuple[str, str, int], np.ndarray] = defaultdict(_zero_sums)
+        self._conflicts: dict[tuple[str, str, int], dict[str, int]] = defaultdict(_counts)
         self._open: dict[tuple[str, str, int], set[str]] = defaultdict(set)
         self._open_bin: dict[int, set[str]] = defaultdict(set)
         self._vehicles: dict[tuple[str, str, int], int] = {}
@@ -105,7 +118,8 @@ class NetworkStats:
         if b < self._current_bin:
             raise ValueError(f"time {time_s} s falls in bin {b}, which is already closed")
         if b > self._current_bin:
-            self._close_bins_before(b)
+            if not self.keep_open:
+                self._close_bins_before(b)
             self._current_bin = b
         ids = np.asarray(vehicle_ids, dtype=object)
         lanes = np.asarray(lane, dtype=object)
@@ -133,6 +147,19 @@ class NetworkStats:
             self._sums[key] += sums[k]
             self._open[key].update(splits[k])
         self._open_bin[b].update(ids)
+
+    def merge(self, other: NetworkStats) -> None:
+        """Add the exposure of ``other``, an accumulator of another part of the same run made with
+        ``keep_open`` (its conflicts are not taken: count the merged events with :meth:`add_conflicts`)."""
+        if not other.keep_open or other._vehicles or other.config != self.config:
+            raise ValueError("merge needs an accumulator with the same bins made with keep_open=True")
+        for key, sums in other._sums.items():
+            self._sums[key] += sums
+        for key, ids in other._open.items():
+            self._open[key].update(ids)
+        for b, ids in other._open_bin.items():
+            self._open_bin[b].update(ids)
+        self._current_bin = max(self._current_bin, other._current_bin)
 
     def add_conflicts(self, events: Iterable[ConflictEvent]) -> None:
         """Count conflict events in the (edge, lane, bin) of their minimum TTC (of ``begin_s`` if undefined)."""

@@ -15,7 +15,6 @@ route beyond the file (its lanes ahead end where the recording does).
 from __future__ import annotations
 
 import dataclasses
-import sys
 import time
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
@@ -50,6 +49,7 @@ class Recording:
         first_s, last_s: its first and last time [s].
         routes: ``(ids, current edges) -> recorded edges ahead``.
         missing: what the file cannot give (said in summary.json and the report).
+        scan: an fcd-output's :func:`~sumo_ai2.sim.fcd.scan_fcd` (None for other kinds).
     """
 
     path: Path
@@ -61,11 +61,13 @@ class Recording:
     last_s: float
     routes: Callable | None
     missing: list[str] = field(default_factory=list)
+    scan: object = None  # an fcd-output's scan (sim/fcd.py), handed to time windows' tasks
 
 
-def open_fcd(path: Path, sumocfg: Path | None, network: Path | None, types: list[Path]) -> Recording:
+def open_fcd(path: Path, sumocfg: Path | None, network: Path | None, types: list[Path], scan=None) -> Recording:
     """An fcd-output with its network (``network``, or the ``sumocfg``'s net-file) and vehicle sizes from the
-    vTypes of ``types`` and the ``sumocfg``'s route and additional files."""
+    vTypes of ``types`` and the ``sumocfg``'s route and additional files. ``scan``: the file's
+    :func:`~sumo_ai2.sim.fcd.scan_fcd`, when it was made already (a time window's task)."""
     if not path.is_file():
         raise UserError(f"{path}: trajectory file not found")
     files = list(types)
@@ -79,7 +81,7 @@ def open_fcd(path: Path, sumocfg: Path | None, network: Path | None, types: list
         raise UserError(f"{path}: an fcd-output needs its network: give --network NET.net.xml, --sumocfg CFG or "
                         "--scenario NAME")
     sizes = vtype_sizes(files)
-    scan = scan_fcd(path, step_s=DT_S)  # times and steps checked before any output is written
+    scan = scan or scan_fcd(path, step_s=DT_S)  # times and steps checked before any output is written
     if scan.steps == 0:
         raise UserError(f"{path}: no <timestep> element: not an fcd-output file")
     missing = ["traffic-light states (no vehicle is held at a red light)",
@@ -96,7 +98,7 @@ def open_fcd(path: Path, sumocfg: Path | None, network: Path | None, types: list
         routes = RecordedRoutes(scan.routes, scan.last_ids, grade_map.net)
     return Recording(path=path, kind="fcd", frames=lambda: read_fcd_frames(path, sizes, step_s=DT_S),
                      net_file=Path(network), grade_map=grade_map, first_s=scan.first_s, last_s=scan.last_s,
-                     routes=routes, missing=missing)
+                     routes=routes, missing=missing, scan=scan)
 
 
 NO_NETWORK = ["a road network (flat road, no lanes ahead: behaviours keep their heading; no edge map; the "
@@ -141,15 +143,12 @@ def open_table(path: Path, kind: str) -> Recording:
                      missing=missing)
 
 
-def analyze_recording(rec: Recording, scenario: Scenario, out_dir: Path, predictor, begin_s: float, end_s: float,
-                      progress=None) -> tuple[RunState, RunOutputs]:
-    """Analyse the frames of ``rec`` with times in ``[begin_s, end_s)`` into ``out_dir`` (module docstring);
-    earlier frames fill the histories. Ctrl-C stops cleanly after the current frame, as in a live run."""
+def prepare(rec: Recording, scenario: Scenario, outputs, predictor, state: RunState, begin_s: float, end_s: float,
+            window: tuple[float, float] | None = None):
+    """The analyzer of ``rec`` writing into ``outputs``, and its leader search: ``(analyzer, leaders, domain)``
+    (``window``: one time window of the analysis, :class:`~sumo_ai2.analysis.analyzer.Analyzer`)."""
     cfg = scenario.analysis
-    state = RunState()
-    wall0 = time.perf_counter()
     grade_map = rec.grade_map
-    outputs = RunOutputs(out_dir, scenario, cfg)
     outputs.extra["source"] = {"kind": rec.kind, "file": str(rec.path),
                                "network": None if rec.net_file is None else str(rec.net_file),
                                "begin_s": begin_s, "end_s": end_s, "missing": rec.missing}
@@ -161,16 +160,28 @@ def analyze_recording(rec: Recording, scenario: Scenario, out_dir: Path, predict
     else:  # the road type is unknown: the model is used as asked (said in source.missing)
         domain = {"inside": True, "reasons": [], "network": {}, "predictor": "model", "checked": False}
     outputs.extra["domain"] = domain
-    analyzer = Analyzer(cfg, predictor, outputs, state, scenario.seed, grade_map, signals=None, routes=rec.routes)
+    analyzer = Analyzer(cfg, predictor, outputs, state, scenario.seed, grade_map, signals=None, routes=rec.routes,
+                        window=window)
     if grade_map is None:  # along the road directions the analyzer learns from the traffic
         leaders = HeadingLeaders(search_m=search_m, direction=analyzer.traffic_lanes.direction)
-    error: BaseException | None = None
+    return analyzer, leaders, domain
+
+
+def replay(rec: Recording, analyzer: Analyzer, leaders, outputs, state: RunState, begin_s: float, end_s: float,
+           progress=None) -> BaseException | None:
+    """Feed the frames of ``rec`` to ``analyzer``: before ``begin_s`` the histories only, then the analysis (in
+    a time window: the encounters only up to its start, and on past its end until its events have closed).
+    Returns the failure that stopped it (None: none, or Ctrl-C, said in ``state.interrupted``); bad input found
+    before any output is raised."""
+    grade_map = rec.grade_map
+    lo, hi = analyzer.window if analyzer.window is not None else (begin_s, np.inf)
     checked = False
     with StopRequest() as stop:
         try:
             for frame in rec.frames():
                 stop.check()
-                if frame.time_s >= end_s - 1e-9:
+                t = frame.time_s
+                if t >= end_s - 1e-9 or (t >= hi - 1e-9 and not analyzer.claims_open):
                     break
                 if grade_map is not None:
                     rec.routes.observe(frame.ids, frame.edge_id)  # every vehicle's place on its route
@@ -181,21 +192,34 @@ def analyze_recording(rec: Recording, scenario: Scenario, out_dir: Path, predict
                     outputs.open(state)
                     checked = True
                 analyzer.buffer(frame)
-                state.simulated_s = frame.time_s
+                state.simulated_s = t
                 if progress is not None:
-                    progress(frame.time_s)
-                if frame.time_s >= begin_s - 1e-9:
+                    progress(t)
+                if t >= lo - 1e-9:
                     analyzer.step(frame, *leaders(frame))
+                elif t >= begin_s - 1e-9:
+                    analyzer.classic_step(frame, *leaders(frame))
         except KeyboardInterrupt:
             state.interrupted = "interrupted by the user"
         except BaseException as exc:  # bad input found before any output (no folder is left) or a failure
             if not checked:
                 raise
-
             state.interrupted = f"failed: {type(exc).__name__}: {exc}"
-            error = exc
+            return exc
     if not checked:
         raise UserError(f"{rec.path}: no vehicle before {end_s:g} s: nothing to analyse")
+    return None
+
+
+def analyze_recording(rec: Recording, scenario: Scenario, out_dir: Path, predictor, begin_s: float, end_s: float,
+                      progress=None) -> tuple[RunState, RunOutputs]:
+    """Analyse the frames of ``rec`` with times in ``[begin_s, end_s)`` into ``out_dir`` (module docstring);
+    earlier frames fill the histories. Ctrl-C stops cleanly after the current frame, as in a live run."""
+    state = RunState()
+    wall0 = time.perf_counter()
+    outputs = RunOutputs(out_dir, scenario, scenario.analysis)
+    analyzer, leaders, domain = prepare(rec, scenario, outputs, predictor, state, begin_s, end_s)
+    error = replay(rec, analyzer, leaders, outputs, state, begin_s, end_s, progress)
     wrap_up(analyzer, domain, outputs, state)
     outputs.close(state, time.perf_counter() - wall0, analyzer.critical.best_first(),
                   complete=state.interrupted is None)
@@ -210,4 +234,5 @@ def recording_scenario(base: Scenario, rec: Recording, begin_s: float, end_s: fl
                                auto_warmup=False, sumocfg=rec.path)
 
 
-__all__ = ["Recording", "analyze_recording", "open_fcd", "open_table", "open_trj", "recording_scenario"]
+__all__ = ["Recording", "analyze_recording", "open_fcd", "open_table", "open_trj", "prepare", "recording_scenario",
+           "replay"]

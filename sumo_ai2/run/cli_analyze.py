@@ -37,6 +37,14 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--trj", action="store_true", help="also write trajectories.trj for FHWA's SSAM")
     p.add_argument("--overwrite", action="store_true",
                    help="replace a non-empty --out folder once the new analysis has finished")
+    p.add_argument("--windows", type=int, default=1, metavar="N",
+                   help="cut the analysed span into N time windows analysed in parallel on Dask workers and merged "
+                        "into one run folder (the same results as one window; default 1: no Dask)")
+    p.add_argument("--workers", type=int, default=None, metavar="W",
+                   help="with --windows: local worker processes (default: one per window, at most the cores)")
+    p.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                   help="with --windows: a running Dask scheduler (its workers need the file and the network at "
+                        "the same paths) instead of a local cluster")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
 
 
@@ -70,10 +78,15 @@ def run(args: argparse.Namespace) -> int:
         raise UserError(f"{args.trajectories}: an fcd-output needs its network: give --network NET.net.xml, "
                         "--sumocfg CFG or --scenario NAME")
     sumocfg = args.sumocfg if args.sumocfg is not None else (base.sumocfg if args.network is None else None)
+    sharded = args.windows != 1 or args.scheduler is not None or args.workers is not None
+    if sharded and (args.windows < 1 or (args.workers is not None and args.workers < 1)):
+        raise UserError(f"--windows {args.windows} / --workers {args.workers}: expected positive numbers")
+    if sharded and base.analysis.write_trj:
+        raise UserError(f"{args.trajectories}: --trj (write_trj) is not merged over --windows; write the file's "
+                        "SSAM trajectories with `sumo-ai2 export-trj` instead")
 
     from tqdm import tqdm
 
-    from sumo_ai2.analysis.step import DT_S
     from sumo_ai2.predict.api import Predictor
     from sumo_ai2.report.run_dir import run_dir
     from sumo_ai2.run.analyze import analyze_recording, open_fcd, open_table, open_trj, recording_scenario
@@ -90,6 +103,8 @@ def run(args: argparse.Namespace) -> int:
         raise UserError(f"--begin {begin:g} / --end {end:g}: nothing to analyse (the file spans "
                         f"{rec.first_s:g}-{rec.last_s:g} s)")
     scenario = recording_scenario(base, rec, begin, end)
+    if sharded:
+        return _run_windows(args, kind, sumocfg, rec, scenario, begin, end)
     predictor = Predictor.load(scenario.analysis.checkpoint, num_threads=scenario.analysis.num_threads,
                                device=scenario.analysis.device)
     with run_dir(args.out, prefix=scenario.name, overwrite=args.overwrite) as work:
@@ -103,10 +118,36 @@ def run(args: argparse.Namespace) -> int:
             state, _ = analyze_recording(rec, scenario, work, predictor, begin, end, progress)
         finally:
             bar.close()
+    return _done(args, rec, state, work, begin, end)
+
+
+def _done(args, rec, state, work, begin: float, end: float) -> int:
+    from sumo_ai2.analysis.step import DT_S
+
     out = args.out if args.out is not None else work
     status = "complete" if state.interrupted is None else f"INCOMPLETE ({state.interrupted})"
-    print(f"{args.trajectories}: {begin:g}-{min(end, rec.last_s + DT_S):g} s analysed, {len(state.vehicles)} "
-          f"vehicles, {state.analysis_steps} analysis steps, {state.conflicts} conflicts; {status}")
+    print(f"{args.trajectories}: {begin:g}-{min(end, rec.last_s + DT_S, state.simulated_s + DT_S):g} s analysed, "
+          f"{len(state.vehicles)} vehicles, {state.analysis_steps} analysis steps, {state.conflicts} conflicts; "
+          f"{status}")
     print(f"report: {out / 'report.html'}")
     return 0 if state.interrupted is None else 130
+
+
+def _run_windows(args, kind: str, sumocfg, rec, scenario, begin: float, end: float) -> int:
+    """``--windows``: the span cut into time windows on Dask workers (sumo_ai2/run/windows.py)."""
+    from sumo_ai2.report.run_dir import run_dir
+    from sumo_ai2.run.windows import Source, analyze_windows
+
+    source = Source(args.trajectories.resolve(), kind, sumocfg.resolve() if sumocfg is not None else None,
+                    args.network.resolve() if args.network is not None else None,
+                    tuple(t.resolve() for t in args.types), rec.scan)
+
+    def on_done(finished: int, total: int) -> None:
+        if not args.no_progress:
+            print(f"windows: {finished}/{total} analysed", file=sys.stderr, flush=True)
+
+    with run_dir(args.out, prefix=scenario.name, overwrite=args.overwrite) as work:
+        state, _ = analyze_windows(source, rec, scenario, work, begin, end, args.windows, args.workers,
+                                   args.scheduler, on_done)
+    return _done(args, rec, state, work, begin, end)
 

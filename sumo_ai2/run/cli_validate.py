@@ -6,8 +6,6 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-import numpy as np
-
 from sumo_ai2.errors import UserError
 from sumo_ai2.jsonio import write_json
 

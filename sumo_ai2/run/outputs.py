@@ -26,6 +26,12 @@ from sumo_ai2.report.tables import write_conflicts, write_parquet
 from sumo_ai2.sim.lanes import lane_shapes
 
 
+def network_stats(cfg, keep_open: bool = False) -> NetworkStats:
+    """The run's network.parquet accumulator (``keep_open``: for a time window, to be merged)."""
+    return NetworkStats(NetworkStatsConfig(bin_s=cfg.time_bin_s, ttc_star_s=cfg.ttc_threshold_s,
+                                           severity_ttc_s=tuple(cfg.severity_s)), keep_open=keep_open)
+
+
 class RunOutputs:
     """All output files of a run in ``out_dir``."""
 
@@ -35,8 +41,7 @@ class RunOutputs:
         self.cfg = cfg
         self.ssm = SsmXmlWriter(self.dir / ("ssm.xml.gz" if cfg.gzip_ssm else "ssm.xml"))
         self.hfttc = HfttcParquetWriter(self.dir / "hfttc.parquet")
-        self.network = NetworkStats(NetworkStatsConfig(bin_s=cfg.time_bin_s, ttc_star_s=cfg.ttc_threshold_s,
-                                                       severity_ttc_s=tuple(cfg.severity_s)))
+        self.network = network_stats(cfg)
         self.trj: TrjWriter | None = None
         self.events: list = []
         self.extra: dict = {}

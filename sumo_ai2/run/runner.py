@@ -33,7 +33,7 @@ from sumo_ai2.sim.vtype_limits import VTypeLimits
 from sumo_ai2.sim.state import FramePuller
 from sumo_ai2.sim.sumocfg import read_sumocfg
 
-__all__ = ["RunState", "run_scenario", "warmup_done", "wrap_up", "domain_check"]
+__all__ = ["RunState", "run_scenario", "summarise", "warmup_done", "wrap_up", "domain_check"]
 
 WARMUP_MIN_S, WARMUP_MAX_S, WARMUP_GROWTH = 60.0, 900.0, 0.02
 
@@ -129,10 +129,16 @@ def wrap_up(analyzer: Analyzer | None, domain: dict | None, outputs: RunOutputs,
     if analyzer is None:
         return
     analyzer.finish()
-    late = domain_verdict(checkpoint_domain(resolve(analyzer.cfg.checkpoint)), domain["network"], analyzer.classes)
+    summarise(analyzer.cfg, analyzer.classes, domain, outputs, state)
+
+
+def summarise(cfg, classes: set[str], domain: dict, outputs: RunOutputs, state: RunState) -> None:
+    """What :func:`wrap_up` adds to the summary: the domain verdict with the vehicle classes seen, the vehicles
+    held at signals and yield lines, persons."""
+    late = domain_verdict(checkpoint_domain(resolve(cfg.checkpoint)), domain["network"], classes)
     domain["reasons"] = list(dict.fromkeys(domain["reasons"] + late["reasons"]))
     domain["inside"] = domain["inside"] and late["inside"]
-    domain["vehicle_classes"] = sorted(analyzer.classes)
+    domain["vehicle_classes"] = sorted(classes)
     outputs.extra["held_at_signals"] = state.held_slots  # scene slots planned to stop at a red light
     outputs.extra["held_to_yield"] = state.yield_slots  # ... at a line where they must yield (sim/signals.py)
     if state.persons_max:

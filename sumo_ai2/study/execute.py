@@ -24,7 +24,6 @@ from __future__ import annotations
 
 import contextlib
 import dataclasses
-import logging
 import os
 import signal
 import subprocess
@@ -33,6 +32,7 @@ import time
 from collections.abc import Callable
 from pathlib import Path
 
+from sumo_ai2.cluster import dask_client
 from sumo_ai2.jsonio import write_json
 from sumo_ai2.errors import UserError
 from sumo_ai2.interrupt import PARENT_PID_ENV
@@ -178,40 +178,6 @@ def _write_plan(study: Study, out_dir: Path) -> None:
     write_json(out_dir / "plan.json", plan)
 
 
-@contextlib.contextmanager
-def _client(workers: int, scheduler: str | None):
-    """A Dask client of a running scheduler, or of a local cluster whose workers ignore SIGINT.
-
-    The workers of a local cluster share the terminal's process group; with SIGINT ignored while they start
-    (Python then installs no KeyboardInterrupt handler in them) a Ctrl-C reaches only this process, which
-    cancels the tasks and shuts the workers down, and each run then gets its one SIGINT from its worker's end.
-    """
-    from distributed import Client, LocalCluster
-
-    if scheduler is not None:
-        # as for a local cluster: the client's own logging is silenced (a lost scheduler makes it log reconnect
-        # tracebacks); failures reach the study through the tasks' results and the connection's state
-        for name in [n for n in logging.root.manager.loggerDict if n.startswith("distributed")] + ["distributed"]:
-            logging.getLogger(name).setLevel(logging.CRITICAL)
-        try:
-            client = Client(scheduler, timeout="20s")
-        except (OSError, TimeoutError) as exc:
-            raise UserError(f"--scheduler {scheduler}: cannot connect ({exc})") from None
-        with client:
-            yield client
-        return
-    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
-    try:
-        # CRITICAL: on a Ctrl-C shutdown a worker's heartbeat can still log a "Stream is closed" traceback at
-        # ERROR level once the scheduler is gone; task failures reach the study through their results instead.
-        cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None,
-                               silence_logs=logging.CRITICAL)
-    finally:
-        signal.signal(signal.SIGINT, previous)
-    with cluster, Client(cluster) as client:
-        yield client
-
-
 def _stop_running(client, futures: dict, runs_dir: Path) -> None:
     """Cancel the runs not started, SIGINT the running ones once, and wait for them to close their files.
 
@@ -274,7 +240,7 @@ def run_study(study: Study, out_dir: Path, *, workers: int | None = None, schedu
     outcome = StudyOutcome(earlier=len(study.runs) - len(todo))
     ship = storage == "return"
     if todo:
-        with _client(workers or study.workers, scheduler) as client:
+        with dask_client(workers or study.workers, scheduler) as client:
             if storage == "shared" and scheduler is not None:
                 _check_shared(client, runs_dir)
             futures = {client.submit(run_once, study.scenario, r.overrides, str(runs_dir / r.run_id), timeout_s,

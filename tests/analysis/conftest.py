@@ -34,6 +34,17 @@ def incident_run(tmp_path_factory):
     return out
 
 
+@pytest.fixture(scope="session")
+def offline(incident_run, incident_settings, tmp_path_factory):
+    """`sumo-ai2 analyze` of the shared incident run's fcd-output from its warm-up's end, in one piece."""
+    settings, warmup_s = incident_settings
+    out = tmp_path_factory.mktemp("offline") / "run"
+    rc = main(["analyze", str(incident_run / "fcd.xml.gz"), "--scenario", "incident", "--begin", str(warmup_s),
+               "--out", str(out), "--no-progress", *settings])
+    assert rc == 0
+    return out
+
+
 ALL_ARMS = ("wc", "ce", "sc", "cn", "ec", "cw", "nc", "cs")
 
 

@@ -17,16 +17,6 @@ FIXTURES = repo_root() / "tests" / "fixtures"
 FT_M = 0.3048
 
 
-@pytest.fixture(scope="module")
-def offline(incident_run, incident_settings, tmp_path_factory):
-    settings, warmup_s = incident_settings
-    out = tmp_path_factory.mktemp("offline") / "run"
-    rc = main(["analyze", str(incident_run / "fcd.xml.gz"), "--scenario", "incident", "--begin", str(warmup_s),
-               "--out", str(out), "--no-progress", *settings])
-    assert rc == 0
-    return out
-
-
 def test_offline_analysis_finds_the_live_runs_conflicts(incident_run, offline):
     """Same pairs, criteria, types, spans and extremes as the live run of the same seed: the fcd-output holds
     the live frames to 6 decimals, leaders are found again from lane positions (sim/frame_leaders.py)."""
