@@ -19,12 +19,11 @@ from sumo_ai2.errors import UserError
 COMMANDS: dict[str, str] = {
     "run": "sumo_ai2.run.cli_run",
     "analyze": "sumo_ai2.run.cli_analyze",
-    "train": "sumo_ai2.predict.cli_train",
+    "train": "sumo_ai2.run.cli_train",
     "evaluate": "sumo_ai2.predict.cli_evaluate",
     "host-plans": "sumo_ai2.analysis.cli_host_plans",
     "validate": "sumo_ai2.run.cli_validate",
     "tables": "sumo_ai2.predict.cli_tables",
-    "gaps": "sumo_ai2.predict.cli_gaps",
     "build-network": "sumo_ai2.sim.cli_network",
     "calibrate": "sumo_ai2.sim.cli_calibrate",
     "record": "sumo_ai2.sim.cli_record",

@@ -11,9 +11,7 @@ ROOT = Path(sumo_ai2.__file__).parent
 ORDER = ("base", "dynamics", "safety", "records", "data", "sim", "predict", "analysis", "report", "run", "study",
          "cli")
 #: Known back-arrows, each with its reason; the list may only shrink.
-ALLOWED = {
-    ("predict/train.py", "sim"),  # training records SUMO data when it is missing (issue 20: move to a sim command)
-}
+ALLOWED: set[tuple[str, str]] = set()
 
 
 def _room(parts) -> str:

@@ -26,7 +26,7 @@ from sumo_ai2.predict.model import HGT, HGTConfig, Interaction
 
 FORMAT = "sumo_ai2.hgt/1"
 SHIPPED_DIR = Path(__file__).resolve().parent.parent / "checkpoints"
-SHIPPED = ("highway", "ngsim", "ngsim-gnn", "ngsim-deterministic", "ngsim-kinematic")
+SHIPPED = ("highway", "ngsim")
 
 
 class HostPlan(str, enum.Enum):
@@ -91,8 +91,8 @@ def model_config_from_dict(d: dict, where: str = "model") -> HGTConfig:
 
 
 def resolve(name_or_path: str | os.PathLike) -> Path:
-    """A shipped checkpoint name (``highway``, ``ngsim``, the NGSIM ablations ``ngsim-gnn``,
-    ``ngsim-deterministic``, ``ngsim-kinematic``) or a file path -> the file."""
+    """A shipped checkpoint name (``highway``, ``ngsim``) or a file path -> the file (the NGSIM ablations of the
+    paper's table are research files: ``research/checkpoints/``)."""
     if str(name_or_path) in SHIPPED:
         path = SHIPPED_DIR / f"{name_or_path}.pt"
         if not path.exists():

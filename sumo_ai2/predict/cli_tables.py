@@ -11,21 +11,13 @@ HGT-Deterministic and HGT-Kinematic checkpoints, each with its default host plan
 knows the plan it will drive; on counterfactual branches that is the braking the history cannot show), while
 HGT-Kinematic keeps its constant-velocity plan.
 
-Host-plan response (:mod:`sumo_ai2.predict.plan_response`): how far each model moves the host's followers when
-its host plan brakes instead of keeping speed, i.e. whether the conditioning on the host plan is used. On a
-counterfactual-branch table (``sumo-ai2 record --branches``) also the branch response: the followers' true
-reaction to the host's braking against the predicted one.
-
 Seeds: every model option may be repeated (``--checkpoint A --checkpoint B --kinematic C --kinematic D``, e.g. the
 same recipe trained with ``--set train.seed=0,1,2``). A column is then the mean over its checkpoints of each
 RMSE, a "seed spread" table lists every checkpoint's RMSE at 50 frames, and the JSON keeps each checkpoint's
-metrics under ``"checkpoints"``. The seed-to-seed spread on our data is 0.01-0.05 m at 50 frames, as large as some
-ablation gaps, so comparisons between single checkpoints can mislead: with two or more full-HGT checkpoints a
-table after the seed spread (JSON ``"seed_gaps"``, null where a side has one seed) gives each ablation's gap to
-the full HGT at 50 frames (most probable RMSE, best-of-M RMSE, brier-minFDE) with a Welch 95 % interval over
-seeds and the non-inferiority verdict against ``--margin`` (:mod:`sumo_ai2.predict.seed_gap`; ``--looks K``
-widens the interval to the last of K O'Brien-Fleming looks when seeds were added after an earlier verdict;
-``sumo-ai2 gaps`` re-judges a saved ``--out`` file). The host-behaviour table uses the first ``--checkpoint``.
+metrics under ``"checkpoints"``. The seed-to-seed spread on our data is 0.01-0.05 m at 50 frames, as large as
+some ablation gaps, so comparisons between single checkpoints can mislead; the seed-gap verdicts over such a
+file and the host-plan response probes are research tools (``research/`` in the repository, not installed).
+The host-behaviour table uses the first ``--checkpoint``.
 """
 
 from __future__ import annotations
@@ -37,7 +29,6 @@ import numpy as np
 from sumo_ai2.markdown import markdown_table
 from sumo_ai2.jsonio import write_json
 from sumo_ai2.predict.cli_evaluate import add_data_arguments, load_scene_set
-from sumo_ai2.predict.seed_gap import MARGIN_M, gap_table
 
 HELP = "print the host-behaviour and ablation tables (Markdown) for trained checkpoints"
 
@@ -57,35 +48,11 @@ def add_arguments(parser) -> None:
                         help="ablation table: condition the bicycle-plan checkpoints on the host's true future (the "
                              "plan an ego vehicle knows; HGT-Kinematic keeps its constant-velocity plan) instead of "
                              "the Average behaviour's RK4 plan; the behaviour table gains a 'Known plan' row")
-    add_margin_argument(parser)
     parser.add_argument("--out", help="also write the numbers as JSON to this file")
 
 
-def add_margin_argument(parser) -> None:
-    """``--margin`` and ``--looks``, shared with ``sumo-ai2 gaps``."""
-    parser.add_argument("--margin", type=float, default=MARGIN_M, metavar="M",
-                        help="non-inferiority margin [m]: the full HGT is at least as good as an ablation when the "
-                             f"upper end of the 95 %% interval of their gap is below M (default {MARGIN_M})")
-    parser.add_argument("--looks", type=int, default=1, metavar="K",
-                        help="judge the seeds as the last of K equally spaced looks at accumulating seeds (seeds "
-                             "added after an earlier verdict): the interval widens to the O'Brien-Fleming final "
-                             "boundary, 95.2 %% for K = 2 (default 1: a plain 95 %% interval)")
-
-
-def check_judging(args) -> None:
-    """One-line UserError for a non-finite ``--margin`` or a ``--looks`` below 1."""
-    import math
-
-    from sumo_ai2.errors import UserError
-
-    if not math.isfinite(args.margin):
-        raise UserError(f"--margin {args.margin}: expected a finite number of metres")
-    if args.looks < 1:
-        raise UserError(f"--looks {args.looks}: expected a whole number of looks >= 1")
-
-
 def scored_on(args) -> dict:
-    """What a table was scored on (``"scored_on"`` in its JSON; ``gaps --pool`` checks that files agree)."""
+    """What a table was scored on (``"scored_on"`` in its JSON: files to pool must agree on it)."""
     return {"data": args.data, "frames": args.frames, "stride": args.stride, "radius": args.radius,
             "max_agents": args.max_agents, "known_plan": args.known_plan}
 
@@ -125,8 +92,7 @@ def _behaviour_tables(hgt, sset, fut, doc: dict, known_plan: bool = False) -> li
     return out
 
 
-def _ablation_tables(models: dict, names: dict, sset, fut, doc: dict, known_plan: bool = False,
-                     margin_m: float = MARGIN_M, looks: int = 1) -> list[str]:
+def _ablation_tables(models: dict, names: dict, sset, fut, doc: dict, known_plan: bool = False) -> list[str]:
     """RMSE by horizon per column (mean over its checkpoints) and, with several, the seed spread."""
     from sumo_ai2.predict.evaluate import model_forecasts
     from sumo_ai2.predict.metrics import HORIZONS, forecast_metrics
@@ -148,62 +114,28 @@ def _ablation_tables(models: dict, names: dict, sset, fut, doc: dict, known_plan
         out += ["Seed spread: RMSE (m) at 50 frames of every checkpoint", "",
                 markdown_table(["Model", "Checkpoint", "Most probable", "Best-of-M"], rows), ""]
         doc["checkpoints"] = {label: dict(zip(map(str, names[label]), per[label])) for label in models}
-        gaps, lines = gap_table(per, margin_m, looks)  # nothing unless the full HGT has two or more checkpoints
-        if lines:
-            doc["seed_gaps"] = gaps
-        out += lines
     return out
 
 
-def _response_table(models: dict, sset, doc: dict) -> list[str]:
-    """The host-plan response of every column (mean over its checkpoints)."""
-    from sumo_ai2.predict.plan_response import plan_response
+def load_models(args) -> tuple[dict, dict]:
+    """``(names, models)``: every column's checkpoint names and loaded predictors (ablations first, full last)."""
+    from sumo_ai2.predict.api import Predictor
 
-    response = {label: mean_metrics([plan_response(p, sset) for p in ps]) for label, ps in models.items()}
-    doc["plan_response"] = response
-    rows = [[label, r["host_change_m"], int(r["followers"]), r["follower_change_m"], r["other_change_m"]]
-            for label, r in response.items()]
-    return ["Host-plan response: the host brakes at 3 m/s^2 instead of keeping its speed; mean change of the "
-            "most probable 5 s position along the host heading (m)", "",
-            markdown_table(["Model", "Host plan", "Followers", "Followers' change", "Others' change"], rows), ""]
-
-
-def _branch_table(models: dict, sset, doc: dict) -> list[str]:
-    """On a counterfactual-branch data set: the followers' true reaction to the host braking against each
-    model's (mean over its checkpoints); nothing on other data."""
-    from sumo_ai2.predict.plan_response import branch_pairs, branch_response
-
-    if len(branch_pairs(sset)[0]) == 0:
-        return []
-    response = {label: mean_metrics([branch_response(p, sset) for p in ps]) for label, ps in models.items()}
-    doc["branch_response"] = response
-    rows = [[label, int(r["pairs"]), int(r["followers"]), r["host_change_m"], r["true_change_m"],
-             r["predicted_change_m"], r["rmse_true_plan_m"], r["rmse_keep_plan_m"], r["others_true_change_m"],
-             r["others_predicted_change_m"]] for label, r in response.items()]
-    return ["Branch response: the same state with and without the host braking; followers' change of the 5 s "
-            "position along the host heading (m), true and predicted (conditioned on the host's true future), and "
-            "their most-probable RMSE at 50 frames in the braking arm conditioned on the true future and on a "
-            "keep-speed plan; the other scored agents' true and predicted change", "",
-            markdown_table(["Model", "Pairs", "Followers", "Host change", "True change", "Predicted change",
-                 "RMSE, true plan", "RMSE, keep plan", "Others, true", "Others, predicted"], rows), ""]
+    names = {label: getattr(args, key) for label, key in ABLATIONS if getattr(args, key)}
+    names["HGT"] = args.checkpoint or ["ngsim"]
+    return names, {label: [Predictor.load(n, args.num_threads) for n in files] for label, files in names.items()}
 
 
 def run(args) -> int:
-    from sumo_ai2.predict.api import Predictor
     from sumo_ai2.predict.evaluate import truth
 
-    check_judging(args)
-    names = {label: getattr(args, key) for label, key in ABLATIONS if getattr(args, key)}
-    names["HGT"] = args.checkpoint or ["ngsim"]  # ablation columns first, the full model last
-    models = {label: [Predictor.load(n, args.num_threads) for n in files] for label, files in names.items()}
+    names, models = load_models(args)
     sset = load_scene_set(args)
     fut = truth(sset)
     doc = {"windows": int(fut.shape[0]), "scored_on": scored_on(args), "behaviours": {}, "ablations": {}}
     out = [f"Scored windows: {fut.shape[0]} ({args.data}, frames {args.frames or 'all'})", ""]
     out += _behaviour_tables(models["HGT"][0], sset, fut, doc, args.known_plan)
-    out += _ablation_tables(models, names, sset, fut, doc, args.known_plan, args.margin, args.looks)
-    out += _response_table(models, sset, doc)
-    out += _branch_table(models, sset, doc)
+    out += _ablation_tables(models, names, sset, fut, doc, args.known_plan)
     if args.out:
         write_json(args.out, doc)
     sys.stdout.write("\n".join(out) + "\n")

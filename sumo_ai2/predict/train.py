@@ -100,21 +100,6 @@ def _resume(path: Path, cfg: TrainConfig, model: HGT, opt) -> tuple[int, list, f
     return int(blob["epoch"]), history, best
 
 
-def _record_missing(cfg: TrainConfig, progress: bool) -> None:
-    """Record the training table and the branch table from ``record_sumocfg`` when they are missing."""
-    if not cfg.record_sumocfg or cfg.data_kind != "sumo":
-        return
-    from sumo_ai2.sim.record import record_if_missing  # libsumo only when a recording is asked for
-
-    record_if_missing(Path(cfg.data_path), Path(cfg.record_sumocfg), cfg.record_duration_s, cfg.record_seed,
-                      progress=progress)
-    if cfg.branches_path:
-        from sumo_ai2.sim.branches import record_branches
-
-        record_if_missing(Path(cfg.branches_path), Path(cfg.record_sumocfg), cfg.record_duration_s,
-                          cfg.branches_seed, progress=progress, recorder=record_branches)
-
-
 def _add_branches(cfg: TrainConfig, train_set: SceneSet, true_plans, rk4_plans):
     """The training scenes and plans followed by the branch scenes whose t0 lies in the training frames."""
     branch_set = load_scenes("sumo", cfg.branches_path, cfg.train_frames, cfg.scenes, cfg.branches_path)
@@ -133,7 +118,6 @@ def train(cfg: TrainConfig, resume: bool = True, progress: bool = True) -> Path:
         cfg = dataclasses.replace(cfg, model=checkpoint.model_config_from_dict(base_cfg["model"], f"checkpoint {cfg.init_from}"),
                                   scenes={**base_cfg.get("scenes", {}), **cfg.scenes})
         print(f"fine-tuning from {cfg.init_from}", file=sys.stderr)
-    _record_missing(cfg, progress)
     table = load_table(cfg.data_kind, cfg.data_path)
     train_set = scene_set(frame_slice(table, cfg.train_frames), cfg.scenes, "training slice")
     val_set = scene_set(frame_slice(table, cfg.val_frames), cfg.scenes, "validation slice")

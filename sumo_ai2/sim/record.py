@@ -53,3 +53,17 @@ def record_if_missing(out: Path, sumocfg: Path, duration_s: float, seed: int, pr
         partial.unlink(missing_ok=True)
         raise
     os.replace(partial, out)
+
+
+def record_training_tables(data_path: Path, sumocfg: Path, duration_s: float, seed: int,
+                           branches_path: Path | None = None, branches_seed: int = 0, progress: bool = True) -> None:
+    """The recordings a training config names (``[data] record_sumocfg``), made when they are missing: the
+    trajectory table ``data_path`` and, with ``branches_path``, the counterfactual-branch table
+    (:func:`sumo_ai2.sim.branches.record_branches`) of the same scenario."""
+    record_if_missing(Path(data_path), Path(sumocfg), duration_s, seed, progress=progress)
+    if branches_path:
+        from sumo_ai2.sim.branches import record_branches
+
+        record_if_missing(Path(branches_path), Path(sumocfg), duration_s, branches_seed, progress=progress,
+                          recorder=record_branches)
+

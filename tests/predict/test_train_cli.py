@@ -6,6 +6,7 @@ from pathlib import Path
 import pytest
 import torch
 
+from research.__main__ import main as research
 from sumo_ai2.cli import main
 from sumo_ai2.errors import UserError
 from sumo_ai2.predict import checkpoint
@@ -96,8 +97,11 @@ def test_train_resume_evaluate_tables(tmp_path, capsys):
     assert main(["tables", "--data", "ngsim:shipped:ngsim-dev", "--frames", "3300:3500",
                  "--checkpoint", str(tmp_path / "tiny.pt"), "--deterministic", str(tmp_path / "tiny.pt")]) == 0
     text = capsys.readouterr().out
-    assert "| Self-Prediction |" in text and "HGT-Deterministic" in text and "Host-plan response" in text
-    assert "Known plan" not in text and "Branch response" not in text  # NGSIM is no branch table
+    assert "| Self-Prediction |" in text and "HGT-Deterministic" in text and "Known plan" not in text
+    assert research(["response", "--data", "ngsim:shipped:ngsim-dev", "--frames", "3300:3500",
+                     "--checkpoint", str(tmp_path / "tiny.pt")]) == 0
+    text = capsys.readouterr().out
+    assert "Host-plan response" in text and "Branch response" not in text  # NGSIM is no branch table
     assert main(["tables", "--data", "ngsim:shipped:ngsim-dev", "--frames", "3300:3500", "--known-plan",
                  "--checkpoint", str(tmp_path / "tiny.pt")]) == 0
     text = capsys.readouterr().out
@@ -121,22 +125,27 @@ def test_train_resume_evaluate_tables(tmp_path, capsys):
                  "--checkpoint", str(tmp_path / "tiny.pt"), "--deterministic", str(tmp_path / "tiny.pt"),
                  "--deterministic", str(epoch1), "--out", str(js)]) == 0
     text = capsys.readouterr().out
-    assert "Seed spread" in text and "Gap to the full HGT" in text
+    assert "Seed spread" in text and "Gap to the full HGT" not in text  # seed verdicts are research (research/)
     both = json.loads(js.read_text())
     # one deterministic seed against two HGT seeds: no interval (null in the JSON)
     js1 = tmp_path / "one.json"
     assert main(["tables", "--data", "ngsim:shipped:ngsim-dev", "--frames", "3300:3500", "--checkpoint", str(epoch1),
                  "--checkpoint", str(tmp_path / "tiny.pt"), "--deterministic", str(epoch1), "--out", str(js1)]) == 0
-    assert "| n/a |" in capsys.readouterr().out
+    capsys.readouterr()
+    gaps = tmp_path / "gaps.json"
+    assert research(["gaps", str(js), str(js1), "--out", str(gaps)]) == 0
+    text = capsys.readouterr().out
+    assert "Gap to the full HGT" in text and "| n/a |" in text
     # a second 'tables' run scores the same checkpoints identically, so 'gaps --pool' merges the two files
     # (a checkpoint in both counts once; any difference above 1e-9 m would be refused)
     assert both["scored_on"]["data"] == "ngsim:shipped:ngsim-dev" and both["scored_on"]["frames"] == "3300:3500"
-    assert main(["gaps", str(js), str(js1), "--pool"]) == 0
+    assert research(["gaps", str(js), str(js1), "--pool"]) == 0
     assert "| HGT-Deterministic | 2 |" in capsys.readouterr().out
-    one = json.loads(js1.read_text())["seed_gaps"]["HGT-Deterministic"]["best_of_m"]
+    judged = json.loads(gaps.read_text())["files"]
+    one = judged[str(js1)]["HGT-Deterministic"]["best_of_m"]
     assert one["p"] is None and one["low_m"] is None and one["gap_m"] is not None
     # the same two checkpoints in both columns: no gap, p = 1
-    gap = both["seed_gaps"]["HGT-Deterministic"]["most_probable"]
+    gap = judged[str(js)]["HGT-Deterministic"]["most_probable"]
     assert gap["gap_m"] == pytest.approx(0.0, abs=1e-12) and gap["p"] == pytest.approx(1.0)
     assert gap["low_m"] == pytest.approx(-gap["high_m"]) and gap["high_m"] > 0
     for choose in ("best_of_m", "most_probable"):

@@ -115,7 +115,7 @@ def test_branch_scenes_and_the_true_reaction(branches):
     from sumo_ai2.predict.api import Predictor
     from sumo_ai2.predict.dataset import load_scenes
     from sumo_ai2.predict.model import HGT, HGTConfig
-    from sumo_ai2.predict.plan_response import branch_pairs, branch_response, followers
+    from research.plan_response import branch_pairs, branch_response, followers
 
     out, _n, hosts, table = branches
     sset = load_scenes("sumo", str(out), None, {})

@@ -24,7 +24,7 @@ than the margin, significantly) or ``"not shown"`` (the interval holds delta); `
 
 **More seeds after a verdict** are a second look at accumulating data: judging every look at 95 % would make a
 false "yes" likelier than 2.5 % (testing until it passes). ``looks`` = K (``--looks``) judges the data as the
-last of K equally spaced looks of an O'Brien-Fleming group-sequential design (:func:`sumo_ai2.stats.
+last of K equally spaced looks of an O'Brien-Fleming group-sequential design (:func:`research.sequential.
 obrien_fleming`): the interval is widened to the final boundary's level (95.2 % for K = 2, 95.5 % for K = 3),
 and the design keeps the overall one-sided error at 2.5 %. Verdicts of an earlier look at 95 % are replaced,
 not kept: under the design only a row beyond the first boundary (2.797 for the first of two) could have been
@@ -42,7 +42,8 @@ from __future__ import annotations
 import math
 from typing import Callable
 
-from sumo_ai2.stats import final_look_level, welch
+from research.sequential import final_look_level
+from sumo_ai2.stats import welch
 
 #: Non-inferiority margin [m] for "the full HGT at least as good as each ablation" (see the module docstring).
 MARGIN_M = 0.05

@@ -1,4 +1,9 @@
-"""``sumo-ai2 train CONFIG.toml [--set section.key=value ...]``: train an HGT checkpoint."""
+"""``sumo-ai2 train CONFIG.toml [--set section.key=value ...]``: train an HGT checkpoint.
+
+A config that records its SUMO data (``[data] record_sumocfg``) gets its trajectory and branch tables recorded
+first when they are missing (:func:`sumo_ai2.sim.record.record_training_tables`); training itself
+(:mod:`sumo_ai2.predict.train`) only reads tables.
+"""
 
 from __future__ import annotations
 
@@ -25,6 +30,11 @@ def run(args) -> int:
     from sumo_ai2.predict.train_config import load_config
 
     cfg = load_config(args.config, args.overrides)
+    if cfg.record_sumocfg and cfg.data_kind == "sumo":
+        from sumo_ai2.sim.record import record_training_tables  # libsumo only when a recording is asked for
+
+        record_training_tables(cfg.data_path, cfg.record_sumocfg, cfg.record_duration_s, cfg.record_seed,
+                               cfg.branches_path, cfg.branches_seed, progress=not args.no_progress)
     best = train(cfg, resume=not args.no_resume, progress=not args.no_progress)
     if args.export:
         with atomic_path(args.export) as tmp:

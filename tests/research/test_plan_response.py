@@ -7,7 +7,7 @@ import torch
 from sumo_ai2.predict.api import Predictor
 from sumo_ai2.predict.dataset import SHIPPED_NGSIM, frame_slice, load_table, scene_set
 from sumo_ai2.predict.model import HGT, HGTConfig
-from sumo_ai2.predict.plan_response import followers, keep_and_brake_plans, plan_response
+from research.plan_response import followers, keep_and_brake_plans, plan_response
 
 TINY = HGTConfig(d_model=16, d_ffn=32, n_heads=2, n_layers=1, n_modes=2, d_head_hidden=16)
 

@@ -1,8 +1,8 @@
-"""``sumo-ai2 gaps``: re-judge saved ``sumo-ai2 tables --out`` files without predicting again.
+"""``python -m research gaps``: seed gaps and verdicts of saved ``sumo-ai2 tables --out`` files.
 
 Reads the per-checkpoint metrics (``"checkpoints"``) of one or more tables JSON files and prints, for each, the
 mean and spread over seeds of every column at 50 frames and the seed-gap table with its non-inferiority verdicts
-(:func:`sumo_ai2.predict.seed_gap.gap_table`) at ``--margin``, then one overall line: is the full HGT at least as
+(:func:`research.seed_gap.gap_table`) at ``--margin``, then one overall line: is the full HGT at least as
 good as every ablation on every measure of every file? ``--looks K`` judges each file as the last of K
 O'Brien-Fleming looks (seeds added after an earlier verdict).
 
@@ -23,12 +23,33 @@ from pathlib import Path
 from sumo_ai2.errors import UserError
 from sumo_ai2.jsonio import write_json
 
-HELP = "re-judge saved 'tables --out' files: seed gaps and 'at least as good' verdicts at a margin"
+HELP = "judge saved 'sumo-ai2 tables --out' files: seed gaps and 'at least as good' verdicts at a margin"
+
+
+def add_margin_argument(parser) -> None:
+    """``--margin`` and ``--looks``."""
+    from research.seed_gap import MARGIN_M
+
+    parser.add_argument("--margin", type=float, default=MARGIN_M, metavar="M",
+                        help="non-inferiority margin [m]: the full HGT is at least as good as an ablation when the "
+                             f"upper end of the 95 %% interval of their gap is below M (default {MARGIN_M})")
+    parser.add_argument("--looks", type=int, default=1, metavar="K",
+                        help="judge the seeds as the last of K equally spaced looks at accumulating seeds (seeds "
+                             "added after an earlier verdict): the interval widens to the O'Brien-Fleming final "
+                             "boundary, 95.2 %% for K = 2 (default 1: a plain 95 %% interval)")
+
+
+def check_judging(args) -> None:
+    """One-line UserError for a non-finite ``--margin`` or a ``--looks`` below 1."""
+    import math
+
+    if not math.isfinite(args.margin):
+        raise UserError(f"--margin {args.margin}: expected a finite number of metres")
+    if args.looks < 1:
+        raise UserError(f"--looks {args.looks}: expected a whole number of looks >= 1")
 
 
 def add_arguments(parser) -> None:
-    from sumo_ai2.predict.cli_tables import add_margin_argument
-
     parser.add_argument("results", nargs="+", metavar="TABLES.json", help="files written by 'sumo-ai2 tables --out'")
     add_margin_argument(parser)
     parser.add_argument("--pool", action="store_true",
@@ -40,7 +61,7 @@ def add_arguments(parser) -> None:
 def _per_checkpoint(path: str, min_full: int = 2) -> tuple[dict, dict[str, dict[str, dict]]]:
     """(file header {"windows", "scored_on"}, {column: {checkpoint: metric document}}) of a tables JSON file with
     at least ``min_full`` full-HGT checkpoints; a one-line UserError if it is not one."""
-    from sumo_ai2.predict.seed_gap import MEASURES
+    from research.seed_gap import MEASURES
 
     try:
         doc = json.loads(Path(path).read_text(encoding="utf-8"))
@@ -66,7 +87,7 @@ def _per_checkpoint(path: str, min_full: int = 2) -> tuple[dict, dict[str, dict[
 
 def _pool(loaded: dict) -> tuple[dict, dict[str, dict[str, dict]]]:
     """Merge the files of :func:`_per_checkpoint` into one seed set (see the module docstring)."""
-    from sumo_ai2.predict.seed_gap import MEASURES
+    from research.seed_gap import MEASURES
 
     first = next(iter(loaded))
     head, merged = loaded[first][0], {}
@@ -93,7 +114,7 @@ def _means(per: dict[str, list[dict]]) -> list[str]:
     import numpy as np
 
     from sumo_ai2.markdown import markdown_table
-    from sumo_ai2.predict.seed_gap import MEASURES
+    from research.seed_gap import MEASURES
 
     def spread(values: list[float]) -> str:
         sd = f" ± {np.std(values, ddof=1):.3f}" if len(values) > 1 else ""
@@ -106,8 +127,7 @@ def _means(per: dict[str, list[dict]]) -> list[str]:
 
 
 def run(args) -> int:
-    from sumo_ai2.predict.cli_tables import check_judging
-    from sumo_ai2.predict.seed_gap import design, gap_table, not_shown
+    from research.seed_gap import design, gap_table, not_shown
 
     check_judging(args)
     loaded = {path: _per_checkpoint(path, 1 if args.pool else 2) for path in args.results}  # all checked first

@@ -8,9 +8,9 @@ import math
 import pytest
 from scipy import integrate, stats
 
-from sumo_ai2.cli import main
-from sumo_ai2.predict.seed_gap import MARGIN_M, gap_table, seed_gap, seed_gaps, verdict
-from sumo_ai2.stats import final_look_level, obrien_fleming
+from research.__main__ import main
+from research.seed_gap import MARGIN_M, gap_table, seed_gap, seed_gaps, verdict
+from research.sequential import final_look_level, obrien_fleming
 
 
 def _welch_by_hand(full, abl, level=0.95):
