@@ -23,14 +23,16 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from sumo_ai2.arrays import wrap_angle
+from sumo_ai2.errors import UserError
 from sumo_ai2.memory import release_free_memory, reuse_freed_memory
 
 from sumo_ai2.analysis import observe
+from sumo_ai2.analysis.config import AmbientExtension, Candidates, Distributions
 from sumo_ai2.analysis.encounters import ClassicMonitor
 from sumo_ai2.analysis.events import EventTracker
 from sumo_ai2.analysis.live_scenes import build_live_scenes, frame_leaders, nearest_on_level
 from sumo_ai2.analysis.selection import HostSelector
-from sumo_ai2.analysis.step import DT_S, analyse
+from sumo_ai2.analysis.step import DT_S, FUTURE_STEPS, analyse
 from sumo_ai2.analysis.straight_lanes import TrafficLanes
 from sumo_ai2.dynamics import Behaviour
 from sumo_ai2.dynamics.class_limits import class_limits
@@ -47,6 +49,18 @@ TRIM_EVERY_S = 60.0
 """Freed heap memory is handed back to the OS this often (simulated seconds of analysis; sumo_ai2/memory.py)."""
 MIN_HISTORY_STEPS = 5
 """Hosts need this many buffered samples (0.5 s) before they are analysed."""
+
+
+def check_frames(predictor, name: str) -> None:
+    """A learnt predictor must use the analysis' frames: 0.1 s steps, ``HISTORY_STEPS`` of history and
+    ``FUTURE_STEPS`` predicted (a one-line UserError naming the checkpoint otherwise)."""
+    cfg = getattr(getattr(predictor, "model", None), "cfg", None)
+    if cfg is None:  # the physics-only predictor
+        return
+    got = (round(cfg.dt_s, 9), cfg.hist_steps, cfg.fut_steps)
+    if got != (DT_S, HISTORY_STEPS, FUTURE_STEPS):
+        raise UserError(f"checkpoint {name}: frames of {got[0]} s with {got[1]} history and {got[2]} predicted "
+                        f"steps; the analysis uses {DT_S} s, {HISTORY_STEPS} and {FUTURE_STEPS}")
 
 
 @dataclass
@@ -109,16 +123,17 @@ class Analyzer:
     def __init__(self, cfg, predictor, outputs, state: RunState, seed: int, grade_map, signals=None,
                  routes=None, accel_limits=None, window: tuple[float, float] | None = None) -> None:
         reuse_freed_memory()  # each step's temporaries from reused heap pages, not fresh ones (sumo_ai2/memory.py)
+        check_frames(predictor, cfg.checkpoint)
         self.cfg, self.predictor, self.outputs, self.state = cfg, predictor, outputs, state
         self.grade_map = grade_map  # None: no network (a recording without one): flat road, no lane paths
         self.lane_paths = LanePaths(grade_map) if grade_map is not None else None
         self.traffic_lanes = TrafficLanes() if grade_map is None else None  # lanes learnt from the recording
-        self.relations = (EdgeRelations(grade_map.net) if cfg.candidates == "network" and grade_map is not None
-                          else None)
+        network = cfg.candidates == Candidates.NETWORK and grade_map is not None
+        self.relations = EdgeRelations(grade_map.net) if network else None
         junctions = JunctionLinks(grade_map.net) if cfg.junction_foes and grade_map is not None else None
         self.junctions = junctions if junctions is not None and junctions.active else None
         self.follows_lane = any(Behaviour(b).follows_lane for b in cfg.behaviours)
-        self._extends_along_lanes = cfg.ambient_extension == "lane" and cfg.extension_s > 0
+        self._extends_along_lanes = cfg.ambient_extension == AmbientExtension.LANE and cfg.extension_s > 0
         self.history = HistoryBuffer(1024, HISTORY_STEPS)
         self.selector = HostSelector(cfg.hosts, seed)
         self.monitor = ClassicMonitor(cfg.ssm_range_m, cfg.dz_max_m, cfg.ttc_threshold_s, cfg.drac_threshold_mps2,
@@ -338,7 +353,7 @@ class Analyzer:
         if not reports:
             return
         self.outputs.write_distributions(frame.time_s, *observe.distribution_rows(
-            res, scenes, frame, cfg.write_distributions == "all"))
+            res, scenes, frame, cfg.write_distributions == Distributions.ALL))
         r_lat = 0.5 * (scenes.batch.size_m[:, :1, 1] + scenes.batch.size_m[..., 1]) + cfg.margin_lat_m
         ttc, p_exp = observe.exposure(res, scenes, r_lat, cfg)
         self.outputs.network.add_step(frame.time_s, self.interval_s, host_ids, [frame.edge_id[h] for h in hosts],

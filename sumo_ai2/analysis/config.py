@@ -7,6 +7,55 @@ Every field carries its unit and default; the TOML scenario files in ``analyzer/
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from enum import StrEnum
+
+
+class Candidates(StrEnum):
+    """Which vehicles within the radius can be ambient vehicles (``candidates``)."""
+
+    NETWORK = "network"
+    RADIUS = "radius"
+
+
+class AmbientExtension(StrEnum):
+    """How ambient modes are extended past the horizon (``ambient_extension``)."""
+
+    LANE = "lane"
+    CONTROLS = "controls"
+
+
+class OutsideDomain(StrEnum):
+    """What a run outside the checkpoint's training domain uses for ambient vehicles (``outside_domain``)."""
+
+    PHYSICS = "physics"
+    MODEL = "model"
+
+
+class Device(StrEnum):
+    """Where the predictor runs (``device``)."""
+
+    AUTO = "auto"
+    CPU = "cpu"
+    CUDA = "cuda"
+
+
+class Distributions(StrEnum):
+    """Which pairs' per-mode rows go to hfttc.parquet (``write_distributions``)."""
+
+    BREACH = "breach"
+    ALL = "all"
+
+
+def choices(kind) -> str:
+    """The values of an enum for a message: 'a', 'b' or 'c'."""
+    names = [repr(m.value) for m in kind]
+    return names[0] if len(names) == 1 else f"{', '.join(names[:-1])} or {names[-1]}"
+
+
+#: field name -> its enum (the values are strings in TOML, ``--set`` and summary.json; members compare equal
+#: to their strings)
+ENUMS = {"candidates": Candidates, "ambient_extension": AmbientExtension, "outside_domain": OutsideDomain,
+         "device": Device, "write_distributions": Distributions}
 
 
 def _f(default, lo=None, hi=None, doc=""):
@@ -98,11 +147,12 @@ class AnalysisConfig:
     warmup_s: float = _f(0.0, 0.0, 86400.0, "simulated time before the first analysis step [s]")
     radius_m: float = _f(60.0, 1.0, 500.0, "ambient vehicles within this distance [m]")
     max_ambient: int = _f(8, 1, 64, "nearest ambient vehicles per host")
-    candidates: str = _f("network", doc='"network" or "radius"')
+    candidates: Candidates = _f(Candidates.NETWORK, doc='"network" or "radius"')
     behaviours: tuple[str, ...] = _f(("self_prediction", "traditional"),
                                      doc="host behaviour hypotheses")
     extension_s: float = _f(2.0, 0.0, 10.0, "beyond-horizon extension of the modes [s]")
-    ambient_extension: str = _f("lane", doc='"lane" or "controls": how ambient modes are extended')
+    ambient_extension: AmbientExtension = _f(AmbientExtension.LANE,
+                                             doc='"lane" or "controls": how ambient modes are extended')
     hf_ttc_threshold_s: float = _f(3.0, 0.1, 10.0, "HF-TTC conflict threshold [s]")
     p_conflict_level: float = _f(0.5, 0.0, 1.0, "P(HF-TTC <= threshold) above which a pair is in conflict")
     ttc_threshold_s: float = _f(3.0, 0.1, 10.0, "lane TTC conflict threshold [s]")
@@ -117,12 +167,12 @@ class AnalysisConfig:
     severity_s: tuple[float, ...] = _f((0.5, 1.0, 1.5), doc="TTC severity bins [s]")
     checkpoint: str = _f("highway", doc="predictor checkpoint name or file")
     num_threads: int = _f(1, 1, 64, "torch threads")
-    device: str = _f("auto", doc='"auto", "cpu" or "cuda"')
+    device: Device = _f(Device.AUTO, doc='"auto", "cpu" or "cuda"')
     signals: bool = _f(True, doc="vehicles held by a red light or a right of way they must yield stop at the line")
     junction_foes: bool = _f(True, doc="at a shared junction only vehicles on conflicting links are candidates")
-    outside_domain: str = _f("physics", doc='"physics" or "model" outside the training domain')
+    outside_domain: OutsideDomain = _f(OutsideDomain.PHYSICS, doc='"physics" or "model" outside the training domain')
     critical_pairs: int = _f(5, 0, 50, "pairs plotted in report.html")
-    write_distributions: str = _f("breach", doc='"breach" or "all"')
+    write_distributions: Distributions = _f(Distributions.BREACH, doc='"breach" or "all"')
     gzip_ssm: bool = _f(False, doc="write ssm.xml.gz (gzip) instead of ssm.xml")
     write_trj: bool = _f(False, doc="also write trajectories.trj (SSAM 3.0 with z)")
     hosts: HostSelection = field(default_factory=HostSelection, metadata={"doc": "host selection"})
@@ -134,13 +184,8 @@ class AnalysisConfig:
             raise ValueError(f"behaviours must be a non-empty list without repeats, got {list(self.behaviours)}")
         for b in self.behaviours:
             Behaviour(b)  # ValueError names the bad value; the scenario loader turns it into a UserError
-        if self.outside_domain not in ("physics", "model"):
-            raise ValueError(f"outside_domain must be 'physics' or 'model', got {self.outside_domain!r}")
-        if self.device not in ("auto", "cpu", "cuda"):
-            raise ValueError(f"device must be 'auto', 'cpu' or 'cuda', got {self.device!r}")
-        if self.ambient_extension not in ("lane", "controls"):
-            raise ValueError(f"ambient_extension must be 'lane' or 'controls', got {self.ambient_extension!r}")
-        if self.candidates not in ("network", "radius"):
-            raise ValueError(f"candidates must be 'network' or 'radius', got {self.candidates!r}")
-        if self.write_distributions not in ("breach", "all"):
-            raise ValueError(f"write_distributions must be 'breach' or 'all', got {self.write_distributions!r}")
+        for name, kind in ENUMS.items():  # strings (a test, a caller) become the field's enum member
+            value = getattr(self, name)
+            if value not in set(kind):
+                raise ValueError(f"{name} must be {choices(kind)}, got {value!r}")
+            object.__setattr__(self, name, kind(value))

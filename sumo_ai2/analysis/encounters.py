@@ -38,11 +38,11 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.spatial import cKDTree
 
+from sumo_ai2.clock import DT_S
 from sumo_ai2.analysis.events import PairObservation
 from sumo_ai2.records.ssam import conflict_angle_deg
 from sumo_ai2.safety import drac, pet_from_paths, ttc_1d, ttc_rectangles
 
-DT_S = 0.1
 CROSSING_MIN_DEG = 30.0
 CROSSING_MAX_DEG = 150.0
 """Pairs whose headings differ by more than ``CROSSING_MIN_DEG`` and less than this at some step keep their paths

@@ -24,9 +24,7 @@ from sumo_ai2.safety import p_conflict
 def conflict_mask(res, scenes, config) -> np.ndarray:
     """(S, N) bool pairs in conflict at this step."""
     hf = rule_probability(res.p_threshold, axis=1) > config.p_conflict_level
-    ambient = scenes.batch.agent_mask.copy()
-    ambient[:, 0] = False
-    return hf & ambient
+    return hf & scenes.batch.ambient_mask
 
 
 def observations(res, scenes, frame, mask: np.ndarray, leader_of: dict[str, str] | None = None
@@ -57,8 +55,7 @@ def observations(res, scenes, frame, mask: np.ndarray, leader_of: dict[str, str]
 
 def distribution_rows(res, scenes, frame, every_pair: bool):
     """(host_ids, ambient_ids, prob (P, B, M), hfttc (P, B, M)) of the pairs written to hfttc.parquet."""
-    valid = scenes.batch.agent_mask.copy()
-    valid[:, 0] = False
+    valid = scenes.batch.ambient_mask
     keep = valid if every_pair else valid & (res.p_horizon.max(axis=1) > 0)
     s, n = np.nonzero(keep)
     ids = np.asarray(frame.ids, dtype=object)
@@ -69,8 +66,7 @@ def distribution_rows(res, scenes, frame, every_pair: bool):
 
 def exposure(res, scenes, lat_band_m: np.ndarray, config):
     """Per host: (leader TTC (S,) [s], P(HF-TTC <= TTC*) (S,))."""
-    ahead = (res.lon_m > 0) & (np.abs(res.lat_m) <= lat_band_m) & scenes.batch.agent_mask
-    ahead[:, 0] = False
+    ahead = (res.lon_m > 0) & (np.abs(res.lat_m) <= lat_band_m) & scenes.batch.ambient_mask
     ttc = np.where(ahead, res.ttc_s, np.inf).min(axis=1)
     b = res.behaviours.index("average") if "average" in res.behaviours else 0
     p = p_conflict(res.hfttc_s[:, b], res.prob[:, b], config.ttc_threshold_s)  # (S, N), TTC* = ttc_threshold_s

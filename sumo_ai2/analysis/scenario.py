@@ -23,12 +23,13 @@ values are TOML.
 from __future__ import annotations
 
 import dataclasses
+import enum
 import math
 import typing
 from dataclasses import dataclass
 from pathlib import Path
 
-from sumo_ai2.analysis.config import AnalysisConfig, HostSelection
+from sumo_ai2.analysis.config import AnalysisConfig, HostSelection, choices
 from sumo_ai2.errors import UserError
 from sumo_ai2.paths import repo_root
 from sumo_ai2.tomlio import load_toml, parse_value
@@ -78,7 +79,7 @@ def shipped_scenarios() -> list[str]:
 
 
 def _convert(where: str, key: str, value, kind):
-    """Check/convert one value against a field type (float, int, str, bool, tuple[...])."""
+    """Check/convert one value against a field type (float, int, str, bool, an enum, tuple[...])."""
     origin = typing.get_origin(kind)
     if origin is tuple:
         item = typing.get_args(kind)[0]
@@ -99,6 +100,10 @@ def _convert(where: str, key: str, value, kind):
         raise UserError(f"{where}: {key} must be true or false, got {value!r}")
     if kind is str and not isinstance(value, str):
         raise UserError(f"{where}: {key} must be a string, got {value!r}")
+    if isinstance(kind, type) and issubclass(kind, enum.Enum):
+        if value not in {m.value for m in kind}:
+            raise UserError(f"{where}: {key} must be {choices(kind)}, got {value!r}")
+        return kind(value)
     return value
 
 

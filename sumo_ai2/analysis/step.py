@@ -24,6 +24,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from sumo_ai2.clock import DT_S
 from sumo_ai2.dynamics import Behaviour, LaneReference, plan_hosts
 from sumo_ai2.dynamics.class_limits import limit_acceleration
 from sumo_ai2.dynamics.extend import extension
@@ -32,7 +33,6 @@ from sumo_ai2.dynamics.stopping import stop_profile
 from sumo_ai2.safety import default_thresholds, hf_ttc, p_conflict, ttc_rectangles
 from sumo_ai2.safety.hfttc import hf_ttc_rows
 
-DT_S = 0.1
 FUTURE_STEPS = 50
 
 
@@ -83,9 +83,7 @@ def classic_measures(batch) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     vel = speed[..., None] * np.stack([np.cos(head), np.sin(head)], -1)
     size = batch.size_m.astype(float)
     ttc = ttc_rectangles(pos[:, :1], head[:, :1], vel[:, :1], size[:, :1], pos, head, vel, size)
-    mask = batch.agent_mask.copy()
-    mask[:, 0] = False
-    return np.where(mask, ttc, np.inf), pos[..., 0], pos[..., 1]
+    return np.where(batch.ambient_mask, ttc, np.inf), pos[..., 0], pos[..., 1]
 
 
 def _stops(batch, held: np.ndarray, stop_m: np.ndarray, t_s: np.ndarray):
@@ -169,8 +167,7 @@ def analyse(scenes, slope_hist: np.ndarray, predictor, config, grade=None,
     host_path = plans[..., :3]  # (S, B, 51 + E, 3) [x, y, heading]
     ttc = hf_ttc(host_path[:, :, None, :FUTURE_STEPS + 1], modes, DT_S, r_long[:, None, :, None],
                  r_lat[:, None, :, None])
-    valid = batch.agent_mask.copy()
-    valid[:, 0] = False
+    valid = batch.ambient_mask
     ttc = np.where(valid[:, None, :, None], ttc, np.inf)
     if n_ext:
         _extend_breaches(ttc, host_path, modes, r_long, r_lat, n_ext, valid, ambient_lanes)

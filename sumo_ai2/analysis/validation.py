@@ -112,8 +112,7 @@ def validate(batch, lanes_t0: np.ndarray, predictor, config, behaviours, lane=No
     cfg = dataclasses.replace(config, behaviours=tuple(behaviours), margin_long_m=margin_long_m,
                               margin_lat_m=margin_lat_m, hf_ttc_threshold_s=horizon_s)
     behaviours, p, ttc_2d = _analyse_in_chunks(batch, predictor, cfg, lane)
-    pairs = np.asarray(batch.agent_mask, bool) & np.asarray(batch.fut_valid, bool).all(-1)
-    pairs[:, 0] = False
+    pairs = batch.ambient_mask & np.asarray(batch.fut_valid, bool).all(-1)
     pairs &= realized_ttc(batch, margin_long_m, margin_lat_m) > 0.0  # not already inside the envelope at t0
     truth = realized_ttc(batch, margin_long_m, margin_lat_m)[pairs]
     label = truth <= horizon_s

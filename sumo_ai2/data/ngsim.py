@@ -27,7 +27,8 @@ import pandas as pd
 
 from sumo_ai2.data.csvio import integer_values, numeric_column, read_csv_text, require_columns
 from sumo_ai2.data.kinematics import heading_from_positions
-from sumo_ai2.data.schema import DT_S, VehicleClass, finalize
+from sumo_ai2.clock import DT_S
+from sumo_ai2.data.schema import VehicleClass, finalize
 from sumo_ai2.errors import UserError
 
 FT_TO_M = 0.3048

@@ -15,7 +15,6 @@ import numpy as np
 from sumo_ai2.data.leaders import LEAD_WIDTH
 
 
-
 @dataclasses.dataclass(frozen=True)
 class SceneBatch:
     """A batch of scenes (S scenes, N = max_agents slots, H = 30 history, F = 50 future frames).
@@ -50,6 +49,13 @@ class SceneBatch:
     track_ids: np.ndarray
     t0_frame: np.ndarray
     lead_feat: np.ndarray | None = None
+
+    @property
+    def ambient_mask(self) -> np.ndarray:
+        """(S, N) bool, the slot holds an ambient agent: ``agent_mask`` without the host's slot 0 (a new array)."""
+        mask = np.array(self.agent_mask, dtype=bool)
+        mask[:, 0] = False
+        return mask
 
     def __post_init__(self) -> None:
         s, n, h, _ = self.hist_xy.shape

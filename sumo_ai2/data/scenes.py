@@ -237,6 +237,4 @@ def _empty(config: SceneConfig) -> SceneBatch:
 
 def scored_mask(batch: SceneBatch) -> np.ndarray:
     """(S, N) bool: ambient agents (slot >= 1) with a complete future and a valid last history frame."""
-    mask = batch.agent_mask & batch.fut_valid.all(-1) & batch.hist_valid[:, :, -1]
-    mask[:, 0] = False
-    return mask
+    return batch.ambient_mask & batch.fut_valid.all(-1) & batch.hist_valid[:, :, -1]

@@ -36,7 +36,6 @@ from sumo_ai2.errors import UserError
 
 #: Frame rate of every trajectory table [Hz] and its time step [s].
 FRAME_RATE_HZ = 10.0
-DT_S = 0.1
 
 #: Parquet file-level metadata key and the value naming this format.
 FORMAT_KEY = "sumo_ai2_format"

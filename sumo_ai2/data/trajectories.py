@@ -14,7 +14,8 @@ import pandas as pd
 
 from sumo_ai2.data.highd import load_highd
 from sumo_ai2.data.ngsim import load_ngsim
-from sumo_ai2.data.schema import COLUMNS, DT_S, FORMAT_KEY, FORMAT_VERSION, finalize, validate
+from sumo_ai2.clock import DT_S
+from sumo_ai2.data.schema import COLUMNS, FORMAT_KEY, FORMAT_VERSION, finalize, validate
 from sumo_ai2.data.simulated import load_simulated
 from sumo_ai2.errors import UserError
 

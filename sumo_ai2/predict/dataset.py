@@ -82,8 +82,7 @@ def scene_set(table: pd.DataFrame, scene_overrides: dict | None = None, where: s
         raise UserError(f"{where} [scenes]: {exc}") from None
     batch = build_scenes(table, config, host_ids=host_ids)
     fut_valid = np.asarray(batch.fut_valid, dtype=bool)
-    scored = np.asarray(scored_mask(batch), dtype=bool) & fut_valid.all(-1)
-    scored[:, 0] = False
+    scored = np.asarray(scored_mask(batch), dtype=bool) & fut_valid.all(-1)  # ambient slots only
     if not scored.any():
         raise UserError(f"{where}: no scene with a scored agent (need 3 s of history and 5 s of future)")
     fut_xy = np.where(fut_valid[..., None], np.asarray(batch.fut_xy, dtype=float), 0.0)

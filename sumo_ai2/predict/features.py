@@ -12,9 +12,8 @@ from dataclasses import dataclass
 import numpy as np
 import torch
 
+from sumo_ai2.clock import DT_S
 from sumo_ai2.dynamics import plan_hosts
-
-DT_S = 0.1
 
 
 @dataclass

@@ -16,11 +16,11 @@ from __future__ import annotations
 
 import numpy as np
 
+from sumo_ai2.clock import DT_S
 from sumo_ai2.dynamics.lane_follow import centreline_at
 from sumo_ai2.predict.api import PredictionResult
 from sumo_ai2.predict.baselines import DEFAULT_ACCELS_MPS2, constant_acceleration, constant_velocity
 
-DT_S = 0.1
 FUT_STEPS = 50
 
 

@@ -47,16 +47,10 @@ def _load_side(runs: list[Path]):
     return pd.concat(conflicts, ignore_index=True), totals
 
 
-def _records(frame) -> dict:
-    """A table as {row: {column: plain Python value}} (numpy scalars unwrapped)."""
-    return {str(k): {c: (v.item() if hasattr(v, "item") else v) for c, v in row.items()}
-            for k, row in frame.to_dict(orient="index").items()}
-
-
 def run(args: argparse.Namespace) -> int:
     from sumo_ai2.jsonio import write_json
     from sumo_ai2.markdown import interval, markdown_table
-    from sumo_ai2.report.compare import measure_tests, rate_tests
+    from sumo_ai2.report.compare import measure_tests, rate_tests, records
 
     if not 0.5 <= args.level < 1.0:
         raise UserError(f"--level: {args.level} is not in [0.5, 1)")
@@ -89,7 +83,7 @@ def run(args: argparse.Namespace) -> int:
                "runs_a": [str(p) for p in args.runs_a], "runs_b": [str(p) for p in args.runs_b],
                "vehicle_hours_a": [t["vehicle_hours"] for t in totals_a],
                "vehicle_hours_b": [t["vehicle_hours"] for t in totals_b],
-               "measures": _records(measures), "rates": _records(rates)}
+               "measures": records(measures), "rates": records(rates)}
         try:
             write_json(args.out, doc)
         except OSError as exc:

@@ -26,6 +26,8 @@ severity are its ``conflicts*`` columns) and TET / TIT per vehicle-hour:
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -117,3 +119,32 @@ def rate_tests(runs_a: Sequence[dict[str, float]], runs_b: Sequence[dict[str, fl
     frame = pd.DataFrame.from_dict(rows, orient="index")
     frame.index.name = "quantity"
     return frame
+
+
+def records(frame: pd.DataFrame) -> dict:
+    """A table as {row: {column: plain Python value}} (numpy scalars unwrapped), for JSON."""
+    return {str(k): {c: (v.item() if hasattr(v, "item") else v) for c, v in row.items()}
+            for k, row in frame.to_dict(orient="index").items()}
+
+
+@dataclass(frozen=True)
+class BaseRun:
+    """A finished run folder a new run is compared with (``--base``): its path and :func:`run_totals`."""
+
+    path: Path
+    totals: dict
+
+
+def load_base(path: Path) -> BaseRun:
+    """The base run of ``--base`` (its ``network.parquet``); a one-line UserError when it is not a run folder."""
+    from sumo_ai2.records.schema import NETWORK_FORMAT
+    from sumo_ai2.report.tables import read_parquet
+
+    return BaseRun(Path(path), run_totals(read_parquet(Path(path) / "network.parquet", NETWORK_FORMAT)))
+
+
+def against_base(base: BaseRun, network: pd.DataFrame, level: float = 0.95) -> pd.DataFrame:
+    """This run (``network``, its network.parquet table) against ``base``: :func:`rate_tests` with the base as
+    design A and this run as B (ratio = this run / base)."""
+    return rate_tests([base.totals], [run_totals(network)], level)
+

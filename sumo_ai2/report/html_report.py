@@ -77,6 +77,30 @@ def _findings_section(summary: RunSummary, conflicts: pd.DataFrame, network: pd.
             f"{_table(findings_table(conflicts, hours).reset_index())}")
 
 
+BASE_ROWS = {"conflicts": "conflicts", "conflicts_rear_end": "rear-end", "conflicts_lane_change": "lane change",
+             "conflicts_crossing": "crossing", "tet_s": "TET [s]", "expected_tet_s": "expected TET [s]"}
+
+
+def _base_section(against: tuple[str, pd.DataFrame] | None) -> str:
+    """What changed against the base run (``--base``): rates per vehicle-hour, this run over the base, with
+    the exact Poisson interval and p of the counts (:func:`~sumo_ai2.report.compare.rate_tests`)."""
+    if against is None:
+        return ""
+    name, rates = against
+    rows = []
+    for key, label in BASE_ROWS.items():
+        if key in rates.index:
+            r = rates.loc[key]
+            ci = "" if np.isnan(r["low"]) else f"{r['low']:.2f}-{r['high']:.2f}"
+            rows.append({"per vehicle-hour": label, "base": round(float(r["rate_a"]), 3),
+                         "this run": round(float(r["rate_b"]), 3), "this / base": round(float(r["ratio"]), 2),
+                         "95 % interval": ci, "p": "" if np.isnan(r["p"]) else round(float(r["p"]), 3)})
+    return (f"<h3>Against the base run {html.escape(name)}</h3>"
+            "<p>Rates per vehicle-hour, this run over the base; counts by the exact test of two Poisson rates "
+            "(one run a side: a run's conflicts are not independent events, so read it with replications, "
+            "<code>sumo-ai2 compare</code>).</p>" + _table(pd.DataFrame(rows)))
+
+
 def _summary_section(summary: RunSummary) -> str:
     data = summary_dict(summary)
     versions = data.pop("versions")
@@ -180,6 +204,7 @@ def render_report(
     snapshots: Sequence[CriticalPairSnapshot] = (),
     title: str | None = None,
     validation_card: dict | None = None,
+    against_base: tuple[str, pd.DataFrame] | None = None,
 ) -> str:
     """The report page as a string.
 
@@ -192,10 +217,11 @@ def render_report(
         snapshots: the most critical pairs, most critical first.
         title: page title (default: "sumo-ai2 report: <scenario>").
         validation_card: the checkpoint's validation card (:mod:`sumo_ai2.predict.model_card`), or None.
+        against_base: (base run folder, :func:`~sumo_ai2.report.compare.against_base` table), or None.
     """
     title = title or f"sumo-ai2 report: {summary.scenario}"
     body = [f"<h1>{html.escape(title)}</h1><p>Generated {utc_now_iso()}.</p>",
-            _findings_section(summary, conflicts, network)]
+            _findings_section(summary, conflicts, network) + _base_section(against_base)]
     if lanes:
         body.append(img_tag(plots.plot_network_map(lanes, conflicts), "network map of conflicts"))
     body.append(_edges_section(network))

@@ -212,12 +212,13 @@ def replay(rec: Recording, analyzer: Analyzer, leaders, outputs, state: RunState
 
 
 def analyze_recording(rec: Recording, scenario: Scenario, out_dir: Path, predictor, begin_s: float, end_s: float,
-                      progress=None) -> tuple[RunState, RunOutputs]:
+                      progress=None, base=None) -> tuple[RunState, RunOutputs]:
     """Analyse the frames of ``rec`` with times in ``[begin_s, end_s)`` into ``out_dir`` (module docstring);
-    earlier frames fill the histories. Ctrl-C stops cleanly after the current frame, as in a live run."""
+    earlier frames fill the histories. Ctrl-C stops cleanly after the current frame, as in a live run. ``base``:
+    a run to compare with (:func:`~sumo_ai2.run.runner.run_scenario`)."""
     state = RunState()
     wall0 = time.perf_counter()
-    outputs = RunOutputs(out_dir, scenario, scenario.analysis)
+    outputs = RunOutputs(out_dir, scenario, scenario.analysis, base=base)
     analyzer, leaders, domain = prepare(rec, scenario, outputs, predictor, state, begin_s, end_s)
     error = replay(rec, analyzer, leaders, outputs, state, begin_s, end_s, progress)
     wrap_up(analyzer, domain, outputs, state)

@@ -37,6 +37,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--trj", action="store_true", help="also write trajectories.trj for FHWA's SSAM")
     p.add_argument("--overwrite", action="store_true",
                    help="replace a non-empty --out folder once the new analysis has finished")
+    p.add_argument("--base", type=Path, default=None, metavar="RUN",
+                   help="a finished run folder to compare with: summary.json and the report's findings give this "
+                        "run's conflict rates per vehicle-hour against it")
     p.add_argument("--windows", type=int, default=1, metavar="N",
                    help="cut the analysed span into N time windows analysed in parallel on Dask workers and merged "
                         "into one run folder (the same results as one window; default 1: no Dask)")
@@ -87,6 +90,7 @@ def run(args: argparse.Namespace) -> int:
 
     from tqdm import tqdm
 
+    from sumo_ai2.analysis.analyzer import check_frames
     from sumo_ai2.predict.api import Predictor
     from sumo_ai2.report.run_dir import run_dir
     from sumo_ai2.run.analyze import analyze_recording, open_fcd, open_table, open_trj, recording_scenario
@@ -103,10 +107,14 @@ def run(args: argparse.Namespace) -> int:
         raise UserError(f"--begin {begin:g} / --end {end:g}: nothing to analyse (the file spans "
                         f"{rec.first_s:g}-{rec.last_s:g} s)")
     scenario = recording_scenario(base, rec, begin, end)
-    if sharded:
-        return _run_windows(args, kind, sumocfg, rec, scenario, begin, end)
+    from sumo_ai2.report.compare import load_base
+
+    against = load_base(args.base) if args.base is not None else None  # checked before any output
     predictor = Predictor.load(scenario.analysis.checkpoint, num_threads=scenario.analysis.num_threads,
                                device=scenario.analysis.device)
+    check_frames(predictor, scenario.analysis.checkpoint)  # before any output (the windows' workers load it again)
+    if sharded:
+        return _run_windows(args, kind, sumocfg, rec, scenario, begin, end, against)
     with run_dir(args.out, prefix=scenario.name, overwrite=args.overwrite) as work:
         bar = tqdm(total=min(end, rec.last_s) - rec.first_s, unit="s", disable=args.no_progress, file=sys.stderr,
                    bar_format="{l_bar}{bar}| {n:.1f}/{total:.0f} s [{elapsed}<{remaining}]")
@@ -115,7 +123,7 @@ def run(args: argparse.Namespace) -> int:
             bar.update(t - rec.first_s - bar.n)
 
         try:
-            state, _ = analyze_recording(rec, scenario, work, predictor, begin, end, progress)
+            state, _ = analyze_recording(rec, scenario, work, predictor, begin, end, progress, against)
         finally:
             bar.close()
     return _done(args, rec, state, work, begin, end)
@@ -133,7 +141,7 @@ def _done(args, rec, state, work, begin: float, end: float) -> int:
     return 0 if state.interrupted is None else 130
 
 
-def _run_windows(args, kind: str, sumocfg, rec, scenario, begin: float, end: float) -> int:
+def _run_windows(args, kind: str, sumocfg, rec, scenario, begin: float, end: float, against=None) -> int:
     """``--windows``: the span cut into time windows on Dask workers (sumo_ai2/run/windows.py)."""
     from sumo_ai2.report.run_dir import run_dir
     from sumo_ai2.run.windows import Source, analyze_windows
@@ -148,6 +156,6 @@ def _run_windows(args, kind: str, sumocfg, rec, scenario, begin: float, end: flo
 
     with run_dir(args.out, prefix=scenario.name, overwrite=args.overwrite) as work:
         state, _ = analyze_windows(source, rec, scenario, work, begin, end, args.windows, args.workers,
-                                   args.scheduler, on_done)
+                                   args.scheduler, on_done, against)
     return _done(args, rec, state, work, begin, end)
 

@@ -28,6 +28,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                         "window) for `sumo-ai2 analyze`")
     p.add_argument("--overwrite", action="store_true",
                    help="replace a non-empty --out folder once the new run has finished (a failed rerun keeps it)")
+    p.add_argument("--base", type=Path, default=None, metavar="RUN",
+                   help="a finished run folder to compare with: summary.json and the report's findings give this "
+                        "run's conflict rates per vehicle-hour against it")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
 
 
@@ -45,15 +48,20 @@ def run(args: argparse.Namespace) -> int:
     if args.trj:
         overrides.append("write_trj=true")
     scenario = load_scenario(args.scenario, overrides)
+    from sumo_ai2.report.compare import load_base
+
+    base = load_base(args.base) if args.base is not None else None  # checked before the run starts
 
     from tqdm import tqdm
 
+    from sumo_ai2.analysis.analyzer import check_frames
     from sumo_ai2.run.runner import run_scenario
     from sumo_ai2.predict.api import Predictor
     from sumo_ai2.report.run_dir import run_dir
 
     predictor = Predictor.load(scenario.analysis.checkpoint, num_threads=scenario.analysis.num_threads,
                                 device=scenario.analysis.device)
+    check_frames(predictor, scenario.analysis.checkpoint)  # before any output
     with run_dir(args.out, prefix=scenario.name, overwrite=args.overwrite) as work:
         total = None if scenario.auto_warmup else scenario.analysis.warmup_s + scenario.duration_s
         bar = tqdm(total=total, unit="sim s", disable=args.no_progress, file=sys.stderr,
@@ -65,7 +73,7 @@ def run(args: argparse.Namespace) -> int:
         try:
             state, _ = run_scenario(scenario, work, predictor, progress,
                                     sumo_ssm_file=work / "sumo_ssm.xml" if args.compare_sumo_ssm else None,
-                                    fcd_file=work / "fcd.xml.gz" if args.fcd else None)
+                                    fcd_file=work / "fcd.xml.gz" if args.fcd else None, base=base)
         finally:
             bar.close()
     out = args.out if args.out is not None else work  # --overwrite wrote into a sibling, now moved into place

@@ -15,6 +15,7 @@ import numpy as np
 from sumo_ai2.errors import UserError
 from sumo_ai2.predict.checkpoint import resolve
 from sumo_ai2.predict.model_card import card_path, load_card
+from sumo_ai2.report.compare import against_base, records
 from sumo_ai2.report.hfttc_parquet import HfttcParquetWriter
 from sumo_ai2.report.html_report import write_report
 from sumo_ai2.report.network_stats import NetworkStats, NetworkStatsConfig
@@ -35,8 +36,9 @@ def network_stats(cfg, keep_open: bool = False) -> NetworkStats:
 class RunOutputs:
     """All output files of a run in ``out_dir``."""
 
-    def __init__(self, out_dir: Path, scenario, cfg):
+    def __init__(self, out_dir: Path, scenario, cfg, base=None):
         self.dir = Path(out_dir)
+        self.base = base  # a BaseRun (sumo_ai2/report/compare.py) the report compares this run with, or None
         self.scenario = scenario
         self.cfg = cfg
         self.ssm = SsmXmlWriter(self.dir / ("ssm.xml.gz" if cfg.gzip_ssm else "ssm.xml"))
@@ -113,7 +115,11 @@ class RunOutputs:
         conflicts = write_conflicts(self.events, self.dir / "conflicts.parquet", self.dir / "conflicts.csv")
         network = self.network.to_frame()
         write_parquet(self.dir / "network.parquet", network, NETWORK_FORMAT)
+        against = None
+        if self.base is not None:
+            against = (str(self.base.path), against_base(self.base, network))
+            self.extra["against_base"] = {"run": against[0], "rates": records(against[1])}
         summary = self.summary(state, wall_s, complete)
         write_report(self.dir / "report.html", summary, conflicts, network, self.network.timeline_frame(),
-                     self._lanes, snapshots, validation_card=self._card())
+                     self._lanes, snapshots, validation_card=self._card(), against_base=against)
         write_summary(self.dir / "summary.json", summary)

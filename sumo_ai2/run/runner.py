@@ -16,6 +16,7 @@ import time
 from pathlib import Path
 
 from sumo_ai2.analysis.analyzer import Analyzer, RunState
+from sumo_ai2.analysis.config import OutsideDomain
 from sumo_ai2.run.outputs import RunOutputs
 from sumo_ai2.analysis.scenario import Scenario
 from sumo_ai2.analysis.step import DT_S
@@ -98,7 +99,7 @@ def domain_check(cfg, predictor, grade_map):
     verdict["network"] = network
     verdict["predictor"] = "model"
     if not verdict["inside"]:
-        if cfg.outside_domain == "physics":
+        if cfg.outside_domain == OutsideDomain.PHYSICS:
             predictor, verdict["predictor"] = PhysicsPredictor(), "physics"
         what = ("ambient vehicles get physics-only constant-acceleration modes (set outside_domain='model' to use "
                 "it anyway)" if verdict["predictor"] == "physics" else "the model is used anyway")
@@ -164,13 +165,17 @@ def _adapted(scenario: Scenario, settings) -> dict:
 
 
 def run_scenario(scenario: Scenario, out_dir: Path, predictor, progress=None,
-                 sumo_ssm_file: Path | None = None, fcd_file: Path | None = None) -> tuple[RunState, RunOutputs]:
+                 sumo_ssm_file: Path | None = None, fcd_file: Path | None = None,
+                 base=None) -> tuple[RunState, RunOutputs]:
     """Run and analyse ``scenario`` into ``out_dir``; returns the counters and the (closed) outputs.
 
     With ``sumo_ssm_file``, SUMO's own SSM device runs on every vehicle in the same simulation, writing there,
     and summary.json gets the agreement of our lane TTC with SUMO's on following conflicts.
 
     With ``fcd_file``, SUMO writes its fcd-output there (:func:`fcd_args`), for ``sumo-ai2 analyze``.
+
+    With ``base`` (a :class:`~sumo_ai2.report.compare.BaseRun`), summary.json and the report compare the run's
+    conflict rates with that run's.
 
     ``progress`` is called with the simulated time after every SUMO step (e.g. a tqdm update).
     Ctrl-C stops the run cleanly after the current step (:class:`~sumo_ai2.interrupt.StopRequest`; a second
@@ -187,7 +192,7 @@ def run_scenario(scenario: Scenario, out_dir: Path, predictor, progress=None,
     settings = read_sumocfg(scenario.sumocfg)
     extra = (*settings.run_args(Path(out_dir)), *extra)  # SUMO's own outputs land in the run folder
     session = SumoSession(sumocfg=scenario.sumocfg, seed=scenario.seed, step_length_s=DT_S, extra_args=extra)
-    outputs = RunOutputs(out_dir, scenario, cfg)
+    outputs = RunOutputs(out_dir, scenario, cfg, base=base)
     error: BaseException | None = None
     analyzer = None
     with StopRequest() as stop, session:  # a SUMO input error raises here, before any output file exists

@@ -160,11 +160,12 @@ def own_events(per_window: list[list]) -> tuple[list, int]:
 
 
 def merge_windows(parts: list[dict], scenario: Scenario, rec: Recording, out_dir: Path, wall_s: float,
-                  interrupted: str | None = None) -> tuple[RunState, RunOutputs]:
-    """Write the run folder of the windows' results ``parts`` (in window order; module docstring)."""
+                  interrupted: str | None = None, base=None) -> tuple[RunState, RunOutputs]:
+    """Write the run folder of the windows' results ``parts`` (in window order; module docstring); ``base``: a
+    run to compare with."""
     cfg = scenario.analysis
     state = RunState(interrupted=interrupted)
-    outputs = RunOutputs(out_dir, scenario, cfg)
+    outputs = RunOutputs(out_dir, scenario, cfg, base=base)
     if rec.net_file is not None:
         outputs.set_network(rec.net_file)
     outputs.extra.update(parts[0]["extra"])
@@ -205,7 +206,7 @@ def merge_windows(parts: list[dict], scenario: Scenario, rec: Recording, out_dir
 
 def analyze_windows(source: Source, rec: Recording, scenario: Scenario, out_dir: Path, begin_s: float,
                     end_s: float, count: int, workers: int | None = None, scheduler: str | None = None,
-                    on_done: Callable[[int, int], None] | None = None) -> tuple[RunState, RunOutputs]:
+                    on_done: Callable[[int, int], None] | None = None, base=None) -> tuple[RunState, RunOutputs]:
     """Analyse ``[begin_s, end_s)`` of the recording in ``count`` time windows on a local cluster of
     ``workers`` processes (default: one per window, at most the cores) or on ``scheduler``'s workers, and merge
     them into ``out_dir`` (module docstring). ``on_done(finished, total)`` after each window."""
@@ -242,7 +243,7 @@ def analyze_windows(source: Source, rec: Recording, scenario: Scenario, out_dir:
         prefix.append(done[k])
     if not prefix:
         raise KeyboardInterrupt
-    return merge_windows(prefix, scenario, rec, out_dir, time.perf_counter() - wall0, interrupted)
+    return merge_windows(prefix, scenario, rec, out_dir, time.perf_counter() - wall0, interrupted, base)
 
 
 __all__ = ["Source", "WindowOutputs", "analyze_window", "analyze_windows", "merge_windows", "own_events",

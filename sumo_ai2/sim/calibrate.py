@@ -33,12 +33,11 @@ import numpy as np
 import pandas as pd
 from lxml import etree
 
+from sumo_ai2.clock import DT_S
 from sumo_ai2.data.ngsim import FT_TO_M, load_ngsim_raw
 from sumo_ai2.errors import UserError
 from sumo_ai2.sim._libsumo import libsumo, sumo_binary
 
-DT_S = 0.1
-"""Step of the NGSIM records and of the calibration simulation [s]."""
 START_MARGIN_M = 1.0
 """Gap between the track start and the follower's rear at insertion [m]."""
 NGSIM_CAR_CLASS = 2

@@ -25,11 +25,12 @@ import pyarrow as pa
 import pyarrow.compute as pc
 import pyarrow.parquet as pq
 
+from sumo_ai2.clock import DT_S
 from sumo_ai2.errors import UserError
 from sumo_ai2.sim.state import VehicleFrame
 
 FORMAT = "trajectories/1"
-FRAME_DT_S = 0.1
+FRAME_DT_S = DT_S
 
 SCHEMA = pa.schema(
     [("track_id", pa.string()), ("frame", pa.int64()), ("t_s", pa.float64())]

@@ -18,11 +18,13 @@ HF_KEY = ["time_s", "host", "ambient", "behaviour", "mode"]
 
 
 @pytest.fixture(scope="module")
-def windowed(incident_run, incident_settings, tmp_path_factory):
+def windowed(incident_run, incident_settings, offline, tmp_path_factory):
+    """The same analysis as ``offline`` in 4 windows on 2 workers, compared with it (``--base``)."""
     settings, warmup_s = incident_settings
     out = tmp_path_factory.mktemp("windowed") / "run"
     rc = main(["analyze", str(incident_run / "fcd.xml.gz"), "--scenario", "incident", "--begin", str(warmup_s),
-               "--out", str(out), "--no-progress", "--windows", "4", "--workers", "2", *settings])
+               "--out", str(out), "--no-progress", "--windows", "4", "--workers", "2", "--base", str(offline),
+               *settings])
     assert rc == 0
     return out
 
@@ -62,6 +64,18 @@ def test_windows_give_the_same_rows_exposure_and_counts(offline, windowed):
     assert sa["extra"]["hfttc_rows"] == sb["extra"]["hfttc_rows"]
     ssm = (windowed / "ssm.xml").read_text()
     assert ssm.count("<conflict ") == sa["conflicts"]
+
+
+def test_a_base_run_is_compared_in_the_summary_and_report(offline, windowed):
+    """``--base``: the base is the same analysis in one piece, so every rate is the same on both sides."""
+    against = json.loads((windowed / "summary.json").read_text())["extra"]["against_base"]
+    assert against["run"] == str(offline)
+    hours = pd.read_parquet(offline / "network.parquet")["vehicle_seconds"].sum() / 3600.0
+    conflicts = len(pd.read_parquet(offline / "conflicts.parquet"))
+    row = against["rates"]["conflicts"]
+    assert row["rate_a"] == pytest.approx(conflicts / hours) and row["rate_b"] == pytest.approx(conflicts / hours)
+    assert row["ratio"] == pytest.approx(1.0) and row["p"] == pytest.approx(1.0)
+    assert "Against the base run" in (windowed / "report.html").read_text()
 
 
 def _run_tracker(stream, claim=None):
@@ -137,6 +151,7 @@ def test_window_edges_lie_on_the_analysis_grid():
 @pytest.mark.parametrize("extra,needle", [
     (["--windows", "0"], "--windows 0"),
     (["--windows", "2", "--trj"], "export-trj"),
+    (["--base", "/nonexistent/run"], "network.parquet"),
 ])
 def test_bad_window_options_are_one_line_errors(incident_run, tmp_path, capsys, extra, needle):
     out = tmp_path / "run"

@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 from lxml import html as lxml_html
 
+from sumo_ai2.report.compare import BaseRun, against_base
 from sumo_ai2.report.html_report import render_report, write_report
 from sumo_ai2.report.network_stats import NetworkStats, NetworkStatsConfig
 from sumo_ai2.records.schema import RunSummary
@@ -61,9 +62,16 @@ def report(tmp_path_factory, events, lane_shapes, make_snapshot) -> Path:
     summary = RunSummary("synthetic two-lane road", 3, collect_versions(), simulated_s=300.0, wall_s=41.5,
                          vehicles=19, analysis_steps=600, conflicts=len(events), complete=True)
     path = tmp_path_factory.mktemp("report") / "report.html"
+    against = ("runs/base", against_base(BaseRun(Path("runs/base"), BASE_TOTALS), stats.to_frame()))
     write_report(path, summary, conflicts_frame(events), stats.to_frame(), stats.timeline_frame(), lane_shapes,
-                 [make_snapshot(12.0), make_snapshot(40.0, host_speed=28.0)], validation_card=shipped_card())
+                 [make_snapshot(12.0), make_snapshot(40.0, host_speed=28.0)], validation_card=shipped_card(),
+                 against_base=against)
     return path
+
+
+#: A base run's totals (``--base``): 2 vehicle-hours with 9 conflicts.
+BASE_TOTALS = {"vehicle_hours": 2.0, "conflicts": 9.0, "conflicts_rear_end": 6.0, "conflicts_lane_change": 3.0,
+               "conflicts_crossing": 0.0, "tet_s": 40.0, "tit_s2": 20.0, "expected_tet_s": 10.0}
 
 
 def shipped_card():
@@ -166,3 +174,25 @@ def test_every_plot_axis_says_its_unit(events, lane_shapes, make_snapshot, tmp_p
     assert len(labels) >= 10
     assert all(re.search(r"\[[^\]]+\]", label) for label in labels), [lb for lb in labels
                                                                        if not re.search(r"\[[^\]]+\]", lb)]
+
+
+def test_the_findings_say_what_changed_against_the_base_run(report, events):
+    """``--base``: rates per vehicle-hour of this run (12 vehicles for 300 s: 1 vehicle-hour) and of the base
+    (9 conflicts in 2 vehicle-hours), their ratio and the exact conditional Poisson p, recomputed here from the
+    binomial: given n conflicts in all, this run's count is Binomial(n, 1 / 3) when the rates are equal."""
+    from scipy import stats
+
+    doc = lxml_html.fromstring(report.read_text())
+    h3 = next(h for h in doc.iter("h3") if h.text_content().startswith("Against the base run"))
+    first_img = next(doc.iter("img"))
+    assert h3.getparent().index(h3) < first_img.getparent().index(first_img)  # on the first screen, before the map
+    table = h3.getnext().getnext()
+    rows = {tr[0].text_content(): [td.text_content() for td in tr[1:]] for tr in table.iter("tr") if tr[0].tag == "td"}
+    n_b = len(events)
+    base, this, ratio, _ci, p = rows["conflicts"]
+    assert float(base) == pytest.approx(4.5) and float(this) == pytest.approx(n_b / 1.0, abs=1e-3)
+    assert float(ratio) == pytest.approx(n_b / 4.5, abs=0.01)
+    x = stats.binom(9 + n_b, 1.0 / 3.0)
+    want = min(1.0, 2 * min(x.cdf(n_b), x.sf(n_b - 1)))
+    assert float(p) == pytest.approx(want, abs=1e-3)
+    assert float(rows["TET [s]"][0]) == pytest.approx(20.0)
