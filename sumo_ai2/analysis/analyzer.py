@@ -123,34 +123,34 @@ class Analyzer:
     def __init__(self, cfg, predictor, outputs, state: RunState, seed: int, grade_map, signals=None,
                  routes=None, accel_limits=None, window: tuple[float, float] | None = None) -> None:
         reuse_freed_memory()  # each step's temporaries from reused heap pages, not fresh ones (sumo_ai2/memory.py)
-        check_frames(predictor, cfg.checkpoint)
+        check_frames(predictor, cfg.predictor.checkpoint)
         self.cfg, self.predictor, self.outputs, self.state = cfg, predictor, outputs, state
         self.grade_map = grade_map  # None: no network (a recording without one): flat road, no lane paths
         self.lane_paths = LanePaths(grade_map) if grade_map is not None else None
         self.traffic_lanes = TrafficLanes() if grade_map is None else None  # lanes learnt from the recording
-        network = cfg.candidates == Candidates.NETWORK and grade_map is not None
+        network = cfg.selection.candidates == Candidates.NETWORK and grade_map is not None
         self.relations = EdgeRelations(grade_map.net) if network else None
-        junctions = JunctionLinks(grade_map.net) if cfg.junction_foes and grade_map is not None else None
+        junctions = JunctionLinks(grade_map.net) if cfg.selection.junction_foes and grade_map is not None else None
         self.junctions = junctions if junctions is not None and junctions.active else None
-        self.follows_lane = any(Behaviour(b).follows_lane for b in cfg.behaviours)
-        self._extends_along_lanes = cfg.ambient_extension == AmbientExtension.LANE and cfg.extension_s > 0
+        self.follows_lane = any(Behaviour(b).follows_lane for b in cfg.horizon.behaviours)
+        self._extends_along_lanes = cfg.horizon.ambient_extension == AmbientExtension.LANE and cfg.horizon.extension_s > 0
         self.history = HistoryBuffer(1024, HISTORY_STEPS)
-        self.selector = HostSelector(cfg.hosts, seed)
-        self.monitor = ClassicMonitor(cfg.ssm_range_m, cfg.dz_max_m, cfg.ttc_threshold_s, cfg.drac_threshold_mps2,
-                                      cfg.pet_threshold_s, cfg.merge_gap_s)
-        self.tracker = EventTracker(cfg.merge_gap_s, cfg.p_conflict_level, cfg.ttc_threshold_s,
-                                    cfg.drac_threshold_mps2, cfg.pet_threshold_s, encounters=self.monitor,
+        self.selector = HostSelector(cfg.selection.hosts, seed)
+        self.monitor = ClassicMonitor(cfg.rule.ssm_range_m, cfg.selection.dz_max_m, cfg.rule.ttc_threshold_s, cfg.rule.drac_threshold_mps2,
+                                      cfg.rule.pet_threshold_s, cfg.rule.merge_gap_s)
+        self.tracker = EventTracker(cfg.rule.merge_gap_s, cfg.rule.p_conflict_level, cfg.rule.ttc_threshold_s,
+                                    cfg.rule.drac_threshold_mps2, cfg.rule.pet_threshold_s, encounters=self.monitor,
                                     claim=window)
         self.window = window
-        self.critical = CriticalPairs(cfg.critical_pairs)
-        self.every = max(1, int(round(cfg.interval_s / DT_S)))
+        self.critical = CriticalPairs(cfg.outputs.critical_pairs)
+        self.every = max(1, int(round(cfg.runtime.interval_s / DT_S)))
         self.interval_s = self.every * DT_S
         self._previous: set[str] = set()
         self._steps = 0  # analysis steps done (in a time window also those outside it)
         self.classes: set[str] = set()  # vehicle classes seen in the analysed window
         # (frame, yields) -> (held (N,), distance to the stop line (N,)): vehicles held by a red light or by a
         # right of way they must yield (yields: only where the network has junction foes), or None
-        self.signals = signals if cfg.signals else None
+        self.signals = signals if cfg.horizon.signals else None
         # (ids, current edges) -> each vehicle's route edges after its current one: libsumo's routes in a live
         # run, a recording's own later edges offline (sim/fcd.py RecordedRoutes)
         self.routes = routes or (lambda ids, edges: routes_ahead(ids))
@@ -313,7 +313,7 @@ class Analyzer:
             hosts = hosts[np.fromiter((frame.ids[h] in keep for h in hosts), bool, len(hosts))]
         if hosts.size == 0:
             return
-        agents = nearest_on_level(frame.xyz_m, hosts, cfg.radius_m, cfg.dz_max_m, cfg.max_ambient,
+        agents = nearest_on_level(frame.xyz_m, hosts, cfg.selection.radius_m, cfg.selection.dz_max_m, cfg.selection.max_ambient,
                                   self._pair_filter(frame))
         size = np.column_stack([frame.length_m, frame.width_m])
         lead = frame_leaders(states, valid, frame.length_m, HistoryField.X_M, HistoryField.Y_M, HistoryField.Z_M,
@@ -353,8 +353,8 @@ class Analyzer:
         if not reports:
             return
         self.outputs.write_distributions(frame.time_s, *observe.distribution_rows(
-            res, scenes, frame, cfg.write_distributions == Distributions.ALL))
-        r_lat = 0.5 * (scenes.batch.size_m[:, :1, 1] + scenes.batch.size_m[..., 1]) + cfg.margin_lat_m
+            res, scenes, frame, cfg.outputs.write_distributions == Distributions.ALL))
+        r_lat = 0.5 * (scenes.batch.size_m[:, :1, 1] + scenes.batch.size_m[..., 1]) + cfg.rule.margin_lat_m
         ttc, p_exp = observe.exposure(res, scenes, r_lat, cfg)
         self.outputs.network.add_step(frame.time_s, self.interval_s, host_ids, [frame.edge_id[h] for h in hosts],
                                  [frame.lane_id[h] for h in hosts], ttc, p_exp)

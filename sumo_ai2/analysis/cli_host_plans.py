@@ -103,7 +103,7 @@ def run(args) -> int:
     behaviours = [b.value for b in Behaviour]
     helper = predictor.self_predictor(batch.host_lead_feat, batch.hist_valid[:, 0])
     keeping = rec.host_lanes() == rec.host_lanes(batch.fut_xy.shape[2])
-    doc = host_plan_table(batch, ref, behaviours, keeping, helper, default=AnalysisConfig().behaviours)
+    doc = host_plan_table(batch, ref, behaviours, keeping, helper, default=AnalysisConfig().horizon.behaviours)
     doc.update(data=args.data, frames=args.frames, stride_frames=args.stride, checkpoint=rec.checkpoint)
     write_json(args.out, doc)
     cv = doc["behaviours"]["constant_velocity"]["rmse_m"]["50"]

@@ -1,11 +1,20 @@
 """Configuration of an analysis run: what is analysed, how, and when a pair is in conflict.
 
-Every field carries its unit and default; the TOML scenario files in ``analyzer/`` set them (see
-:mod:`sumo_ai2.analysis.scenario`). Ranges are checked when a scenario is loaded.
+:class:`AnalysisConfig` is made of frozen parts: :class:`Selection` (hosts and their candidate ambient
+vehicles), :class:`ConflictRule` (thresholds of the HF-TTC and classic conflict sets, encounters),
+:class:`Horizon` (host behaviours and the extension past the 5 s horizon), :class:`OutputChoice` (what the run
+writes), :class:`PredictorChoice` (checkpoint, threads, device, what to do outside its domain) and
+:class:`Runtime` (analysis interval, warm-up). Field names are unique over the parts, so a scenario file or
+``--set`` may name a field flat (``ttc_threshold_s``) or with its part (``rule.ttc_threshold_s``);
+:meth:`AnalysisConfig.of` and :meth:`AnalysisConfig.replace` take flat names too. Every field carries its unit
+and default (docs/parameters.md lists them); ranges are checked when a scenario is loaded
+(:mod:`sumo_ai2.analysis.scenario`). String choices are enums (:class:`enum.StrEnum`: members compare equal to
+their strings, which TOML, ``--set`` and summary.json use).
 """
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, field
 from enum import StrEnum
 
@@ -52,14 +61,19 @@ def choices(kind) -> str:
     return names[0] if len(names) == 1 else f"{', '.join(names[:-1])} or {names[-1]}"
 
 
-#: field name -> its enum (the values are strings in TOML, ``--set`` and summary.json; members compare equal
-#: to their strings)
-ENUMS = {"candidates": Candidates, "ambient_extension": AmbientExtension, "outside_domain": OutsideDomain,
-         "device": Device, "write_distributions": Distributions}
-
-
 def _f(default, lo=None, hi=None, doc=""):
     return field(default=default, metadata={"min": lo, "max": hi, "doc": doc})
+
+
+def _enums(obj) -> None:
+    """Turn a part's string choices (a test, a caller) into their enum members; ValueError names a bad value."""
+    for f in dataclasses.fields(obj):
+        kind = f.type if isinstance(f.type, type) else globals().get(str(f.type))
+        if isinstance(kind, type) and issubclass(kind, StrEnum):
+            value = getattr(obj, f.name)
+            if value not in set(kind):
+                raise ValueError(f"{f.name} must be {choices(kind)}, got {value!r}")
+            object.__setattr__(obj, f.name, kind(value))
 
 
 @dataclass(frozen=True)
@@ -78,28 +92,39 @@ class HostSelection:
 
 
 @dataclass(frozen=True)
-class AnalysisConfig:
-    """Parameters of the streaming analysis.
+class Selection:
+    """Hosts and the ambient vehicles each host is analysed with.
 
     Attributes:
-        interval_s: analysis interval in simulated time [s] (default 0.5).
-        warmup_s: simulated time before the first analysis step (the network fills up; vehicles seen
-            before are not counted) [s] (default 0).
+        hosts: :class:`HostSelection`.
         radius_m: ambient vehicles within this distance of the host are analysed [m] (default 60).
         max_ambient: at most this many nearest ambient vehicles per host (default 8).
         candidates: which vehicles within ``radius_m`` can be ambient vehicles: "network" (default: only those
             whose edges are related in the road network, :mod:`sumo_ai2.sim.candidates`: not the opposite
             carriageway) or "radius" (every vehicle on the host's level).
-        behaviours: host behaviour hypotheses (default self_prediction and traditional: the dynamics-based
-            behaviours whose plans beat constant velocity on both NGSIM and simulated recordings, plus the
-            constant-velocity baseline; ``sumo-ai2 host-plans``). Any of :class:`~sumo_ai2.dynamics.Behaviour`:
-            last_step, average, self_prediction (road-aware), traditional, and the paper forms
-            last_step_held_yaw, average_held_yaw, self_prediction_path.
-        extension_s: beyond-horizon extension of predicted modes past the 5 s horizon [s] (default 2).
-        ambient_extension: how ambient modes are extended past the horizon: "lane" (default: along their
-            vehicle's lane, keeping only the longitudinal control, :mod:`sumo_ai2.dynamics.lane_extend`; modes
-            off any known lane keep their controls) or "controls" (the paper's eq. state_space_horizon: last
-            acceleration and yaw rate held). Hosts always extend by their own plan.
+        junction_foes: two vehicles on different edges approaching the same junction are HF-TTC candidates only
+            when their links through it conflict in the network's right-of-way table (default true;
+            :mod:`sumo_ai2.sim.junction_links`).
+        dz_max_m: vehicles more than this apart vertically are on different levels and never conflict [m]
+            (default 3.0).
+    """
+
+    hosts: HostSelection = field(default_factory=HostSelection, metadata={"doc": "host selection"})
+    radius_m: float = _f(60.0, 1.0, 500.0, "ambient vehicles within this distance [m]")
+    max_ambient: int = _f(8, 1, 64, "nearest ambient vehicles per host")
+    candidates: Candidates = _f(Candidates.NETWORK, doc='"network" or "radius"')
+    junction_foes: bool = _f(True, doc="at a shared junction only vehicles on conflicting links are candidates")
+    dz_max_m: float = _f(3.0, 0.1, 50.0, "vertical separation of different levels [m]")
+
+    def __post_init__(self):
+        _enums(self)
+
+
+@dataclass(frozen=True)
+class ConflictRule:
+    """When a pair is in conflict, and how long an encounter lasts.
+
+    Attributes:
         hf_ttc_threshold_s: HF-TTC threshold for conflicts [s] (default 3.0, SUMO's TTC default).
         p_conflict_level: a pair is an HF-TTC conflict while P(conflict), the mean over the behaviour
             hypotheses of P(HF-TTC <= threshold) (:mod:`sumo_ai2.analysis.rule`), exceeds this (default 0.5).
@@ -111,29 +136,67 @@ class AnalysisConfig:
             is reported as an encounter's extreme only where it passed its threshold, as the device does.
         ssm_range_m: two vehicles within this distance (or leader and follower within this gap) are in an
             encounter [m] (default 50, SUMO's device range).
-        dz_max_m: vehicles more than this apart vertically are on different levels and never conflict [m]
-            (default 3.0).
         margin_long_m, margin_lat_m: added to the size-based HF-TTC thresholds [m] (default 0).
         merge_gap_s: an encounter ends when its pair has been out of range and not in conflict for longer than
             this [s] (default 1.0).
-        time_bin_s: time bin of network.parquet [s] (default 300).
-        severity_s: TTC severity bins of network.parquet, SSAM's [s] (default 0.5, 1.0, 1.5).
-        checkpoint: predictor checkpoint, a shipped name (highway, ngsim) or a file (default highway).
-        num_threads: torch threads (default 1; the analysis is sized for 2 shared cores).
+    """
+
+    hf_ttc_threshold_s: float = _f(3.0, 0.1, 10.0, "HF-TTC conflict threshold [s]")
+    p_conflict_level: float = _f(0.5, 0.0, 1.0, "P(HF-TTC <= threshold) above which a pair is in conflict")
+    ttc_threshold_s: float = _f(3.0, 0.1, 10.0, "lane TTC conflict threshold [s]")
+    drac_threshold_mps2: float = _f(3.0, 0.1, 20.0, "DRAC conflict threshold [m/s^2]")
+    pet_threshold_s: float = _f(2.0, 0.1, 20.0, "PET conflict threshold [s]")
+    ssm_range_m: float = _f(50.0, 5.0, 500.0, "encounter range [m]")
+    margin_long_m: float = _f(0.0, 0.0, 10.0, "longitudinal HF-TTC margin [m]")
+    margin_lat_m: float = _f(0.0, 0.0, 5.0, "lateral HF-TTC margin [m]")
+    merge_gap_s: float = _f(1.0, 0.0, 60.0, "encounters end after this long out of range [s]")
+
+
+@dataclass(frozen=True)
+class Horizon:
+    """The futures compared: host behaviours, their extension past the 5 s horizon, stops at signals.
+
+    Attributes:
+        behaviours: host behaviour hypotheses (default self_prediction and traditional: the dynamics-based
+            behaviours whose plans beat constant velocity on both NGSIM and simulated recordings, plus the
+            constant-velocity baseline; ``sumo-ai2 host-plans``). Any of :class:`~sumo_ai2.dynamics.Behaviour`:
+            last_step, average, self_prediction (road-aware), traditional, and the paper forms
+            last_step_held_yaw, average_held_yaw, self_prediction_path.
+        extension_s: beyond-horizon extension of predicted modes past the 5 s horizon [s] (default 2).
+        ambient_extension: how ambient modes are extended past the horizon: "lane" (default: along their
+            vehicle's lane, keeping only the longitudinal control, :mod:`sumo_ai2.dynamics.lane_extend`; modes
+            off any known lane keep their controls) or "controls" (the paper's eq. state_space_horizon: last
+            acceleration and yaw rate held). Hosts always extend by their own plan.
         signals: vehicles held by a red traffic light (it shows red for their link and they can stop before
             its line at 9 m/s^2 or less), and vehicles SUMO makes yield (a minor link that is not open for them
             while a foe with the right of way approaches; networks with junction foes only), are planned and
             predicted to stop at the line instead of running into the junction (default true; live runs only;
             :mod:`sumo_ai2.sim.signals`).
-        junction_foes: two vehicles on different edges approaching the same junction are HF-TTC candidates only
-            when their links through it conflict in the network's right-of-way table (default true;
-            :mod:`sumo_ai2.sim.junction_links`).
-        outside_domain: what a run outside the checkpoint's training domain does (its model card's ``domain``;
-            :func:`~sumo_ai2.predict.model_card.domain_verdict`): "physics" (default: ambient vehicles get the
-            physics-only constant-acceleration modes, :mod:`sumo_ai2.predict.physics`) or "model" (use the
-            checkpoint anyway). Either way the run says so on stderr, in summary.json and in report.html.
-        device: where the predictor runs: "auto" (default: a CUDA GPU when torch sees one, else the CPU), "cpu"
-            or "cuda".
+    """
+
+    behaviours: tuple[str, ...] = _f(("self_prediction", "traditional"), doc="host behaviour hypotheses")
+    extension_s: float = _f(2.0, 0.0, 10.0, "beyond-horizon extension of the modes [s]")
+    ambient_extension: AmbientExtension = _f(AmbientExtension.LANE,
+                                             doc='"lane" or "controls": how ambient modes are extended')
+    signals: bool = _f(True, doc="vehicles held by a red light or a right of way they must yield stop at the line")
+
+    def __post_init__(self):
+        from sumo_ai2.dynamics import Behaviour
+
+        if not self.behaviours or len(set(self.behaviours)) != len(self.behaviours):
+            raise ValueError(f"behaviours must be a non-empty list without repeats, got {list(self.behaviours)}")
+        for b in self.behaviours:
+            Behaviour(b)  # ValueError names the bad value; the scenario loader turns it into a UserError
+        _enums(self)
+
+
+@dataclass(frozen=True)
+class OutputChoice:
+    """What the run writes beyond its fixed outputs.
+
+    Attributes:
+        time_bin_s: time bin of network.parquet [s] (default 300).
+        severity_s: TTC severity bins of network.parquet, SSAM's [s] (default 0.5, 1.0, 1.5).
         critical_pairs: number of most critical pairs plotted in report.html (default 5).
         write_distributions: which pairs' per-mode rows go to hfttc.parquet: "breach" (any mode breaches
             within the horizon; default) or "all".
@@ -143,49 +206,91 @@ class AnalysisConfig:
             trajectory file with z (:mod:`sumo_ai2.report.trj`; default false; ``sumo-ai2 run --trj``).
     """
 
-    interval_s: float = _f(0.5, 0.1, 60.0, "analysis interval of simulated time [s]")
-    warmup_s: float = _f(0.0, 0.0, 86400.0, "simulated time before the first analysis step [s]")
-    radius_m: float = _f(60.0, 1.0, 500.0, "ambient vehicles within this distance [m]")
-    max_ambient: int = _f(8, 1, 64, "nearest ambient vehicles per host")
-    candidates: Candidates = _f(Candidates.NETWORK, doc='"network" or "radius"')
-    behaviours: tuple[str, ...] = _f(("self_prediction", "traditional"),
-                                     doc="host behaviour hypotheses")
-    extension_s: float = _f(2.0, 0.0, 10.0, "beyond-horizon extension of the modes [s]")
-    ambient_extension: AmbientExtension = _f(AmbientExtension.LANE,
-                                             doc='"lane" or "controls": how ambient modes are extended')
-    hf_ttc_threshold_s: float = _f(3.0, 0.1, 10.0, "HF-TTC conflict threshold [s]")
-    p_conflict_level: float = _f(0.5, 0.0, 1.0, "P(HF-TTC <= threshold) above which a pair is in conflict")
-    ttc_threshold_s: float = _f(3.0, 0.1, 10.0, "lane TTC conflict threshold [s]")
-    drac_threshold_mps2: float = _f(3.0, 0.1, 20.0, "DRAC conflict threshold [m/s^2]")
-    pet_threshold_s: float = _f(2.0, 0.1, 20.0, "PET conflict threshold [s]")
-    ssm_range_m: float = _f(50.0, 5.0, 500.0, "encounter range [m]")
-    dz_max_m: float = _f(3.0, 0.1, 50.0, "vertical separation of different levels [m]")
-    margin_long_m: float = _f(0.0, 0.0, 10.0, "longitudinal HF-TTC margin [m]")
-    margin_lat_m: float = _f(0.0, 0.0, 5.0, "lateral HF-TTC margin [m]")
-    merge_gap_s: float = _f(1.0, 0.0, 60.0, "encounters end after this long out of range [s]")
     time_bin_s: float = _f(300.0, 1.0, 86400.0, "network.parquet time bin [s]")
     severity_s: tuple[float, ...] = _f((0.5, 1.0, 1.5), doc="TTC severity bins [s]")
-    checkpoint: str = _f("highway", doc="predictor checkpoint name or file")
-    num_threads: int = _f(1, 1, 64, "torch threads")
-    device: Device = _f(Device.AUTO, doc='"auto", "cpu" or "cuda"')
-    signals: bool = _f(True, doc="vehicles held by a red light or a right of way they must yield stop at the line")
-    junction_foes: bool = _f(True, doc="at a shared junction only vehicles on conflicting links are candidates")
-    outside_domain: OutsideDomain = _f(OutsideDomain.PHYSICS, doc='"physics" or "model" outside the training domain')
     critical_pairs: int = _f(5, 0, 50, "pairs plotted in report.html")
     write_distributions: Distributions = _f(Distributions.BREACH, doc='"breach" or "all"')
     gzip_ssm: bool = _f(False, doc="write ssm.xml.gz (gzip) instead of ssm.xml")
     write_trj: bool = _f(False, doc="also write trajectories.trj (SSAM 3.0 with z)")
-    hosts: HostSelection = field(default_factory=HostSelection, metadata={"doc": "host selection"})
 
     def __post_init__(self):
-        from sumo_ai2.dynamics import Behaviour
+        _enums(self)
 
-        if not self.behaviours or len(set(self.behaviours)) != len(self.behaviours):
-            raise ValueError(f"behaviours must be a non-empty list without repeats, got {list(self.behaviours)}")
-        for b in self.behaviours:
-            Behaviour(b)  # ValueError names the bad value; the scenario loader turns it into a UserError
-        for name, kind in ENUMS.items():  # strings (a test, a caller) become the field's enum member
-            value = getattr(self, name)
-            if value not in set(kind):
-                raise ValueError(f"{name} must be {choices(kind)}, got {value!r}")
-            object.__setattr__(self, name, kind(value))
+
+@dataclass(frozen=True)
+class PredictorChoice:
+    """The trajectory predictor of the ambient vehicles.
+
+    Attributes:
+        checkpoint: predictor checkpoint, a shipped name (highway, ngsim) or a file (default highway).
+        num_threads: torch threads (default 1; the analysis is sized for 2 shared cores).
+        device: where the predictor runs: "auto" (default: a CUDA GPU when torch sees one, else the CPU), "cpu"
+            or "cuda".
+        outside_domain: what a run outside the checkpoint's training domain does (its model card's ``domain``;
+            :func:`~sumo_ai2.predict.model_card.domain_verdict`): "physics" (default: ambient vehicles get the
+            physics-only constant-acceleration modes, :mod:`sumo_ai2.predict.physics`) or "model" (use the
+            checkpoint anyway). Either way the run says so on stderr, in summary.json and in report.html.
+    """
+
+    checkpoint: str = _f("highway", doc="predictor checkpoint name or file")
+    num_threads: int = _f(1, 1, 64, "torch threads")
+    device: Device = _f(Device.AUTO, doc='"auto", "cpu" or "cuda"')
+    outside_domain: OutsideDomain = _f(OutsideDomain.PHYSICS, doc='"physics" or "model" outside the training domain')
+
+    def __post_init__(self):
+        _enums(self)
+
+
+@dataclass(frozen=True)
+class Runtime:
+    """When the analysis runs.
+
+    Attributes:
+        interval_s: analysis interval in simulated time [s] (default 0.5).
+        warmup_s: simulated time before the first analysis step (the network fills up; vehicles seen
+            before are not counted) [s] (default 0).
+    """
+
+    interval_s: float = _f(0.5, 0.1, 60.0, "analysis interval of simulated time [s]")
+    warmup_s: float = _f(0.0, 0.0, 86400.0, "simulated time before the first analysis step [s]")
+
+
+@dataclass(frozen=True)
+class AnalysisConfig:
+    """Parameters of the streaming analysis, in parts (module docstring)."""
+
+    selection: Selection = field(default_factory=Selection)
+    rule: ConflictRule = field(default_factory=ConflictRule)
+    horizon: Horizon = field(default_factory=Horizon)
+    outputs: OutputChoice = field(default_factory=OutputChoice)
+    predictor: PredictorChoice = field(default_factory=PredictorChoice)
+    runtime: Runtime = field(default_factory=Runtime)
+
+    @staticmethod
+    def parts() -> dict[str, type]:
+        """``{part name: its class}``."""
+        return {f.name: f.type if isinstance(f.type, type) else globals()[f.type]
+                for f in dataclasses.fields(AnalysisConfig)}
+
+    @staticmethod
+    def part_of(name: str) -> str | None:
+        """The part holding the field ``name`` (flat names are unique over the parts), or None."""
+        for part, cls in AnalysisConfig.parts().items():
+            if name in {f.name for f in dataclasses.fields(cls)}:
+                return part
+        return None
+
+    @classmethod
+    def of(cls, **flat) -> AnalysisConfig:
+        """A config from flat field names, e.g. ``AnalysisConfig.of(ttc_threshold_s=4.0)``."""
+        return cls().replace(**flat)
+
+    def replace(self, **flat) -> AnalysisConfig:
+        """A copy with fields changed by their flat names (``dataclasses.replace`` of the parts)."""
+        by_part: dict[str, dict] = {}
+        for name, value in flat.items():
+            part = self.part_of(name)
+            if part is None:
+                raise TypeError(f"AnalysisConfig has no field {name!r}")
+            by_part.setdefault(part, {})[name] = value
+        return dataclasses.replace(self, **{p: dataclasses.replace(getattr(self, p), **v) for p, v in by_part.items()})

@@ -23,7 +23,7 @@ from sumo_ai2.safety import p_conflict
 
 def conflict_mask(res, scenes, config) -> np.ndarray:
     """(S, N) bool pairs in conflict at this step."""
-    hf = rule_probability(res.p_threshold, axis=1) > config.p_conflict_level
+    hf = rule_probability(res.p_threshold, axis=1) > config.rule.p_conflict_level
     return hf & scenes.batch.ambient_mask
 
 
@@ -69,7 +69,7 @@ def exposure(res, scenes, lat_band_m: np.ndarray, config):
     ahead = (res.lon_m > 0) & (np.abs(res.lat_m) <= lat_band_m) & scenes.batch.ambient_mask
     ttc = np.where(ahead, res.ttc_s, np.inf).min(axis=1)
     b = res.behaviours.index("average") if "average" in res.behaviours else 0
-    p = p_conflict(res.hfttc_s[:, b], res.prob[:, b], config.ttc_threshold_s)  # (S, N), TTC* = ttc_threshold_s
+    p = p_conflict(res.hfttc_s[:, b], res.prob[:, b], config.rule.ttc_threshold_s)  # (S, N), TTC* = ttc_threshold_s
     p[:, 0] = 0.0
     return ttc, p.max(axis=1)
 

@@ -9,14 +9,16 @@ A scenario file has two tables::
     seed = 42                     # SUMO's --seed (default 42)
     scale = 1.0                   # SUMO's --scale: demand factor (default 1)
 
-    [analysis]                    # how to analyse it: every field of AnalysisConfig, with units
-    interval_s = 0.5
-    [analysis.hosts]              # which vehicles are hosts
+    [analysis]                    # how to analyse it: every field of AnalysisConfig's parts, with units
+    interval_s = 0.5              # flat (field names are unique over the parts) ...
+    [analysis.rule]               # ... or in its part's table
+    ttc_threshold_s = 3.0
+    [analysis.hosts]              # which vehicles are hosts (the selection part's)
     share = 1.0
 
 Unknown keys, wrong types and out-of-range values are :class:`~sumo_ai2.errors.UserError` naming the file and
-the key. ``--set KEY=VALUE`` overrides take dotted keys (``analysis.interval_s=1``, ``scenario.seed=3``,
-``analysis.hosts.share=0.5``, ``hosts.share=0.5``) or a bare field name when it is unique (``interval_s=1``);
+the key. ``--set KEY=VALUE`` overrides take dotted keys (``analysis.interval_s=1``, ``rule.ttc_threshold_s=4``,
+``scenario.seed=3``, ``analysis.hosts.share=0.5``, ``hosts.share=0.5``) or a bare field name (``interval_s=1``);
 values are TOML.
 """
 
@@ -133,12 +135,45 @@ def _build(cls, table: dict, where: str, prefix: str):
         raise UserError(f"{where}: {prefix.rstrip('.') or cls.__name__}: {exc}") from None
 
 
+def _flat_fields() -> set[str]:
+    """Every field name of the analysis parts (unique over them), and the part names."""
+    parts = AnalysisConfig.parts()
+    return set(parts) | {f.name for cls in parts.values() for f in dataclasses.fields(cls)}
+
+
+def _build_analysis(table: dict, where: str) -> AnalysisConfig:
+    """The ``[analysis]`` table -> :class:`AnalysisConfig`: a field may be named flat (``ttc_threshold_s``) or
+    inside its part's table (``[analysis.rule]``); ``hosts`` is the selection's host table either way."""
+    parts = AnalysisConfig.parts()
+    tables: dict[str, dict] = {p: {} for p in parts}
+
+    def put(part: str, key: str, value) -> None:  # a table named twice (flat and in its part) is merged
+        old = tables[part].get(key)
+        tables[part][key] = {**old, **value} if isinstance(old, dict) and isinstance(value, dict) else value
+
+    for key, value in table.items():
+        if key in parts:
+            if not isinstance(value, dict):
+                raise UserError(f"{where}: analysis.{key} must be a table")
+            for k, v in value.items():
+                if AnalysisConfig.part_of(k) != key:
+                    known = ", ".join(sorted(f.name for f in dataclasses.fields(parts[key])))
+                    raise UserError(f"{where}: unknown key 'analysis.{key}.{k}' (known: {known})")
+                put(key, k, v)
+            continue
+        part = AnalysisConfig.part_of(key)
+        if part is None:
+            raise UserError(f"{where}: unknown key 'analysis.{key}' (known: {', '.join(sorted(_flat_fields()))})")
+        put(part, key, value)
+    return AnalysisConfig(**{p: _build(cls, tables[p], where, "analysis.") for p, cls in parts.items()})
+
+
 def apply_overrides(data: dict, overrides: list[str]) -> dict:
     """Apply ``KEY=VALUE`` overrides to a parsed scenario table (a new dict)."""
     data = {"scenario": dict(data.get("scenario", {})), "analysis": dict(data.get("analysis", {})),
             **{k: v for k, v in data.items() if k not in ("scenario", "analysis")}}
     data["analysis"]["hosts"] = dict(data["analysis"].get("hosts", {}))
-    analysis_fields = {f.name for f in dataclasses.fields(AnalysisConfig)}
+    analysis_fields = _flat_fields()
     host_fields = {f.name for f in dataclasses.fields(HostSelection)}
     for item in overrides:
         if "=" not in item:
@@ -186,7 +221,7 @@ def scenario_from_table(data: dict, where: str, base_dir: Path, default_name: st
     scale = values.get("scale", 1.0)
     if not 0 < scale <= 10:
         raise UserError(f"{where}: scenario.scale = {scale!r} is out of range (0, 10]")
-    analysis = _build(AnalysisConfig, data.get("analysis", {}), where, "analysis.")
+    analysis = _build_analysis(data.get("analysis", {}), where)
     return Scenario(name=values.get("name", default_name), sumocfg=cfg, duration_s=duration,
                     seed=values.get("seed", 42), scale=scale, analysis=analysis)
 

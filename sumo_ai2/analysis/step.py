@@ -137,8 +137,8 @@ def analyse(scenes, slope_hist: np.ndarray, predictor, config, grade=None,
             else by their last controls.
     """
     batch = scenes.batch
-    behaviours = tuple(config.behaviours)
-    n_ext = int(round(config.extension_s / DT_S))
+    behaviours = tuple(config.horizon.behaviours)
+    n_ext = int(round(config.horizon.extension_s / DT_S))
     wants_self = any(Behaviour(b).uses_self_prediction for b in behaviours)
     scene_lane = None if lane is None else lane.rotated(batch.origin_xy, batch.origin_heading_rad)
     plans = host_plans(batch.host_hist_state, batch.hist_valid[:, 0], slope_hist, behaviours, grade,
@@ -161,7 +161,7 @@ def analyse(scenes, slope_hist: np.ndarray, predictor, config, grade=None,
     modes = np.concatenate([t0, traj], axis=-2)  # (S, B, N, M, 51, 2)
     size = batch.size_m.astype(float)
     r_long, r_lat = default_thresholds(size[:, :1, 0], size[:, :1, 1], size[..., 0], size[..., 1],
-                                       config.margin_long_m, config.margin_lat_m)  # (S, N)
+                                       config.rule.margin_long_m, config.rule.margin_lat_m)  # (S, N)
     if oncoming is not None:
         r_lat = _oncoming_cap(r_lat, batch, oncoming)
     host_path = plans[..., :3]  # (S, B, 51 + E, 3) [x, y, heading]
@@ -171,7 +171,7 @@ def analyse(scenes, slope_hist: np.ndarray, predictor, config, grade=None,
     ttc = np.where(valid[:, None, :, None], ttc, np.inf)
     if n_ext:
         _extend_breaches(ttc, host_path, modes, r_long, r_lat, n_ext, valid, ambient_lanes)
-    p_thr = p_conflict(ttc, prob, config.hf_ttc_threshold_s)
+    p_thr = p_conflict(ttc, prob, config.rule.hf_ttc_threshold_s)
     p_hor = p_conflict(ttc, prob, np.inf)
     cv_ttc, lon, lat = classic_measures(batch)
     return StepResult(behaviours, plans, modes, prob, pred.incidence, ttc, p_thr, p_hor, cv_ttc, lon, lat)

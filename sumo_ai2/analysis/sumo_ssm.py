@@ -28,7 +28,7 @@ FOLLOWING_TYPES = {2, 3}
 def ssm_device_args(path: Path, cfg) -> tuple[str, ...]:
     return ("--device.ssm.probability", "1", "--device.ssm.file", str(path),
             "--device.ssm.measures", "TTC DRAC PET",
-            "--device.ssm.thresholds", f"{cfg.ttc_threshold_s} {cfg.drac_threshold_mps2} {cfg.pet_threshold_s}",
+            "--device.ssm.thresholds", f"{cfg.rule.ttc_threshold_s} {cfg.rule.drac_threshold_mps2} {cfg.rule.pet_threshold_s}",
             "--device.ssm.range", "50", "--device.ssm.extratime", "5", "--device.ssm.write-positions", "true",
             "--device.ssm.trajectories", "true")
 

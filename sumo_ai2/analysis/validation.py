@@ -87,7 +87,7 @@ def lane_ttc(batch, lanes_t0: np.ndarray) -> np.ndarray:
 def _analyse_in_chunks(batch, predictor, cfg, lane, chunk: int = 256):
     """-> behaviours, P(HF-TTC <= threshold) (S, B, N), constant-velocity TTC (S, N) of every scene, analysed
     ``chunk`` scenes at a time (an analysis step's temporaries grow with hosts x behaviours x modes)."""
-    p, ttc, behaviours = [], [], tuple(cfg.behaviours)
+    p, ttc, behaviours = [], [], tuple(cfg.horizon.behaviours)
     for start in range(0, len(batch), chunk):
         idx = np.arange(start, min(start + chunk, len(batch)))
         part = batch.take(idx)
@@ -109,21 +109,21 @@ def validate(batch, lanes_t0: np.ndarray, predictor, config, behaviours, lane=No
             behaviours make the rule); behaviours: every behaviour to score. lane: the hosts' lanes (world
             frame) or None.
     """
-    cfg = dataclasses.replace(config, behaviours=tuple(behaviours), margin_long_m=margin_long_m,
-                              margin_lat_m=margin_lat_m, hf_ttc_threshold_s=horizon_s)
+    cfg = config.replace(behaviours=tuple(behaviours), margin_long_m=margin_long_m, margin_lat_m=margin_lat_m,
+                         hf_ttc_threshold_s=horizon_s)
     behaviours, p, ttc_2d = _analyse_in_chunks(batch, predictor, cfg, lane)
     pairs = batch.ambient_mask & np.asarray(batch.fut_valid, bool).all(-1)
     pairs &= realized_ttc(batch, margin_long_m, margin_lat_m) > 0.0  # not already inside the envelope at t0
     truth = realized_ttc(batch, margin_long_m, margin_lat_m)[pairs]
     label = truth <= horizon_s
-    rule_b = [i for i, b in enumerate(behaviours) if b in config.behaviours]
+    rule_b = [i for i, b in enumerate(behaviours) if b in config.horizon.behaviours]
     scores = {b: (p[:, i][pairs], True) for i, b in enumerate(behaviours)}
     rule = rule_probability(p[:, rule_b], axis=1)[pairs]
     scores["rule"] = (rule, True)
     scores["rule_max"] = (p[:, rule_b].max(axis=1)[pairs], True)
     scores["classic_ttc_2d"] = (-ttc_2d[pairs], False)
     scores["lane_ttc"] = (-lane_ttc(batch, lanes_t0)[pairs], False)
-    decision = rule > config.p_conflict_level
+    decision = rule > config.rule.p_conflict_level
     tp = int((decision & label).sum())
     levels = {}
     for level in np.round(np.arange(0.1, 1.0, 0.1), 1):  # the rule's decision at other levels
@@ -134,7 +134,7 @@ def validate(batch, lanes_t0: np.ndarray, predictor, config, behaviours, lane=No
     doc = {
         "pairs": int(pairs.sum()), "positives": int(label.sum()), "scenes": int(len(batch)),
         "label": {"margin_long_m": margin_long_m, "margin_lat_m": margin_lat_m, "horizon_s": horizon_s},
-        "rule_behaviours": list(config.behaviours),
+        "rule_behaviours": list(config.horizon.behaviours),
         "scores": {name: score_summary(s, label, prob) for name, (s, prob) in scores.items()},
         "rule_decision": {"flagged": int(decision.sum()), "precision": tp / max(int(decision.sum()), 1),
                           "recall": tp / max(int(label.sum()), 1), "levels": levels},

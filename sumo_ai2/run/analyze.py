@@ -152,7 +152,7 @@ def prepare(rec: Recording, scenario: Scenario, outputs, predictor, state: RunSt
     outputs.extra["source"] = {"kind": rec.kind, "file": str(rec.path),
                                "network": None if rec.net_file is None else str(rec.net_file),
                                "begin_s": begin_s, "end_s": end_s, "missing": rec.missing}
-    search_m = max(100.0, cfg.ssm_range_m)
+    search_m = max(100.0, cfg.rule.ssm_range_m)
     if grade_map is not None:
         outputs.set_network(rec.net_file)
         predictor, domain = domain_check(cfg, predictor, grade_map)

@@ -84,7 +84,7 @@ def run(args: argparse.Namespace) -> int:
     sharded = args.windows != 1 or args.scheduler is not None or args.workers is not None
     if sharded and (args.windows < 1 or (args.workers is not None and args.workers < 1)):
         raise UserError(f"--windows {args.windows} / --workers {args.workers}: expected positive numbers")
-    if sharded and base.analysis.write_trj:
+    if sharded and base.analysis.outputs.write_trj:
         raise UserError(f"{args.trajectories}: --trj (write_trj) is not merged over --windows; write the file's "
                         "SSAM trajectories with `sumo-ai2 export-trj` instead")
 
@@ -110,9 +110,9 @@ def run(args: argparse.Namespace) -> int:
     from sumo_ai2.report.compare import load_base
 
     against = load_base(args.base) if args.base is not None else None  # checked before any output
-    predictor = Predictor.load(scenario.analysis.checkpoint, num_threads=scenario.analysis.num_threads,
-                               device=scenario.analysis.device)
-    check_frames(predictor, scenario.analysis.checkpoint)  # before any output (the windows' workers load it again)
+    predictor = Predictor.load(scenario.analysis.predictor.checkpoint, num_threads=scenario.analysis.predictor.num_threads,
+                               device=scenario.analysis.predictor.device)
+    check_frames(predictor, scenario.analysis.predictor.checkpoint)  # before any output (the windows' workers load it again)
     if sharded:
         return _run_windows(args, kind, sumocfg, rec, scenario, begin, end, against)
     with run_dir(args.out, prefix=scenario.name, overwrite=args.overwrite) as work:

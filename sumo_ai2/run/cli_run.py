@@ -59,11 +59,11 @@ def run(args: argparse.Namespace) -> int:
     from sumo_ai2.predict.api import Predictor
     from sumo_ai2.report.run_dir import run_dir
 
-    predictor = Predictor.load(scenario.analysis.checkpoint, num_threads=scenario.analysis.num_threads,
-                                device=scenario.analysis.device)
-    check_frames(predictor, scenario.analysis.checkpoint)  # before any output
+    predictor = Predictor.load(scenario.analysis.predictor.checkpoint, num_threads=scenario.analysis.predictor.num_threads,
+                                device=scenario.analysis.predictor.device)
+    check_frames(predictor, scenario.analysis.predictor.checkpoint)  # before any output
     with run_dir(args.out, prefix=scenario.name, overwrite=args.overwrite) as work:
-        total = None if scenario.auto_warmup else scenario.analysis.warmup_s + scenario.duration_s
+        total = None if scenario.auto_warmup else scenario.analysis.runtime.warmup_s + scenario.duration_s
         bar = tqdm(total=total, unit="sim s", disable=args.no_progress, file=sys.stderr,
                    bar_format="{l_bar}{bar}| {n:.1f}/{total:.0f} sim s [{elapsed}<{remaining}]")
 

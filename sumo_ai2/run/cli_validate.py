@@ -42,7 +42,7 @@ def run(args) -> int:
         raise UserError(f"--horizon {args.horizon}: must be in (0, 5] s (the recorded future is 5 s)")
     if args.margin_long < 0 or args.margin_lat < 0:
         raise UserError("--margin-long / --margin-lat: must be >= 0")
-    rec = recorded_windows(args, max_agents=9, radius_m=AnalysisConfig().radius_m)
+    rec = recorded_windows(args, max_agents=9, radius_m=AnalysisConfig().selection.radius_m)
     predictor = Predictor.load(rec.checkpoint, args.num_threads)
     doc = validate(rec.batch, rec.slot_lanes(), predictor, AnalysisConfig(), [b.value for b in Behaviour],
                    lane=rec.lane, margin_long_m=args.margin_long, margin_lat_m=args.margin_lat,

@@ -29,8 +29,8 @@ from sumo_ai2.sim.lanes import lane_shapes
 
 def network_stats(cfg, keep_open: bool = False) -> NetworkStats:
     """The run's network.parquet accumulator (``keep_open``: for a time window, to be merged)."""
-    return NetworkStats(NetworkStatsConfig(bin_s=cfg.time_bin_s, ttc_star_s=cfg.ttc_threshold_s,
-                                           severity_ttc_s=tuple(cfg.severity_s)), keep_open=keep_open)
+    return NetworkStats(NetworkStatsConfig(bin_s=cfg.outputs.time_bin_s, ttc_star_s=cfg.rule.ttc_threshold_s,
+                                           severity_ttc_s=tuple(cfg.outputs.severity_s)), keep_open=keep_open)
 
 
 class RunOutputs:
@@ -41,7 +41,7 @@ class RunOutputs:
         self.base = base  # a BaseRun (sumo_ai2/report/compare.py) the report compares this run with, or None
         self.scenario = scenario
         self.cfg = cfg
-        self.ssm = SsmXmlWriter(self.dir / ("ssm.xml.gz" if cfg.gzip_ssm else "ssm.xml"))
+        self.ssm = SsmXmlWriter(self.dir / ("ssm.xml.gz" if cfg.outputs.gzip_ssm else "ssm.xml"))
         self.hfttc = HfttcParquetWriter(self.dir / "hfttc.parquet")
         self.network = network_stats(cfg)
         self.trj: TrjWriter | None = None
@@ -79,7 +79,7 @@ class RunOutputs:
 
     def set_network(self, net_file: Path) -> None:
         self._lanes = lane_shapes(net_file)
-        if self.cfg.write_trj:
+        if self.cfg.outputs.write_trj:
             xy = np.concatenate([shape for _, _, shape in self._lanes]) if self._lanes else np.zeros((1, 2))
             self.trj = TrjWriter(self.dir / "trajectories.trj", (*xy.min(axis=0), *xy.max(axis=0)))
 
@@ -90,7 +90,7 @@ class RunOutputs:
 
     def write_distributions(self, time_s, hosts, ambient, prob, hfttc) -> None:
         if len(hosts):
-            self.hfttc.write(time_s, hosts, ambient, tuple(self.cfg.behaviours), prob, hfttc)
+            self.hfttc.write(time_s, hosts, ambient, tuple(self.cfg.horizon.behaviours), prob, hfttc)
 
     def write_events(self, events) -> int:
         for e in events:
@@ -102,7 +102,7 @@ class RunOutputs:
     def _card(self) -> dict | None:
         """The validation card of the run's checkpoint (None when it has none or it cannot be read)."""
         try:
-            return load_card(card_path(resolve(self.cfg.checkpoint)))
+            return load_card(card_path(resolve(self.cfg.predictor.checkpoint)))
         except UserError:
             return None
 

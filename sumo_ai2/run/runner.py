@@ -54,9 +54,9 @@ def warmup_done(counts: dict[int, int], t: float, vehicles: int) -> bool:
 
 def _loop(session, scenario, analyzer: Analyzer, state: RunState, progress, stop: StopRequest):
     puller = FramePuller()
-    leaders = LeaderReader(scenario.analysis.ssm_range_m)
+    leaders = LeaderReader(scenario.analysis.rule.ssm_range_m)
     duration_steps = int(round(scenario.duration_s / DT_S))
-    warmup_s = None if scenario.auto_warmup else scenario.analysis.warmup_s
+    warmup_s = None if scenario.auto_warmup else scenario.analysis.runtime.warmup_s
     n_steps = None if warmup_s is None else int(round(warmup_s / DT_S)) + duration_steps
     counts: dict[int, int] = {}  # vehicles every 10 s of the warm-up (auto warm-up)
     k = 0
@@ -95,15 +95,15 @@ def domain_check(cfg, predictor, grade_map):
     outside it, the physics-only predictor replaces the model unless ``outside_domain = "model"``. Vehicle
     classes are checked again at the end of the run (summary only)."""
     network = profile(grade_map.net)
-    verdict = domain_verdict(checkpoint_domain(resolve(cfg.checkpoint)), network)
+    verdict = domain_verdict(checkpoint_domain(resolve(cfg.predictor.checkpoint)), network)
     verdict["network"] = network
     verdict["predictor"] = "model"
     if not verdict["inside"]:
-        if cfg.outside_domain == OutsideDomain.PHYSICS:
+        if cfg.predictor.outside_domain == OutsideDomain.PHYSICS:
             predictor, verdict["predictor"] = PhysicsPredictor(), "physics"
         what = ("ambient vehicles get physics-only constant-acceleration modes (set outside_domain='model' to use "
                 "it anyway)" if verdict["predictor"] == "physics" else "the model is used anyway")
-        print(f"outside the training domain of checkpoint {cfg.checkpoint!r}: {'; '.join(verdict['reasons'])}; "
+        print(f"outside the training domain of checkpoint {cfg.predictor.checkpoint!r}: {'; '.join(verdict['reasons'])}; "
               f"{what}", file=sys.stderr)
     return predictor, verdict
 
@@ -117,7 +117,7 @@ def fcd_args(path: Path, scenario: Scenario) -> tuple[str, ...]:
     round positions to 1 cm), from ``FCD_LEAD_S`` before the analysed window (from the start with an automatic
     warm-up); and beside it ``vehroutes.xml.gz``, every vehicle's route (also of those still running at the
     end), which ``sumo-ai2 analyze`` reads for the lanes ahead."""
-    begin = 0.0 if scenario.auto_warmup else max(0.0, scenario.analysis.warmup_s - FCD_LEAD_S)
+    begin = 0.0 if scenario.auto_warmup else max(0.0, scenario.analysis.runtime.warmup_s - FCD_LEAD_S)
     routes = Path(path).with_name("vehroutes.xml.gz")
     return ("--fcd-output", str(path), "--fcd-output.acceleration", "--precision", "6",
             "--device.fcd.begin", f"{begin:g}", "--vehroute-output", str(routes), "--vehroute-output.last-route",
@@ -136,7 +136,7 @@ def wrap_up(analyzer: Analyzer | None, domain: dict | None, outputs: RunOutputs,
 def summarise(cfg, classes: set[str], domain: dict, outputs: RunOutputs, state: RunState) -> None:
     """What :func:`wrap_up` adds to the summary: the domain verdict with the vehicle classes seen, the vehicles
     held at signals and yield lines, persons."""
-    late = domain_verdict(checkpoint_domain(resolve(cfg.checkpoint)), domain["network"], classes)
+    late = domain_verdict(checkpoint_domain(resolve(cfg.predictor.checkpoint)), domain["network"], classes)
     domain["reasons"] = list(dict.fromkeys(domain["reasons"] + late["reasons"]))
     domain["inside"] = domain["inside"] and late["inside"]
     domain["vehicle_classes"] = sorted(classes)

@@ -112,9 +112,9 @@ def _predictor(cfg):
     """The run's predictor, loaded once per worker process."""
     from sumo_ai2.predict.api import Predictor
 
-    key = (cfg.checkpoint, cfg.num_threads, cfg.device)
+    key = (cfg.predictor.checkpoint, cfg.predictor.num_threads, cfg.predictor.device)
     if key not in _PREDICTORS:
-        _PREDICTORS[key] = Predictor.load(cfg.checkpoint, num_threads=cfg.num_threads, device=cfg.device)
+        _PREDICTORS[key] = Predictor.load(cfg.predictor.checkpoint, num_threads=cfg.predictor.num_threads, device=cfg.predictor.device)
     return _PREDICTORS[key]
 
 
@@ -187,7 +187,7 @@ def merge_windows(parts: list[dict], scenario: Scenario, rec: Recording, out_dir
                 critical[pair] = (score, snap)
     if parts and parts[-1]["window"][1] < math.inf:  # an interrupted analysis: what the finished windows cover
         state.simulated_s = min(state.simulated_s, parts[-1]["window"][1] - DT_S)
-    best = sorted(critical.values(), key=lambda v: v[0], reverse=True)[:cfg.critical_pairs]
+    best = sorted(critical.values(), key=lambda v: v[0], reverse=True)[:cfg.outputs.critical_pairs]
     outputs.open(state)
     for part in parts:
         outputs.hfttc.write_table(pq.read_table(io.BytesIO(part["hfttc"])))
@@ -217,7 +217,7 @@ def analyze_windows(source: Source, rec: Recording, scenario: Scenario, out_dir:
     from sumo_ai2.cluster import dask_client
 
     wall0 = time.perf_counter()
-    windows = plan_windows(begin_s, end_s, count, scenario.analysis.interval_s)
+    windows = plan_windows(begin_s, end_s, count, scenario.analysis.runtime.interval_s)
     workers = workers or max(1, min(len(windows), os.cpu_count() or 1))
     done: dict[int, dict] = {}
     interrupted = None

@@ -23,16 +23,16 @@ def test_shipped_scenarios_load():
     assert not [n for n in shipped_scenarios() if n.startswith(("train_", "study_"))]  # not scenarios
     sc = load_scenario(None)
     assert sc.name == "default" and sc.sumocfg == CAPACITY.resolve()
-    assert sc.analysis.interval_s == 0.5
+    assert sc.analysis.runtime.interval_s == 0.5
 
 
 def test_defaults_and_overrides(tmp_path):
     sc = load_scenario(str(write(tmp_path, "[analysis]\nradius_m = 80\n")),
                        ["interval_s=1", "scenario.seed=7", "analysis.hosts.share=0.25", "behaviours=['average']"])
-    assert sc.analysis.radius_m == 80.0 and sc.analysis.interval_s == 1.0
-    assert sc.seed == 7 and sc.analysis.hosts.share == 0.25 and sc.analysis.behaviours == ("average",)
+    assert sc.analysis.selection.radius_m == 80.0 and sc.analysis.runtime.interval_s == 1.0
+    assert sc.seed == 7 and sc.analysis.selection.hosts.share == 0.25 and sc.analysis.horizon.behaviours == ("average",)
     assert sc.scale == 1.0 and load_scenario(None, ["scale=0.8"]).scale == 0.8
-    assert sc.analysis.ttc_threshold_s == AnalysisConfig().ttc_threshold_s
+    assert sc.analysis.rule.ttc_threshold_s == AnalysisConfig().rule.ttc_threshold_s
 
 
 @pytest.mark.parametrize("text,needle", [

@@ -69,12 +69,12 @@ def test_exposure_uses_the_leader_ttc_and_p_below_ttc_star():
         hfttc_s=np.array([[[[inf, inf], [inf, inf], [inf, inf]], [[inf, inf], [1.0, 4.0], [inf, 0.5]]]]),
         prob=np.full((1, 2, 3, 2), 0.5) * np.array([1.0, 1.0]) + np.array([[[[0, 0], [-0.2, 0.2], [0, 0]]] * 2]),
     )
-    scenes = SimpleNamespace(batch=SimpleNamespace(agent_mask=np.array([[True, True, True]])))
+    scenes = SimpleNamespace(batch=SimpleNamespace(ambient_mask=np.array([[False, True, True]])))  # slot 0: the host
     band = np.full((1, 3), 1.8)
-    ttc, p = exposure(res, scenes, band, AnalysisConfig(ttc_threshold_s=3.0))
+    ttc, p = exposure(res, scenes, band, AnalysisConfig.of(ttc_threshold_s=3.0))
     assert ttc[0] == 2.0
     assert p[0] == pytest.approx(0.5)  # slot 2 under "average": mode 2 (p 0.5) at 0.5 s; slot 1: 0.3 at 1.0 s
-    _, p5 = exposure(res, scenes, band, AnalysisConfig(ttc_threshold_s=5.0, hf_ttc_threshold_s=3.0))
+    _, p5 = exposure(res, scenes, band, AnalysisConfig.of(ttc_threshold_s=5.0, hf_ttc_threshold_s=3.0))
     assert p5[0] == pytest.approx(1.0)  # slot 1: both modes (1.0 s and 4.0 s) are below TTC* = 5 s
 
 

@@ -20,7 +20,7 @@ def _predictor(**frames):
 @pytest.mark.parametrize("frames", [{"fut_steps": 40}, {"hist_steps": 20}, {"dt_s": 0.2}])
 def test_other_frames_are_a_one_line_error_naming_the_checkpoint(frames, tmp_path, capsys):
     with pytest.raises(UserError, match="checkpoint mine.pt: frames of"):
-        Analyzer(AnalysisConfig(checkpoint="mine.pt"), _predictor(**frames), None, RunState(), 0, None)
+        Analyzer(AnalysisConfig.of(checkpoint="mine.pt"), _predictor(**frames), None, RunState(), 0, None)
     path = tmp_path / "other.pt"  # the run command refuses it before any output
     model = _predictor(**frames).model
     checkpoint.save(path, model, {"model": checkpoint.model_config_to_dict(model.cfg)})

@@ -35,7 +35,7 @@ def test_a_generic_name_seed_and_warmup_come_from_the_configuration(tmp_path):
     sc = load_scenario(str(cfg))
     assert (sc.name, sc.seed, sc.seed_source, sc.auto_warmup) == ("my-junction", 5, "configuration", True)
     sc = load_scenario(str(cfg), ["scenario.seed=3", "warmup_s=10"])
-    assert (sc.seed, sc.seed_source, sc.auto_warmup, sc.analysis.warmup_s) == (3, "scenario", False, 10.0)
+    assert (sc.seed, sc.seed_source, sc.auto_warmup, sc.analysis.runtime.warmup_s) == (3, "scenario", False, 10.0)
     plain = load_scenario(str(user_cfg(tmp_path / "x", name="ring.sumocfg", seed=None)))
     assert (plain.name, plain.seed, plain.seed_source) == ("ring", 42, "default")
 
