@@ -44,8 +44,8 @@ def _analyzer(scenario_name: str, warmup_s: float, window_s: float) -> dict:
     from sumo_ai2.predict.api import Predictor
 
     sc = load_scenario(scenario_name, [f"warmup_s={warmup_s}", f"duration_s={window_s}"])
-    predictor = Predictor.load(sc.analysis.checkpoint, num_threads=sc.analysis.num_threads,
-                               device=sc.analysis.device)
+    predictor = Predictor.load(sc.analysis.predictor.checkpoint, num_threads=sc.analysis.predictor.num_threads,
+                               device=sc.analysis.predictor.device)
     marks = {}
 
     def progress(t):

@@ -114,11 +114,11 @@ def main() -> None:
                         f'scale = {args.scale}\n'
                         f'[analysis]\nwarmup_s = {RAMP_S + args.warmup}\n[analysis.hosts]\nshare = {args.share}\n')
         sc = load_scenario(str(toml))
-        predictor = Predictor.load(sc.analysis.checkpoint, num_threads=sc.analysis.num_threads,
-                                   device=sc.analysis.device)
+        predictor = Predictor.load(sc.analysis.predictor.checkpoint, num_threads=sc.analysis.predictor.num_threads,
+                                   device=sc.analysis.predictor.device)
         out = args.out or tmp / "run"
         out.mkdir(parents=True, exist_ok=True)
-        start = sc.analysis.warmup_s
+        start = sc.analysis.runtime.warmup_s
         samples = []
         wall0 = time.perf_counter()
 
