@@ -48,7 +48,8 @@ from tqdm import tqdm
 from sumo_ai2.data.branches import BRANCHES_KEY, arm_suffixes
 from sumo_ai2.errors import UserError
 from sumo_ai2.sim._libsumo import libsumo, sumo_binary
-from sumo_ai2.sim.recorder import FRAME_DT_S, TrajectoryRecorder
+from sumo_ai2.clock import DT_S
+from sumo_ai2.sim.recorder import TrajectoryRecorder
 from sumo_ai2.sim.session import SumoSession
 from sumo_ai2.sim.state import FramePuller, VehicleFrame
 
@@ -72,7 +73,7 @@ class BranchConfig:
     x_range_m: tuple[float, float] = (300.0, 4700.0)  # hosts away from the network's ends and the overpass
 
     def __post_init__(self) -> None:
-        if not self.every_s > FUTURE_FRAMES * FRAME_DT_S:
+        if not self.every_s > FUTURE_FRAMES * DT_S:
             raise ValueError(f"BranchConfig.every_s must exceed the 5 s future, got {self.every_s}")
 
 
@@ -110,7 +111,7 @@ def _subset(frame: VehicleFrame, keep: np.ndarray, suffix: str, frame_shift: int
     for f in dataclasses.fields(VehicleFrame):
         value = getattr(frame, f.name)
         if f.name == "time_s":
-            fields[f.name] = value + frame_shift * FRAME_DT_S
+            fields[f.name] = value + frame_shift * DT_S
         elif f.name == "ids":
             fields[f.name] = tuple(frame.ids[i] + suffix for i in idx)
         elif isinstance(value, tuple):
@@ -236,7 +237,7 @@ def _branch(session: SumoSession, rec: TrajectoryRecorder, past: list[VehicleFra
     (brake, gone_b), (keep, gone_k) = (_run_arm(session, puller, state, now, a) for a in (actions, []))
     libsumo().simulation.loadState(state)
     _write_branch(rec, past, {"brake": brake, "keep": keep}, hosts, k, cfg)
-    t0 = int(round(now.time_s / FRAME_DT_S))
+    t0 = int(round(now.time_s / DT_S))
     gone, (brake_sfx, keep_sfx) = gone_b | gone_k, arm_suffixes(k)
     meta = [{"branch": k, "t0_frame": t0, "brake_id": vid + brake_sfx, "keep_id": vid + keep_sfx,
              "speed_mps": float(now.speed_mps[i]), "target_mps": target, "duration_s": dur}
@@ -260,9 +261,9 @@ def record_branches(sumocfg: Path, duration_s: float, seed: int, out: Path, cfg:
     session = SumoSession(sumocfg=sumocfg, net=net, routes=[routed], additional=additional, seed=seed,
                           extra_args=["--save-state.rng", "true", "--collision.action", "remove"])
     state = str(Path(tmp.name) / "state.xml")
-    steps = int(round(duration_s / FRAME_DT_S))
-    every = int(round(cfg.every_s / FRAME_DT_S))
-    first = int(round(cfg.first_s / FRAME_DT_S))
+    steps = int(round(duration_s / DT_S))
+    every = int(round(cfg.every_s / DT_S))
+    first = int(round(cfg.first_s / DT_S))
     puller, past = FramePuller(), collections.deque(maxlen=HISTORY_FRAMES)
     hosts_meta: list[dict] = []
     k = frozen = 0

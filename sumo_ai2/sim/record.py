@@ -9,12 +9,13 @@ from pathlib import Path
 
 from tqdm import tqdm
 
-from sumo_ai2.sim.recorder import FRAME_DT_S, TrajectoryRecorder
+from sumo_ai2.clock import DT_S
+from sumo_ai2.sim.recorder import TrajectoryRecorder
 from sumo_ai2.sim.session import SumoSession
 from sumo_ai2.sim.state import FramePuller
 
 
-def record_scenario(sumocfg: Path, duration_s: float, seed: int, out: Path, step_length_s: float = FRAME_DT_S,
+def record_scenario(sumocfg: Path, duration_s: float, seed: int, out: Path, step_length_s: float = DT_S,
                     progress: bool = True) -> int:
     """Simulate ``duration_s`` seconds of ``sumocfg`` (stopping early when no vehicle remains) into ``out``.
 

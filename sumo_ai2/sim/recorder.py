@@ -30,7 +30,6 @@ from sumo_ai2.errors import UserError
 from sumo_ai2.sim.state import VehicleFrame
 
 FORMAT = "trajectories/1"
-FRAME_DT_S = DT_S
 
 SCHEMA = pa.schema(
     [("track_id", pa.string()), ("frame", pa.int64()), ("t_s", pa.float64())]
@@ -42,8 +41,8 @@ SCHEMA = pa.schema(
 
 def frame_index(time_s: float) -> int | None:
     """The 10 Hz frame of a simulation time, or None when the time is not on the 10 Hz grid."""
-    frame = round(time_s / FRAME_DT_S)
-    return frame if abs(time_s - frame * FRAME_DT_S) < 1e-6 else None
+    frame = round(time_s / DT_S)
+    return frame if abs(time_s - frame * DT_S) < 1e-6 else None
 
 
 class TrajectoryRecorder:
@@ -84,7 +83,7 @@ class TrajectoryRecorder:
         columns = [
             pa.array(frame.ids, pa.string()),
             pa.array(np.full(n, index, dtype=np.int64)),
-            pa.array(np.full(n, index * FRAME_DT_S)),
+            pa.array(np.full(n, index * DT_S)),
             pa.array(frame.xyz_m[:, 0]), pa.array(frame.xyz_m[:, 1]), pa.array(frame.xyz_m[:, 2]),
             pa.array(frame.heading_rad), pa.array(frame.speed_mps), pa.array(frame.accel_mps2),
             pa.array(frame.length_m), pa.array(frame.width_m),
