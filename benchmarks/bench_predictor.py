@@ -3,12 +3,16 @@
     python benchmarks/bench_predictor.py [--checkpoint ngsim] [--num-threads 1] [--scenes 1000]
 
 Prints one JSON object to stdout: for each host behaviour, the rate of planning the host (RK4) plus
-predicting (B = 1), and the rate of predicting all four behaviours at once (B = 4, encoder shared).
+predicting (B = 1), and the rate of predicting every behaviour at once (B = 7, encoder shared), and for that
+B = 7 prediction the analysis' path (each vehicle's history encoded once, only ambient rows decoded) against
+the reference in the same run (each scene slot encoded on its own, every row decoded) with the largest
+difference of their ambient paths [m].
 """
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import sys
 import time
@@ -19,7 +23,7 @@ from sumo_ai2.dynamics import Behaviour
 from sumo_ai2.predict.api import Predictor
 from sumo_ai2.predict.dataset import SHIPPED_NGSIM, frame_slice, load_table
 from sumo_ai2.data.scenes import SceneConfig, build_scenes
-from sumo_ai2.predict.features import host_plans
+from sumo_ai2.predict.features import host_plans, scene_tensors
 
 
 def main() -> int:
@@ -45,7 +49,18 @@ def main() -> int:
     plans = host_plans(batch, list(Behaviour), self_predictor=helper)
     t = time.perf_counter()
     p.predict(batch, plans)
-    out["scenes_per_s"]["all_four_predict_only"] = len(batch) / (time.perf_counter() - t)
+    out["scenes_per_s"]["all_four_predict_only"] = len(batch) / (time.perf_counter() - t)  # (all seven)
+    x, rows = scene_tensors(batch), batch.ambient_mask
+    t = time.perf_counter()
+    ref, _, _ = p.predict_tensors(dataclasses.replace(x, key=None), plans)
+    out["scenes_per_s"]["reference_per_slot_all_rows"] = len(batch) / (time.perf_counter() - t)
+    t = time.perf_counter()
+    fast, _, _ = p.predict_tensors(x, plans, rows=rows)
+    out["scenes_per_s"]["analysis_path_ambient_rows"] = len(batch) / (time.perf_counter() - t)
+    sel = rows[:, None].repeat(plans.shape[1], 1)
+    out["analysis_path_speedup"] = out["scenes_per_s"]["analysis_path_ambient_rows"] / \
+        out["scenes_per_s"]["reference_per_slot_all_rows"]
+    out["max_path_difference_m"] = float(np.abs(fast[sel] - ref[sel]).max())
     json.dump(out, sys.stdout, indent=2)
     sys.stdout.write("\n")
     return 0

@@ -38,12 +38,14 @@ def _sumo_only(scenario_name: str, warmup_s: float, window_s: float, ssm: bool) 
     return {"wall_s": wall, "vehicles_at_start": len(count.ids)}
 
 
-def _analyzer(scenario_name: str, warmup_s: float, window_s: float) -> dict:
+def _analyzer(scenario_name: str, warmup_s: float, window_s: float, overrides=(), inspect=None) -> dict:
+    """The analyzer's run, its window timed; ``inspect(scenario, run_dir) -> dict`` adds to the result before
+    the run folder goes (used by bench_scaling.py)."""
     from sumo_ai2.run.runner import run_scenario
     from sumo_ai2.analysis.scenario import load_scenario
     from sumo_ai2.predict.api import Predictor
 
-    sc = load_scenario(scenario_name, [f"warmup_s={warmup_s}", f"duration_s={window_s}"])
+    sc = load_scenario(scenario_name, [*overrides, f"warmup_s={warmup_s}", f"duration_s={window_s}"])
     predictor = Predictor.load(sc.analysis.predictor.checkpoint, num_threads=sc.analysis.predictor.num_threads,
                                device=sc.analysis.predictor.device)
     marks = {}
@@ -55,8 +57,9 @@ def _analyzer(scenario_name: str, warmup_s: float, window_s: float) -> dict:
     with tempfile.TemporaryDirectory() as tmp:
         state, _ = run_scenario(sc, Path(tmp), predictor, progress)
         wall = time.perf_counter() - marks["start"]
+        extra = inspect(sc, Path(tmp)) if inspect else {}
     return {"wall_s": wall, "analysis_steps": state.analysis_steps, "conflicts": state.conflicts,
-            "vehicles_seen": len(state.vehicles)}
+            "vehicles_seen": len(state.vehicles), **extra}
 
 
 def main() -> None:

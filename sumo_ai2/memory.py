@@ -1,4 +1,4 @@
-"""Giving freed heap memory back to the operating system during long runs.
+"""Giving freed heap memory back to the operating system during long runs, and reusing the largest arrays.
 
 Each analysis step allocates and frees hundreds of MB of small and medium arrays (numpy, torch, Python
 objects) from several threads. glibc's malloc keeps what was freed inside its arenas and only returns the
@@ -15,7 +15,8 @@ scenario a quarter of the analysis' CPU time was system time (33 s of 118 s for 
 side by side (time windows on two workers) slowed each other by 1.4x. :func:`reuse_freed_memory` (called when
 an analyzer is made) keeps freed memory in the heap (trim threshold 4 GiB, top pad 256 MiB) and puts arrays up
 to 32 MiB there (glibc's largest mmap threshold), measured 118 -> 96 s wall and 33 -> 3 s system time on that
-run; the trim every simulated minute still hands back what a step no longer needs.
+run; the trim every simulated minute still hands back what a step no longer needs. Arrays larger than that
+(the predicted modes of a step) are kept from step to step in a :class:`Scratch`.
 """
 
 from __future__ import annotations
@@ -23,6 +24,8 @@ from __future__ import annotations
 import ctypes
 import ctypes.util
 import functools
+
+import numpy as np
 
 
 @functools.cache
@@ -57,3 +60,25 @@ def reuse_freed_memory() -> bool:
     return all(mallopt(param, value) == 1 for param, value in
                ((M_TRIM_THRESHOLD, TRIM_THRESHOLD_B - 1), (M_TOP_PAD, TOP_PAD_B), (M_MMAP_THRESHOLD, MMAP_THRESHOLD_B)))
 
+
+
+class Scratch:
+    """Large per-step arrays kept from step to step instead of allocated anew.
+
+    An array above the mmap threshold (32 MiB) is served by a fresh ``mmap`` whose pages the kernel zeroes on
+    first touch and takes back on ``free``: the default scenario's predicted modes, (S, B, N, M, 51, 2) float64,
+    are about 130 MB a step. ``get(name, shape)`` returns an *uninitialised* array of that shape backed by the
+    buffer kept under ``name``, grown by a quarter when a larger one is asked for. The caller owns the
+    contents until its next ``get`` of the same name: nothing that outlives the step may keep a view of it.
+    """
+
+    def __init__(self) -> None:
+        self._buffers: dict[str, np.ndarray] = {}
+
+    def get(self, name: str, shape: tuple[int, ...], dtype=np.float64) -> np.ndarray:
+        size = int(np.prod(shape))
+        buf = self._buffers.get(name)
+        if buf is None or buf.size < size or buf.dtype != np.dtype(dtype):
+            buf = np.empty(size + size // 4, dtype)
+            self._buffers[name] = buf
+        return buf[:size].reshape(shape)

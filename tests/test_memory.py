@@ -3,6 +3,7 @@
 import platform
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from sumo_ai2.memory import release_free_memory
@@ -58,3 +59,19 @@ def test_freed_memory_is_reused_instead_of_faulted_in_again():
     default, reused = faults("default"), faults("reuse")
     assert default > 3 * 2_000  # three cycles of about 5,200 pages each
     assert reused < 0.05 * default
+
+
+def test_scratch_reuses_its_buffer_until_a_larger_one_is_asked_for():
+    from sumo_ai2.memory import Scratch
+
+    s = Scratch()
+    a = s.get("modes", (4, 3, 51, 2))
+    a[...] = 1.0
+    b = s.get("modes", (2, 3, 51, 2))  # smaller: the same memory, shaped as asked
+    assert b.shape == (2, 3, 51, 2) and np.shares_memory(a, b)
+    c = s.get("modes", (5, 3, 51, 2))  # within the quarter's headroom of the first: still the same buffer
+    assert np.shares_memory(a, c)
+    d = s.get("modes", (9, 3, 51, 2))  # larger: a new buffer
+    assert not np.shares_memory(a, d) and d.shape == (9, 3, 51, 2)
+    assert not np.shares_memory(d, s.get("other", (9, 3, 51, 2)))  # names are apart
+    assert s.get("modes", (9, 3), np.float32).dtype == np.float32

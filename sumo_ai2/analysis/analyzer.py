@@ -24,7 +24,7 @@ import numpy as np
 
 from sumo_ai2.arrays import wrap_angle
 from sumo_ai2.errors import UserError
-from sumo_ai2.memory import release_free_memory, reuse_freed_memory
+from sumo_ai2.memory import Scratch, release_free_memory, reuse_freed_memory
 
 from sumo_ai2.analysis import observe
 from sumo_ai2.analysis.config import AmbientExtension, Candidates, Distributions
@@ -143,6 +143,7 @@ class Analyzer:
                                     claim=window)
         self.window = window
         self.critical = CriticalPairs(cfg.outputs.critical_pairs)
+        self._scratch = Scratch()  # the predicted modes, reused from step to step
         self.every = max(1, int(round(cfg.runtime.interval_s / DT_S)))
         self.interval_s = self.every * DT_S
         self._previous: set[str] = set()
@@ -336,7 +337,7 @@ class Analyzer:
         res = analyse(scenes, scenes.history[:, 0, :, HistoryField.SLOPE_RAD], self.predictor, cfg, grade=grade,
                       lane=lane, held=held, stop_m=stop, oncoming=self._oncoming(frame, agents),
                       accel_bounds=self.accel_limits(frame, hosts),
-                      ambient_lanes=self._extension_lanes(ref_all, agents, scenes.batch))
+                      ambient_lanes=self._extension_lanes(ref_all, agents, scenes.batch), scratch=self._scratch)
         mask = observe.conflict_mask(res, scenes, cfg)
         flagged = mask.copy()  # the HF-TTC values of pairs with an open event (e.g. a classic one) are recorded too
         ids = frame.ids

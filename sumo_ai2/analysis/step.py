@@ -43,7 +43,8 @@ class StepResult:
     Attributes:
         behaviours: the B behaviour names.
         host_plans: (S, B, 51 + E, 4) host states [x, y, heading, speed] (extended past the horizon).
-        modes_xy: (S, B, N, M, 51, 2) ambient modes within the horizon (t0 prepended).
+        modes_xy: (S, B, N, M, 51, 2) ambient modes within the horizon (t0 prepended; with a ``scratch`` a view
+            valid until the next step; the host and empty rows hold no path).
         prob: (S, B, N, M) mode probabilities.
         incidence: (S, N, N) hypergraph incidence.
         hfttc_s: (S, B, N, M) HF-TTC [s] (inf = no breach).
@@ -116,7 +117,7 @@ def analyse(scenes, slope_hist: np.ndarray, predictor, config, grade=None,
             lane: LaneReference | None = None, held: np.ndarray | None = None,
             stop_m: np.ndarray | None = None, oncoming: np.ndarray | None = None,
             accel_bounds: tuple[np.ndarray, np.ndarray] | None = None,
-            ambient_lanes: FramedLanes | None = None) -> StepResult:
+            ambient_lanes: FramedLanes | None = None, scratch=None) -> StepResult:
     """Run steps 1-5 on one step's scenes (see module docstring).
 
     Args:
@@ -135,6 +136,8 @@ def analyse(scenes, slope_hist: np.ndarray, predictor, config, grade=None,
         ambient_lanes: the lanes of the scenes' slot vehicles, or None: ambient modes are extended past the
             horizon along their lanes where a lane applies (:func:`~sumo_ai2.dynamics.lane_extend.lane_extension`),
             else by their last controls.
+        scratch: a :class:`~sumo_ai2.memory.Scratch` that holds the predicted modes from step to step (the
+            result's ``modes`` is then a view of it, valid until the next step), or None (a new array).
     """
     batch = scenes.batch
     behaviours = tuple(config.horizon.behaviours)
@@ -148,17 +151,18 @@ def analyse(scenes, slope_hist: np.ndarray, predictor, config, grade=None,
         plans = limit_acceleration(plans, DT_S, *accel_bounds)
     if held is not None and held[:, 0].any():  # before the prediction: the plans condition it
         _hold_hosts(plans, batch, held[:, 0], stop_m)
-    pred = predictor.predict(batch, plans[:, :, 1:FUTURE_STEPS + 1, :2])
+    valid = batch.ambient_mask
+    s, n = valid.shape
+    shape = (s, plans.shape[1], n, predictor.n_modes, FUTURE_STEPS + 1, 2)  # (S, B, N, M, 51, 2): t0, the modes
+    modes = np.empty(shape) if scratch is None else scratch.get("modes", shape)
+    modes[..., 0, :] = batch.hist_xy[:, None, :, None, -1]
+    pred = predictor.predict(batch, plans[:, :, 1:FUTURE_STEPS + 1, :2], rows=valid,  # the host's rows unused
+                             out=modes[..., 1:, :])
     prob = pred.prob / pred.prob.sum(axis=-1, keepdims=True)  # float32 softmax sums to 1 +- 1e-7
-    s, b, n, m = prob.shape
-    traj = pred.traj_xy
     if held is not None and held[:, 1:].any():
-        traj = np.array(traj, dtype=float)  # writable (the physics predictor broadcasts)
         slots = held.copy()
         slots[:, 0] = False
-        _hold_slots(traj, batch, slots, stop_m)
-    t0 = np.broadcast_to(batch.hist_xy[:, None, :, None, -1:].astype(float), (s, b, n, m, 1, 2))
-    modes = np.concatenate([t0, traj], axis=-2)  # (S, B, N, M, 51, 2)
+        _hold_slots(modes[..., 1:, :], batch, slots, stop_m)
     size = batch.size_m.astype(float)
     r_long, r_lat = default_thresholds(size[:, :1, 0], size[:, :1, 1], size[..., 0], size[..., 1],
                                        config.rule.margin_long_m, config.rule.margin_lat_m)  # (S, N)
@@ -167,7 +171,6 @@ def analyse(scenes, slope_hist: np.ndarray, predictor, config, grade=None,
     host_path = plans[..., :3]  # (S, B, 51 + E, 3) [x, y, heading]
     ttc = hf_ttc(host_path[:, :, None, :FUTURE_STEPS + 1], modes, DT_S, r_long[:, None, :, None],
                  r_lat[:, None, :, None])
-    valid = batch.ambient_mask
     ttc = np.where(valid[:, None, :, None], ttc, np.inf)
     if n_ext:
         _extend_breaches(ttc, host_path, modes, r_long, r_lat, n_ext, valid, ambient_lanes)

@@ -4,7 +4,9 @@
 >>> res = p.predict(batch, host_plans_xy)                     # batch: SceneBatch, plans (S, B, 50, 2)
 >>> res.traj_xy.shape, res.prob.shape, res.incidence.shape    # (S, B, N, M, 50, 2), (S, B, N, M), (S, N, E)
 
-The encoder and the topology run once per scene; only the decoder runs once per behaviour hypothesis.
+The encoder and the topology run once per scene; only the decoder runs once per behaviour hypothesis. With an
+agent-frame checkpoint (``HGTConfig.agent_frame``) the history encoder runs once per vehicle over the whole
+batch, and ``rows`` lets the caller decode only the agents it needs (the analysis: ambient slots).
 """
 
 from __future__ import annotations
@@ -26,9 +28,9 @@ class PredictionResult:
     """Predictions for S scenes, B host plans, N agents, M modes, in the scene frame.
 
     Attributes:
-        traj_xy: (S, B, N, M, T_p, 2) predicted centre positions [m] at t0 + 0.1 s .. t0 + T_p * 0.1 s; the
-            host row (index 0) and padded rows carry no meaning.
-        prob: (S, B, N, M) mode probabilities (sum to 1 over M).
+        traj_xy: (S, B, N, M, T_p, 2) predicted centre positions [m] at t0 + 0.1 s .. t0 + T_p * 0.1 s (float32
+            from a checkpoint); the host row (index 0), padded rows and rows not asked for carry no meaning.
+        prob: (S, B, N, M) mode probabilities (sum to 1 over M; uniform on rows not asked for).
         incidence: (S, N, E) bool, agent v belongs to hyperedge e (E = N; hyperedge e is agent e's group).
     """
 
@@ -73,28 +75,52 @@ class Predictor:
     def n_modes(self) -> int:
         return self.model.cfg.n_modes
 
-    def predict_tensors(self, x: SceneTensors, host_plans_xy, plan_valid=None, chunk: int = 512):
-        """Like :meth:`predict` on prepared tensors; returns numpy (traj, prob, incidence)."""
+    def predict_tensors(self, x: SceneTensors, host_plans_xy, plan_valid=None, chunk: int = 512, rows=None,
+                        out=None):
+        """Like :meth:`predict` on prepared tensors; returns numpy (traj, prob, incidence).
+
+        ``rows`` (S, N) bool: decode only those agents (default: every slot); the others' paths are 0 and
+        their modes equally likely. ``out`` (S, B, N, M, T_p, 2), any float dtype, receives the paths (and is
+        returned as traj); default a new float32 array."""
         torch.set_num_threads(self.num_threads)
+        model, dev = self.model, self.device
         plans = torch.as_tensor(np.asarray(host_plans_xy), dtype=torch.float32)
-        s = x.hist_xy.shape[0]
+        s, n = x.agent_mask.shape
+        b, m, t = plans.shape[1], model.cfg.n_modes, model.cfg.fut_steps
         valid = torch.ones(s, dtype=torch.bool) if plan_valid is None else torch.as_tensor(plan_valid)
-        trajs, probs, incs = [], [], []
+        traj = np.zeros((s, b, n, m, t, 2), np.float32) if out is None else out
+        if out is not None and rows is not None:
+            si, ni = np.nonzero(~np.asarray(rows, bool))
+            traj[si, :, ni] = 0.0
+        prob = np.full((s, b, n, m), 1.0 / m, np.float32)
+        inc = np.zeros((s, n, n), bool)
         with torch.inference_mode():
+            n_hist = None
+            if model.cfg.agent_frame and x.key is not None:  # each vehicle's history once over all chunks
+                full = x.to(dev)
+                n_hist = model.embed_history(full.hist_xy, full.hist_valid & full.agent_mask[..., None],
+                                             full.agent_mask, full.cur_vel, full.heading, full.key)
             for lo in range(0, s, chunk):
                 sl = slice(lo, min(s, lo + chunk))
-                part = x.take(sl).to(self.device)
-                enc = self.model.encode(part.hist_xy, part.hist_valid, part.agent_mask, part.cur_vel, lead=part.lead)
-                traj, logits = self.model.decode(enc, plans[sl].to(self.device), valid[sl].to(self.device))
-                trajs.append(traj.cpu().numpy())
-                probs.append(torch.softmax(logits, dim=-1).cpu().numpy())
-                incs.append(enc.incidence.cpu().numpy())
-        return np.concatenate(trajs), np.concatenate(probs), np.concatenate(incs)
+                part = x.take(sl).to(dev)
+                enc = model.encode(part.hist_xy, part.hist_valid, part.agent_mask, part.cur_vel,
+                                   n_hist=None if n_hist is None else n_hist[sl], **part.model_inputs())
+                want = None if rows is None else torch.as_tensor(np.asarray(rows[sl], bool), device=dev)
+                tr, logits = model.decode(enc, plans[sl].to(dev), valid[sl].to(dev), want)
+                pr = torch.softmax(logits, dim=-1).cpu().numpy()
+                if want is None:
+                    traj[sl], prob[sl] = tr.cpu().numpy(), pr
+                else:
+                    si, ni = np.nonzero(np.asarray(rows[sl], bool))
+                    traj[si + lo, :, ni], prob[si + lo, :, ni] = tr.cpu().numpy(), pr
+                inc[sl] = enc.incidence.cpu().numpy()
+        return traj, prob, inc
 
-    def predict(self, batch, host_plans_xy) -> PredictionResult:
-        """batch: SceneBatch (S scenes); host_plans_xy (S, B, 50, 2) [m] -> :class:`PredictionResult`."""
-        traj, prob, inc = self.predict_tensors(scene_tensors(batch), host_plans_xy)
-        return PredictionResult(traj.astype(np.float64), prob.astype(np.float64), inc)
+    def predict(self, batch, host_plans_xy, rows=None, out=None) -> PredictionResult:
+        """batch: SceneBatch (S scenes); host_plans_xy (S, B, 50, 2) [m]; rows (S, N) bool, the agents to
+        decode (default all); out: an array for the paths (:meth:`predict_tensors`) -> :class:`PredictionResult`."""
+        traj, prob, inc = self.predict_tensors(scene_tensors(batch), host_plans_xy, rows=rows, out=out)
+        return PredictionResult(traj, prob.astype(np.float64), inc)
 
     def self_predictor(self, host_lead=None, host_valid=None):
         """A ``plan_host`` self-predictor: host history (..., T_h, 4) -> positions (..., T_p, 2).
@@ -120,7 +146,7 @@ class Predictor:
             xy = np.where(valid.numpy()[:, 0, :, None], flat[:, :, :2], 0.0)
             x = SceneTensors(torch.as_tensor(xy[:, None], dtype=torch.float32), valid,
                              torch.ones(k, 1, dtype=torch.bool), torch.as_tensor(vel[:, None], dtype=torch.float32),
-                             leaders)
+                             leaders, heading=torch.as_tensor(flat[:, -1:, 2], dtype=torch.float32))
             plans = np.zeros((k, 1, self.model.cfg.fut_steps, 2))
             traj, prob, _ = self.predict_tensors(x, plans, plan_valid=np.zeros(k, dtype=bool))
             best = prob[:, 0, 0].argmax(-1)

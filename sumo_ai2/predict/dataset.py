@@ -38,10 +38,7 @@ class SceneSet:
 
     def concat(self, other: "SceneSet") -> "SceneSet":
         """Both sets' scenes (same N, T_h, T_p); the numpy ``batch`` is dropped (None)."""
-        lead = None if self.x.lead is None or other.x.lead is None else torch.cat([self.x.lead, other.x.lead])
-        x = SceneTensors(*(torch.cat([getattr(self.x, k), getattr(other.x, k)])
-                           for k in ("hist_xy", "hist_valid", "agent_mask", "cur_vel")), lead)
-        return SceneSet(x, *(torch.cat([getattr(self, k), getattr(other, k)])
+        return SceneSet(self.x.cat(other.x), *(torch.cat([getattr(self, k), getattr(other, k)])
                              for k in ("fut_xy", "fut_valid", "scored", "host_fut_xy")), None)
 
 

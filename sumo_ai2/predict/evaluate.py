@@ -36,7 +36,7 @@ def model_forecasts(predictor: Predictor, sset: SceneSet, behaviour: Behaviour |
         wants_self = behaviour.uses_self_prediction
         helper = predictor.self_predictor(b.host_lead_feat, b.hist_valid[:, 0]) if wants_self else None
         plans = host_plans(b, [behaviour], n_steps, self_predictor=helper)
-    traj, prob, _ = predictor.predict_tensors(sset.x, plans)
+    traj, prob, _ = predictor.predict_tensors(sset.x, plans, rows=sset.scored.numpy())
     sel = sset.scored.numpy()
     return traj[:, 0][sel].astype(np.float64), prob[:, 0][sel].astype(np.float64)
 

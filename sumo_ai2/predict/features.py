@@ -7,9 +7,10 @@ agent, speed * (cos psi, sin psi) at t0, anchors the constant-velocity prior its
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 
 import numpy as np
+import pandas as pd
 import torch
 
 from sumo_ai2.clock import DT_S
@@ -25,15 +26,48 @@ class SceneTensors:
     agent_mask: torch.Tensor  # (S, N) bool
     cur_vel: torch.Tensor  # (S, N, 2) [m/s]
     lead: torch.Tensor | None = None  # (S, N, LEAD_WIDTH) leader-chain features; None = no leader known
+    heading: torch.Tensor | None = None  # (S, N) heading at t0 [rad] in the scene frame; None = from cur_vel
+    key: torch.Tensor | None = None  # (S, N) int64: one number per (vehicle, t0), -1 for empty slots; None = unknown
+
+    def map(self, fn) -> "SceneTensors":
+        """``fn`` applied to every tensor (None stays None)."""
+        return SceneTensors(**{f.name: None if getattr(self, f.name) is None else fn(getattr(self, f.name))
+                               for f in fields(self)})
 
     def take(self, idx) -> "SceneTensors":
-        return SceneTensors(self.hist_xy[idx], self.hist_valid[idx], self.agent_mask[idx], self.cur_vel[idx],
-                            None if self.lead is None else self.lead[idx])
+        return self.map(lambda t: t[idx])
 
     def to(self, device) -> "SceneTensors":
         """The same tensors on ``device`` (no copy when they are there already)."""
-        return SceneTensors(self.hist_xy.to(device), self.hist_valid.to(device), self.agent_mask.to(device),
-                            self.cur_vel.to(device), None if self.lead is None else self.lead.to(device))
+        return self.map(lambda t: t.to(device))
+
+    def cat(self, other: "SceneTensors") -> "SceneTensors":
+        """Both sets' scenes (same N, T_h); an optional field missing in either is dropped (None). Keys are
+        offset so that the two sets' vehicles stay apart."""
+        out = {}
+        for f in fields(self):
+            a, b = getattr(self, f.name), getattr(other, f.name)
+            if a is None or b is None:
+                out[f.name] = None
+            elif f.name == "key":
+                out[f.name] = torch.cat([a, torch.where(b >= 0, b + int(a.max()) + 1, b)])
+            else:
+                out[f.name] = torch.cat([a, b])
+        return SceneTensors(**out)
+
+    def model_inputs(self) -> dict:
+        """The optional inputs of :meth:`~sumo_ai2.predict.model.HGT.encode` as keyword arguments."""
+        return {"lead": self.lead, "heading": self.heading, "agent_key": self.key}
+
+
+def agent_keys(track_ids: np.ndarray, t0_frame: np.ndarray, mask: np.ndarray) -> np.ndarray:
+    """(S, N) int64, equal for the slots that hold the same vehicle at the same t0 (-1 for empty slots): what
+    lets an agent-frame encoder embed each vehicle's history once however many scenes it is in."""
+    s, n = mask.shape
+    ids = np.asarray(track_ids, dtype=object).ravel()
+    t0 = np.repeat(np.asarray(t0_frame, dtype=np.int64), n)
+    key = pd.factorize(pd.MultiIndex.from_arrays([ids, t0]))[0]
+    return np.where(np.asarray(mask, bool).ravel(), key, -1).reshape(s, n).astype(np.int64)
 
 
 def current_velocity(speed_mps: np.ndarray, heading_rad: np.ndarray) -> np.ndarray:
@@ -54,6 +88,8 @@ def scene_tensors(batch) -> SceneTensors:
         agent_mask=torch.as_tensor(np.asarray(batch.agent_mask, dtype=bool)),
         cur_vel=torch.as_tensor(vel, dtype=torch.float32),
         lead=None if batch.lead_feat is None else torch.as_tensor(np.asarray(batch.lead_feat), dtype=torch.float32),
+        heading=torch.as_tensor(np.nan_to_num(np.asarray(batch.agent_heading_rad, float)[..., -1]), dtype=torch.float32),
+        key=torch.as_tensor(agent_keys(batch.track_ids, batch.t0_frame, batch.agent_mask)),
     )
 
 

@@ -41,6 +41,14 @@ class HGTConfig:
         leader_features: add an embedding of each agent's leader-chain features to n^(0) (step 7 of the module
             docstring). False by default so that checkpoints saved before it existed load unchanged; the
             shipped training configs set it.
+        agent_frame: the history encoder sees each agent's history in its own frame (heading at t0 = +x,
+            ``encoders.agent_frame_features``) and where the agent stands in the scene enters as pose features
+            added to n^(0) (``encoders.pose_features``). The history embedding then does not depend on the
+            scene, so inference embeds each vehicle once per step however many scenes it is in (the scene
+            frame's features made that 8x the work on the default scenario). False (the encoder of the first
+            checkpoints) keeps older checkpoints loading unchanged.
+        pose_history: with ``agent_frame``, the pose features also hold the agent's displacement over the last
+            1 s and 2 s in the scene frame (how it has been moving relative to the host's axis).
     """
 
     hist_steps: int = 30  # T_h, history frames
@@ -63,6 +71,8 @@ class HGTConfig:
     central_mode: bool = True  # mode 0 is the probability-weighted mean of modes 1..M-1
     leader_features: bool = False  # add an embedding of each agent's leader chain to n^(0)
     attention_scope: str = "scene"  # hypergraph layers attend over the whole scene or within hyperedges
+    agent_frame: bool = False  # histories encoded in each agent's own frame, once per vehicle; scene pose added
+    pose_history: bool = False  # with agent_frame: the pose also has the scene-frame displacement over 1 s and 2 s
 
     def __post_init__(self):
         for name in ("hist_steps", "fut_steps", "d_model", "d_ffn", "n_heads", "n_layers", "n_modes",

@@ -35,7 +35,9 @@ Pipeline for S scenes of N agents (padded; ``agent_mask`` marks real ones), hist
    leaders that matter are mostly outside the 40 m scene (only 35 % of scored agents have their leader in it).
 
 Everything before step 4 does not depend on the host plan, so ``encode`` runs once per scene and ``decode``
-once per behaviour hypothesis B.
+once per behaviour hypothesis B. With ``agent_frame`` (the shipped checkpoints) step 1 sees each agent's history
+in its own frame and adds the agent's pose in the scene to n^(0), so the history encoder runs once per vehicle,
+not once per scene it appears in (``HGT.embed_history``).
 """
 
 from __future__ import annotations
@@ -49,7 +51,9 @@ from torch import nn
 
 from sumo_ai2.data.leaders import LEAD_WIDTH
 from sumo_ai2.predict.decoder import DecoderHeads, PlanEmbedding, smooth_basis
-from sumo_ai2.predict.encoders import _POS_SCALE_M, _REL_SCALE_M, _VEL_SCALE_MPS, GRUEncoder, HistoryEncoder, agent_features
+from sumo_ai2.predict.encoders import (_POS_SCALE_M, _REL_SCALE_M, _VEL_SCALE_MPS, N_POSE_FEATURES,
+                                       N_POSE_HISTORY_FEATURES, GRUEncoder, HistoryEncoder, agent_features,
+                                       agent_frame_features, pose_features)
 from sumo_ai2.predict.hgt_config import HGTConfig, Interaction
 
 __all__ = ["HGT", "HGTConfig", "Interaction", "Encoded", "infer_incidence", "smooth_basis"]
@@ -171,6 +175,10 @@ class HGT(nn.Module):
             self.pair = nn.Sequential(nn.Linear(8 if cfg.pair_history else 4, cfg.d_model), nn.ReLU(), nn.Linear(cfg.d_model, cfg.d_model))
         if cfg.leader_features:
             self.lead_in = nn.Sequential(nn.Linear(LEAD_WIDTH, cfg.d_model), nn.ReLU(), nn.Linear(cfg.d_model, cfg.d_model))
+        if cfg.agent_frame:
+            n_pose = N_POSE_FEATURES + (N_POSE_HISTORY_FEATURES if cfg.pose_history else 0)
+            self.pose_in = nn.Sequential(nn.Linear(n_pose, cfg.d_model), nn.ReLU(),
+                                         nn.Linear(cfg.d_model, cfg.d_model))
         self.plan = PlanEmbedding(cfg)
         self.heads = DecoderHeads(cfg)
         self.register_buffer("t_s", cfg.dt_s * torch.arange(1, cfg.fut_steps + 1, dtype=torch.float32),
@@ -187,14 +195,46 @@ class HGT(nn.Module):
         s_m = torch.where(t < t_stop, v0 * t + 0.5 * a * t**2, v0**2 / (2 * (-a).clamp(min=1e-6)))  # (S,N,M,T)
         return cur_xy[:, :, None, None, :] + s_m[..., None] * u[:, :, None, None, :]
 
-    def encode(self, hist_xy, hist_valid, agent_mask, cur_vel, lead=None) -> Encoded:
+    def embed_history(self, hist_xy, valid, agent_mask, cur_vel, heading=None, agent_key=None):
+        """The history encoder's n^(0) (S, N, d), before leader features (arguments as :meth:`encode`).
+
+        With ``agent_frame`` and ``agent_key`` each distinct key (a vehicle at a t0) is encoded once, from its
+        first slot, and copied to its other slots: the agent-frame features are the same in every scene up to
+        float32 rounding (:func:`~sumo_ai2.predict.encoders.agent_frame_features`). The pose features of each
+        slot are added after that.
+        """
+        dt = self.cfg.dt_s
+        if not self.cfg.agent_frame:
+            return self.encoder(agent_features(hist_xy, valid, dt))
+        if heading is None:
+            heading = torch.atan2(cur_vel[..., 1], cur_vel[..., 0])
+        past = (hist_xy, valid) if self.cfg.pose_history else (None, None)
+        pose = self.pose_in(pose_features(hist_xy[:, :, -1], heading, cur_vel, *past))
+        if agent_key is None:
+            return self.encoder(agent_frame_features(hist_xy, valid, heading, dt)) + pose
+        s, n = agent_mask.shape
+        key = torch.where(agent_mask, agent_key, -1).flatten()
+        rows = torch.nonzero(key >= 0).squeeze(-1)
+        uniq, inverse = torch.unique(key[rows], return_inverse=True)
+        first = torch.full((len(uniq),), s * n, dtype=rows.dtype, device=rows.device)
+        first = first.scatter_reduce(0, inverse, rows, reduce="amin")  # each vehicle's first slot
+        emb = self.encoder(agent_frame_features(hist_xy.flatten(0, 1)[first], valid.flatten(0, 1)[first],
+                                                heading.flatten()[first], dt))  # (V, d)
+        out = torch.zeros(s * n, emb.shape[-1], dtype=emb.dtype, device=emb.device)
+        out[rows] = emb[inverse]
+        return out.view(s, n, -1) + pose
+
+    def encode(self, hist_xy, hist_valid, agent_mask, cur_vel, lead=None, heading=None, agent_key=None,
+               n_hist=None) -> Encoded:
         """hist_xy (S, N, T_h, 2) [m], hist_valid (S, N, T_h), agent_mask (S, N), cur_vel (S, N, 2) [m/s],
         lead (S, N, LEAD_WIDTH) leader-chain features or None (= no leader known; used with
-        ``leader_features``)."""
+        ``leader_features``); heading (S, N) [rad] at t0 and agent_key (S, N) int64 (one value per vehicle and
+        t0) are used with ``agent_frame`` (heading None: the direction of ``cur_vel``; key None: every slot
+        encoded on its own); n_hist (S, N, d), when given, is :meth:`embed_history`'s result computed before
+        (e.g. over a larger batch, so that each vehicle is encoded once)."""
         real = agent_mask[:, :, None]
         valid = hist_valid & real
-        feats = agent_features(hist_xy, valid, self.cfg.dt_s)
-        n0 = self.encoder(feats)
+        n0 = self.embed_history(hist_xy, valid, agent_mask, cur_vel, heading, agent_key) if n_hist is None else n_hist
         if self.cfg.leader_features:
             if lead is None:
                 lead = torch.zeros(*agent_mask.shape, LEAD_WIDTH, device=agent_mask.device)
@@ -224,21 +264,34 @@ class HGT(nn.Module):
             n, h = layer(n, h, incidence, allowed, pair)
         return Encoded(n0, n, incidence, cur_xy, cur_vel)
 
-    def decode(self, enc: Encoded, plan_xy, plan_valid):
-        """plan_xy (S, B, T_p, 2) [m], plan_valid (S,) -> traj (S, B, N, M, T_p, 2), logits (S, B, N, M)."""
-        z = self.plan(plan_xy, enc.cur_xy, plan_valid)  # (S, B, N, d)
-        b = plan_xy.shape[1]
-        nodes = torch.cat([enc.n_final, enc.n0], dim=-1)[:, None].expand(-1, b, -1, -1)  # (S, B, N, 2d)
-        residual, logits = self.heads(torch.cat([nodes, z], dim=-1))
-        prior = self.anchors(enc.cur_xy, enc.cur_vel)  # (S, N, M, T_p, 2)
-        traj = prior[:, None] + residual
+    def decode(self, enc: Encoded, plan_xy, plan_valid, rows=None):
+        """plan_xy (S, B, T_p, 2) [m], plan_valid (S,) -> traj (S, B, N, M, T_p, 2), logits (S, B, N, M).
+
+        ``rows`` (S, N) bool decodes only those agents (e.g. the ambient ones: the host's and empty slots'
+        outputs are not needed) -> traj (R, B, M, T_p, 2), logits (R, B, M) in ``nonzero(rows)`` order. The
+        plan-independent part of the heads' first layer is computed once per agent, not once per plan
+        (:class:`DecoderHeads`), and the plan embedding's first layer once per plan (:class:`PlanEmbedding`).
+        """
+        nodes = torch.cat([enc.n_final, enc.n0], dim=-1)  # (S, N, 2d)
+        if rows is None:
+            z = self.plan(plan_xy, enc.cur_xy, plan_valid)  # (S, B, N, d)
+            nodes = nodes[:, None]  # (S, 1, N, 2d)
+            prior = self.anchors(enc.cur_xy, enc.cur_vel)[:, None]  # (S, 1, N, M, T_p, 2)
+        else:
+            s_idx, n_idx = torch.nonzero(rows, as_tuple=True)
+            z = self.plan(plan_xy, enc.cur_xy, plan_valid, (s_idx, n_idx))  # (R, B, d)
+            nodes = nodes[s_idx, n_idx][:, None]  # (R, 1, 2d)
+            prior = self.anchors(enc.cur_xy[s_idx, n_idx][None], enc.cur_vel[s_idx, n_idx][None])[0][:, None]
+        residual, logits = self.heads(nodes, z)
+        traj = prior + residual
         if self.cfg.central_mode and self.cfg.n_modes > 1:
-            w = torch.softmax(logits[..., 1:], dim=-1)[..., None, None]  # (S, B, N, M-1, 1, 1)
+            w = torch.softmax(logits[..., 1:], dim=-1)[..., None, None]  # (..., M-1, 1, 1)
             centre = (w * traj[..., 1:, :, :]).sum(-3, keepdim=True)
             traj = torch.cat([centre, traj[..., 1:, :, :]], dim=-3)
         return traj, logits
 
-    def forward(self, hist_xy, hist_valid, agent_mask, cur_vel, plan_xy, plan_valid, lead=None):
-        enc = self.encode(hist_xy, hist_valid, agent_mask, cur_vel, lead)
+    def forward(self, hist_xy, hist_valid, agent_mask, cur_vel, plan_xy, plan_valid, lead=None, heading=None,
+                agent_key=None):
+        enc = self.encode(hist_xy, hist_valid, agent_mask, cur_vel, lead, heading, agent_key)
         traj, logits = self.decode(enc, plan_xy, plan_valid)
         return traj, logits, enc.incidence

@@ -33,8 +33,10 @@ class PhysicsPredictor:
     def __init__(self) -> None:
         self.slot_lanes = None
 
-    def predict(self, batch, host_plans_xy) -> PredictionResult:
-        """batch: SceneBatch (S scenes of N); host_plans_xy (S, B, T, 2) (only B is used) -> (S, B, N, M, 50, 2)."""
+    def predict(self, batch, host_plans_xy, rows=None, out=None) -> PredictionResult:
+        """batch: SceneBatch (S scenes of N); host_plans_xy (S, B, T, 2) (only B is used) -> (S, B, N, M, 50, 2).
+        ``rows`` is accepted for the learnt predictor's interface (every row is computed: it is cheap); ``out``,
+        when given, receives the paths."""
         p0 = np.asarray(batch.hist_xy, float)[:, :, -1]
         speed = np.asarray(batch.agent_speed_mps, float)[:, :, -1]
         heading = np.asarray(batch.agent_heading_rad, float)[:, :, -1]
@@ -45,7 +47,10 @@ class PhysicsPredictor:
         ref = self.slot_lanes
         if ref is not None and len(ref.valid) == s * n and ref.valid.any():
             traj = _along_lanes(traj, np.nan_to_num(p0), ref)
-        return PredictionResult(np.broadcast_to(traj[:, None], (s, b) + traj.shape[1:]),
+        paths = np.broadcast_to(traj[:, None], (s, b) + traj.shape[1:])
+        if out is not None:
+            out[...] = paths
+        return PredictionResult(paths if out is None else out,
                                 np.broadcast_to(prob[:, None], (s, b) + prob.shape[1:]),
                                 np.zeros((s, n, n), dtype=bool))
 

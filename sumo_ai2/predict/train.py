@@ -26,7 +26,7 @@ from sumo_ai2.errors import UserError
 from sumo_ai2.predict import checkpoint
 from sumo_ai2.predict.checkpoint import HostPlan
 from sumo_ai2.predict.dataset import SceneSet, frame_slice, load_scenes, load_table, scene_set
-from sumo_ai2.predict.features import SceneTensors, host_plans
+from sumo_ai2.predict.features import host_plans
 from sumo_ai2.predict.loss import hgt_loss
 from sumo_ai2.predict.model import HGT
 from sumo_ai2.predict.train_config import Select, TrainConfig
@@ -57,7 +57,7 @@ def validate(model: HGT, sset: SceneSet, plans: torch.Tensor, chunk: int = 256) 
             sl = slice(lo, lo + chunk)
             x = sset.x.take(sl)
             traj, logits, _ = model(x.hist_xy, x.hist_valid, x.agent_mask, x.cur_vel, plans[sl][:, None],
-                                    torch.ones(x.hist_xy.shape[0], dtype=torch.bool), lead=x.lead)
+                                    torch.ones(x.hist_xy.shape[0], dtype=torch.bool), **x.model_inputs())
             sel = sset.scored[sl]
             end = traj[:, 0, :, :, -1][sel]  # (K, M, 2)
             truth = sset.fut_xy[sl][:, :, -1][sel]  # (K, 2)
@@ -79,11 +79,12 @@ def _dropout(x, rng: torch.Generator, p_agent: float, p_host: float):
 
 
 def _mirror(x, plans, fut_xy):
-    """Mirror scenes across the host's heading: y -> -y in positions, velocities, plans and futures (the
-    leader-chain features hold no signed lateral quantity and stay)."""
+    """Mirror scenes across the host's heading: y -> -y in positions, velocities, plans and futures, headings
+    negated (the leader-chain features hold no signed lateral quantity and stay)."""
     flip = torch.tensor([1.0, -1.0])
-    return (SceneTensors(x.hist_xy * flip, x.hist_valid, x.agent_mask, x.cur_vel * flip, x.lead), plans * flip,
-            fut_xy * flip)
+    heading = None if x.heading is None else -x.heading
+    return (dataclasses.replace(x, hist_xy=x.hist_xy * flip, cur_vel=x.cur_vel * flip, heading=heading),
+            plans * flip, fut_xy * flip)
 
 
 def _resume(path: Path, cfg: TrainConfig, model: HGT, opt) -> tuple[int, list, float]:
@@ -163,7 +164,8 @@ def train(cfg: TrainConfig, resume: bool = True, progress: bool = True) -> Path:
             fut_xy = train_set.fut_xy[idx]
             if cfg.flip_lateral and float(torch.rand((), generator=rng)) < cfg.flip_lateral:
                 x, plans, fut_xy = _mirror(x, plans, fut_xy)
-            traj, logits, _ = model(x.hist_xy, x.hist_valid, mask, x.cur_vel, plans[:, None], plan_valid, lead=x.lead)
+            traj, logits, _ = model(x.hist_xy, x.hist_valid, mask, x.cur_vel, plans[:, None], plan_valid,
+                                    **x.model_inputs())
             loss, parts = hgt_loss(traj[:, 0], logits[:, 0], fut_xy, train_set.fut_valid[idx],
                                    train_set.scored[idx] & mask, lam=cfg.lam, beta=cfg.beta,
                                    average=cfg.average, centre_margin=cfg.centre_margin)

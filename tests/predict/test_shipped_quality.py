@@ -47,8 +47,8 @@ def test_shipped_highway_beats_the_baselines_on_a_fresh_recording(fresh_capacity
     sset = scene_set(frame_slice(fresh_capacity_run, (2400, 3300)), {"stride_frames": 40})
     doc = evaluate(sset, {"highway": Predictor.load("highway")})
     assert doc["windows"] > 10000
-    # measured here: 0.63 x constant velocity (2.97 against 4.69 m; 0.58 x on the held-out frames of the training
-    # recording, where the 0.6 x target is stated) and 0.61 x the constant-acceleration modes (target 0.8 x)
+    # measured here: 0.62 x constant velocity (2.92 against 4.69 m; 0.57 x on the held-out frames of the training
+    # recording, where the 0.6 x target is stated) and 0.62 x the constant-acceleration modes (target 0.8 x)
     assert _rmse50(doc, "highway", "most_probable") <= 0.7 * _rmse50(doc, "constant_velocity", "most_probable")
     assert _rmse50(doc, "highway", "best_of_m") <= 0.8 * _rmse50(doc, "constant_acceleration_modes", "best_of_m")
     brier = doc["models"]["highway"]["best_of_m"]["brier_min_fde_m"]
