@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from sumo_ai2.dynamics import Behaviour, LaneReference, plan_hosts, rollout
+from sumo_ai2.dynamics import LaneReference, plan_hosts, rollout
 from sumo_ai2.dynamics.lane_follow import lane_change_target, lateral_offsets
 
 DT = 0.1
