@@ -88,7 +88,8 @@ def scene_tensors(batch) -> SceneTensors:
         agent_mask=torch.as_tensor(np.asarray(batch.agent_mask, dtype=bool)),
         cur_vel=torch.as_tensor(vel, dtype=torch.float32),
         lead=None if batch.lead_feat is None else torch.as_tensor(np.asarray(batch.lead_feat), dtype=torch.float32),
-        heading=torch.as_tensor(np.nan_to_num(np.asarray(batch.agent_heading_rad, float)[..., -1]), dtype=torch.float32),
+        heading=torch.as_tensor(np.nan_to_num(np.asarray(batch.agent_heading_rad, float)[..., -1]),
+                                dtype=torch.float32),
         key=torch.as_tensor(agent_keys(batch.track_ids, batch.t0_frame, batch.agent_mask)),
     )
 
