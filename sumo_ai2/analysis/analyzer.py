@@ -133,11 +133,12 @@ class Analyzer:
         junctions = JunctionLinks(grade_map.net) if cfg.selection.junction_foes and grade_map is not None else None
         self.junctions = junctions if junctions is not None and junctions.active else None
         self.follows_lane = any(Behaviour(b).follows_lane for b in cfg.horizon.behaviours)
-        self._extends_along_lanes = cfg.horizon.ambient_extension == AmbientExtension.LANE and cfg.horizon.extension_s > 0
+        horizon = cfg.horizon
+        self._extends_along_lanes = horizon.ambient_extension == AmbientExtension.LANE and horizon.extension_s > 0
         self.history = HistoryBuffer(1024, HISTORY_STEPS)
         self.selector = HostSelector(cfg.selection.hosts, seed)
-        self.monitor = ClassicMonitor(cfg.rule.ssm_range_m, cfg.selection.dz_max_m, cfg.rule.ttc_threshold_s, cfg.rule.drac_threshold_mps2,
-                                      cfg.rule.pet_threshold_s, cfg.rule.merge_gap_s)
+        self.monitor = ClassicMonitor(cfg.rule.ssm_range_m, cfg.selection.dz_max_m, cfg.rule.ttc_threshold_s,
+                                      cfg.rule.drac_threshold_mps2, cfg.rule.pet_threshold_s, cfg.rule.merge_gap_s)
         self.tracker = EventTracker(cfg.rule.merge_gap_s, cfg.rule.p_conflict_level, cfg.rule.ttc_threshold_s,
                                     cfg.rule.drac_threshold_mps2, cfg.rule.pet_threshold_s, encounters=self.monitor,
                                     claim=window)
@@ -314,7 +315,8 @@ class Analyzer:
             hosts = hosts[np.fromiter((frame.ids[h] in keep for h in hosts), bool, len(hosts))]
         if hosts.size == 0:
             return
-        agents = nearest_on_level(frame.xyz_m, hosts, cfg.selection.radius_m, cfg.selection.dz_max_m, cfg.selection.max_ambient,
+        sel = cfg.selection
+        agents = nearest_on_level(frame.xyz_m, hosts, sel.radius_m, sel.dz_max_m, sel.max_ambient,
                                   self._pair_filter(frame))
         size = np.column_stack([frame.length_m, frame.width_m])
         lead = frame_leaders(states, valid, frame.length_m, HistoryField.X_M, HistoryField.Y_M, HistoryField.Z_M,

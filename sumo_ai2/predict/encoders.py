@@ -73,12 +73,21 @@ def pose_features(cur_xy: torch.Tensor, heading_rad: torch.Tensor, cur_vel: torc
     parts = [cur_xy / _POS_SCALE_M, torch.cos(heading_rad)[..., None], torch.sin(heading_rad)[..., None],
              cur_vel / _VEL_SCALE_MPS]
     if hist_xy is not None:
-        for lag in (10, 20):
-            lag = min(lag, hist_xy.shape[-2] - 1)
-            ok = (hist_valid[..., -1] & hist_valid[..., -1 - lag])[..., None]
-            d = hist_xy[..., -1, :] - hist_xy[..., -1 - lag, :]
-            parts.append(torch.where(ok, d, torch.zeros_like(d)) / _REL_SCALE_M)
+        parts += [d / _REL_SCALE_M for d, _ok in recent_displacements(hist_xy, hist_valid)]
     return torch.cat(parts, dim=-1)
+
+
+def recent_displacements(hist_xy: torch.Tensor, hist_valid: torch.Tensor, lags=(10, 20)):
+    """[(displacement (..., 2) [m], ok (...) bool)] over the last ``lags`` frames (1 s and 2 s) from positions
+    (..., T_h, 2) and validity (..., T_h): position at t0 minus the one ``lag`` frames before, 0 where either
+    sample is missing."""
+    out = []
+    for lag in lags:
+        lag = min(lag, hist_xy.shape[-2] - 1)
+        ok = hist_valid[..., -1] & hist_valid[..., -1 - lag]
+        d = hist_xy[..., -1, :] - hist_xy[..., -1 - lag, :]
+        out.append((torch.where(ok[..., None], d, torch.zeros_like(d)), ok))
+    return out
 
 
 def sinusoid(n_steps: int, dim: int) -> torch.Tensor:

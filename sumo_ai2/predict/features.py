@@ -66,7 +66,8 @@ def agent_keys(track_ids: np.ndarray, t0_frame: np.ndarray, mask: np.ndarray) ->
     s, n = mask.shape
     ids = np.asarray(track_ids, dtype=object).ravel()
     t0 = np.repeat(np.asarray(t0_frame, dtype=np.int64), n)
-    key = pd.factorize(pd.MultiIndex.from_arrays([ids, t0]))[0]
+    one_t0 = len(t0) == 0 or (t0 == t0[0]).all()  # a live step: the ids alone
+    key = pd.factorize(ids)[0] if one_t0 else pd.factorize(pd.MultiIndex.from_arrays([ids, t0]))[0]
     return np.where(np.asarray(mask, bool).ravel(), key, -1).reshape(s, n).astype(np.int64)
 
 

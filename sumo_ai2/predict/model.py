@@ -53,7 +53,7 @@ from sumo_ai2.data.leaders import LEAD_WIDTH
 from sumo_ai2.predict.decoder import DecoderHeads, PlanEmbedding, smooth_basis
 from sumo_ai2.predict.encoders import (_POS_SCALE_M, _REL_SCALE_M, _VEL_SCALE_MPS, N_POSE_FEATURES,
                                        N_POSE_HISTORY_FEATURES, GRUEncoder, HistoryEncoder, agent_features,
-                                       agent_frame_features, pose_features)
+                                       agent_frame_features, pose_features, recent_displacements)
 from sumo_ai2.predict.hgt_config import HGTConfig, Interaction
 
 __all__ = ["HGT", "HGTConfig", "Interaction", "Encoded", "infer_incidence", "smooth_basis"]
@@ -76,10 +76,7 @@ def _pair_history(hist_xy: torch.Tensor, valid: torch.Tensor) -> torch.Tensor:
     """(S, N, N, 4): displacement of key j minus that of query i over the last 1 s and 2 s (m / 10); 0 where
     either agent misses one of the steps."""
     out = []
-    for lag in (10, 20):
-        lag = min(lag, hist_xy.shape[2] - 1)
-        ok = valid[:, :, -1] & valid[:, :, -1 - lag]  # (S, N)
-        d = torch.where(ok[..., None], hist_xy[:, :, -1] - hist_xy[:, :, -1 - lag], torch.zeros(()))
+    for d, ok in recent_displacements(hist_xy, valid):  # (S, N, 2), (S, N)
         both = (ok[:, None] & ok[:, :, None])[..., None]
         out.append(torch.where(both, d[:, None] - d[:, :, None], torch.zeros(())) / _REL_SCALE_M)
     return torch.cat(out, dim=-1)
