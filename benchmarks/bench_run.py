@@ -2,7 +2,9 @@
 
 All three run the same scenario (``analyzer/default.toml``: the near-capacity highway) with the same seed;
 each is timed over the same window of simulated time after the same warm-up, in its own process (libsumo
-holds one simulation per process). Prints one JSON object on stdout.
+holds one simulation per process). The analyzer's window is its run's ``window_wall_s`` (SUMO stepping, state
+reads and analysis of the window's steps); its warm-up and its one-off closing work (the events, the HTML
+report with its plots, summary.json) are printed apart as ``warmup_and_close_s``. Prints one JSON object.
 
 Usage: ``python benchmarks/bench_run.py [--warmup 120] [--window 60] [--scenario default]``
 """
@@ -48,18 +50,17 @@ def _analyzer(scenario_name: str, warmup_s: float, window_s: float, overrides=()
     sc = load_scenario(scenario_name, [*overrides, f"warmup_s={warmup_s}", f"duration_s={window_s}"])
     predictor = Predictor.load(sc.analysis.predictor.checkpoint, num_threads=sc.analysis.predictor.num_threads,
                                device=sc.analysis.predictor.device)
-    marks = {}
-
-    def progress(t):
-        if t >= warmup_s - 1e-9 and "start" not in marks:
-            marks["start"] = time.perf_counter()
-
     with tempfile.TemporaryDirectory() as tmp:
-        state, _ = run_scenario(sc, Path(tmp), predictor, progress)
-        wall = time.perf_counter() - marks["start"]
+        t0 = time.perf_counter()
+        state, _ = run_scenario(sc, Path(tmp), predictor)
+        total = time.perf_counter() - t0
         extra = inspect(sc, Path(tmp)) if inspect else {}
-    return {"wall_s": wall, "analysis_steps": state.analysis_steps, "conflicts": state.conflicts,
-            "vehicles_seen": len(state.vehicles), **extra}
+    # the window's steps (SUMO, state reads, analysis), as the SUMO variants time theirs; the run's one-off
+    # closing work (events, report with its plots, summary) is reported apart: it does not grow with the window
+    return {"wall_s": state.window_wall_s, "window_steps": int(round((state.simulated_s - state.window_begin_s)
+                                                                    / 0.1)) + 1,
+            "warmup_and_close_s": total - state.window_wall_s, "analysis_steps": state.analysis_steps,
+            "conflicts": state.conflicts, "vehicles_seen": len(state.vehicles), **extra}
 
 
 def main() -> None:

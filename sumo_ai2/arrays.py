@@ -8,7 +8,7 @@ import numpy as np
 
 
 def check_array(name: str, value, trailing: Sequence[int | None] = (), allow_nan: bool = False,
-                allow_inf: bool = True) -> np.ndarray:
+                allow_inf: bool = True, keep_float32: bool = False) -> np.ndarray:
     """Return ``value`` as a float array, checking its trailing dimensions and finiteness.
 
     Args:
@@ -16,12 +16,15 @@ def check_array(name: str, value, trailing: Sequence[int | None] = (), allow_nan
         trailing: required sizes of the last dimensions (None = any size).
         allow_nan: accept NaN entries.
         allow_inf: accept +/-inf entries.
+        keep_float32: a float32 array is returned as it is (no float64 copy: for large inputs of compiled
+            kernels that read either); anything else becomes float64.
 
     Raises:
         ValueError: "<name>: ..." for a wrong shape, NaN or inf.
     """
     try:
-        arr = np.asarray(value, dtype=float)
+        keep = keep_float32 and isinstance(value, np.ndarray) and value.dtype == np.float32
+        arr = value if keep else np.asarray(value, dtype=float)
     except (TypeError, ValueError):
         raise ValueError(f"{name}: expected a numeric array, got {type(value).__name__}") from None
     if arr.ndim < len(trailing):

@@ -76,6 +76,10 @@ class RunState:
     held_slots: int = 0  # scene slots planned to stop at a red light
     yield_slots: int = 0  # scene slots planned to stop at a line where they must yield
     persons_max: int = 0  # most persons (pedestrians, passengers) in the network at once: never analysed
+    # wall time [s] of the analysed window's steps (SUMO stepping, state reads and analysis; no warm-up, no
+    # report), from the start of its first step to the end of its last; the window's first simulated time [s]
+    window_wall_s: float = 0.0
+    window_begin_s: float | None = None
 
 
 class CriticalPairs:

@@ -43,8 +43,8 @@ class StepResult:
     Attributes:
         behaviours: the B behaviour names.
         host_plans: (S, B, 51 + E, 4) host states [x, y, heading, speed] (extended past the horizon).
-        modes_xy: (S, B, N, M, 51, 2) ambient modes within the horizon (t0 prepended; with a ``scratch`` a view
-            valid until the next step; the host and empty rows hold no path).
+        modes_xy: (S, B, N, M, 51, 2) float32 ambient modes within the horizon (t0 prepended; with a ``scratch``
+            a view valid until the next step; the host and empty rows hold no path).
         prob: (S, B, N, M) mode probabilities.
         incidence: (S, N, N) hypergraph incidence.
         hfttc_s: (S, B, N, M) HF-TTC [s] (inf = no breach).
@@ -153,8 +153,10 @@ def analyse(scenes, slope_hist: np.ndarray, predictor, config, grade=None,
         _hold_hosts(plans, batch, held[:, 0], stop_m)
     valid = batch.ambient_mask
     s, n = valid.shape
-    shape = (s, plans.shape[1], n, predictor.n_modes, FUTURE_STEPS + 1, 2)  # (S, B, N, M, 51, 2): t0, the modes
-    modes = np.empty(shape) if scratch is None else scratch.get("modes", shape)
+    # (S, B, N, M, 51, 2): t0 and the modes, float32 as the predictor gives them (half the bytes of float64;
+    # float32 keeps 0.1 mm at 1 km, and the kernels read it as it is)
+    shape = (s, plans.shape[1], n, predictor.n_modes, FUTURE_STEPS + 1, 2)
+    modes = np.empty(shape, np.float32) if scratch is None else scratch.get("modes", shape, np.float32)
     modes[..., 0, :] = batch.hist_xy[:, None, :, None, -1]
     pred = predictor.predict(batch, plans[:, :, 1:FUTURE_STEPS + 1, :2], rows=valid,  # the host's rows unused
                              out=modes[..., 1:, :])

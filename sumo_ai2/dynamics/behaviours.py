@@ -25,13 +25,14 @@ from typing import Callable
 
 import numpy as np
 
-from sumo_ai2.arrays import check_array, wrap_angle
+from sumo_ai2.arrays import check_array
 from sumo_ai2.dynamics.bicycle import G_MPS2
-from sumo_ai2.dynamics.controls import DEFAULT_LIMITS, ControlLimits, clip_controls, estimate_controls
-from sumo_ai2.dynamics.grade import GradeLike, as_grade_fn
+from sumo_ai2.dynamics.controls import DEFAULT_LIMITS, ControlLimits, estimate_controls
+from sumo_ai2.dynamics.grade import GradeLike
 from sumo_ai2.dynamics.extend import extend_modes
-from sumo_ai2.dynamics.integrate import rk4_step, rollout
+from sumo_ai2.dynamics.integrate import rollout
 from sumo_ai2.dynamics.lane_follow import DEFAULT_LANE_FOLLOWING, LaneFollowing, LaneReference, lane_reference_path
+from sumo_ai2.dynamics.track import track_path
 
 SelfPredictor = Callable[[np.ndarray], np.ndarray]
 """Maps a host history (..., Th, 4) [x, y, heading, speed] to predicted positions (..., n_steps, 2)."""
@@ -66,51 +67,6 @@ class Behaviour(str, Enum):
 
 _PAPER_FORM = {Behaviour.LAST_STEP: Behaviour.LAST_STEP_HELD_YAW, Behaviour.AVERAGE: Behaviour.AVERAGE_HELD_YAW,
                Behaviour.SELF_PREDICTION: Behaviour.SELF_PREDICTION_PATH}
-
-
-def track_path(x0: np.ndarray, path_xy: np.ndarray, dt_s: float, grade: GradeLike = None,
-               lookahead_steps: int = 3, limits: ControlLimits = DEFAULT_LIMITS) -> np.ndarray:
-    """Follow a predicted path with controls re-derived at every step, integrated by RK4.
-
-    At step k (state p, psi, v on the path P_0 = p(t0), P_1..P_n):
-        a_k     = (v*_{k+1} - v_k) / dt + g sin(alpha(s_k)),  v*_{k+1} = mean speed of the path segments
-                  around P_{k+1} (|P_{k+1} - P_k| / dt and |P_{k+2} - P_{k+1}| / dt)
-        omega_k = 2 wrap(atan2(P_{k+L} - p) - psi) / (L dt),  L = min(lookahead_steps, n - k)
-    (on a circular arc the chord to L steps ahead turns by L omega dt / 2, so omega is recovered exactly), then
-    both are clipped to the physical bounds of ``limits``.
-
-    Args:
-        x0: (..., 4) current state. path_xy: (..., n, 2) predicted positions at t0 + dt .. t0 + n dt.
-        dt_s: step [s]. grade: as in :func:`rollout`.
-
-    Returns:
-        (..., n + 1, 4) states; index 0 is ``x0``.
-    """
-    x0 = check_array("x0", x0, trailing=(4,))
-    path = check_array("path_xy", path_xy, trailing=(None, 2))
-    grade_fn = as_grade_fn(grade)
-    lead = np.broadcast_shapes(x0.shape[:-1], path.shape[:-2])
-    n = path.shape[-2]
-    pts = np.concatenate([np.broadcast_to(x0[..., None, :2], lead + (1, 2)),
-                          np.broadcast_to(path, lead + path.shape[-2:])], axis=-2)  # (..., n+1, 2)
-    seg_speed = np.linalg.norm(np.diff(pts, axis=-2), axis=-1) / dt_s  # (..., n)
-    v_target = seg_speed.copy()
-    v_target[..., :-1] = 0.5 * (seg_speed[..., :-1] + seg_speed[..., 1:])
-    z = np.zeros(lead + (5,))
-    z[..., :4] = x0
-    out = np.empty(lead + (n + 1, 4))
-    out[..., 0, :] = z[..., :4]
-    for k in range(n):
-        steps = min(lookahead_steps, n - k)
-        delta = pts[..., k + steps, :] - z[..., :2]
-        far = np.linalg.norm(delta, axis=-1) > 0.05
-        psi_d = np.where(far, np.arctan2(delta[..., 1], delta[..., 0]), z[..., 2])
-        omega = 2.0 * wrap_angle(psi_d - z[..., 2]) / (steps * dt_s)
-        accel = (v_target[..., k] - z[..., 3]) / dt_s + G_MPS2 * np.sin(grade_fn(z[..., 4]))
-        u = clip_controls(np.stack([accel, omega], axis=-1), z[..., 3], limits)
-        z = rk4_step(z, u, dt_s, grade_fn)
-        out[..., k + 1, :] = z[..., :4]
-    return out
 
 
 def plan_hosts(history: np.ndarray, dt_s: float, n_steps: int, behaviours, lane: LaneReference | None = None,

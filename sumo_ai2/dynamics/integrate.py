@@ -66,31 +66,37 @@ def _grade_at(table, row, step_m, s):
     return (1.0 - w) * table[row, lo] + w * table[row, hi]
 
 
+@njit(cache=True, nogil=True, inline="always")
+def _rk4_table(px, py, psi, v, s, a, w, dt, table, r, step_m):
+    """One RK4 step of one vehicle under controls (a, w) on grade table row r -> (px, py, psi, v, s); the speed
+    clamped at 0 after the step, as in :func:`rk4_step`."""
+    h = 0.5 * dt
+    k1 = _f(px, py, psi, v, a, w, _grade_at(table, r, step_m, s))
+    k2 = _f(px + h * k1[0], py + h * k1[1], psi + h * k1[2], v + h * k1[3], a, w,
+            _grade_at(table, r, step_m, s + h * k1[4]))
+    k3 = _f(px + h * k2[0], py + h * k2[1], psi + h * k2[2], v + h * k2[3], a, w,
+            _grade_at(table, r, step_m, s + h * k2[4]))
+    k4 = _f(px + dt * k3[0], py + dt * k3[1], psi + dt * k3[2], v + dt * k3[3], a, w,
+            _grade_at(table, r, step_m, s + dt * k3[4]))
+    c = dt / 6.0
+    return (px + c * (k1[0] + 2.0 * k2[0] + 2.0 * k3[0] + k4[0]),
+            py + c * (k1[1] + 2.0 * k2[1] + 2.0 * k3[1] + k4[1]),
+            psi + c * (k1[2] + 2.0 * k2[2] + 2.0 * k3[2] + k4[2]),
+            max(v + c * (k1[3] + 2.0 * k2[3] + 2.0 * k3[3] + k4[3]), 0.0),
+            s + c * (k1[4] + 2.0 * k2[4] + 2.0 * k3[4] + k4[4]))
+
+
 @njit(cache=True, nogil=True)
 def _rollout_table(x0, u, dt, table, rows, step_m, out):
     """x0 (P, 4), u (P, T, 2), grade table (G, S) sampled every step_m, rows (P,) -> out (P, T + 1, 4)."""
     n_p, n_t = u.shape[0], u.shape[1]
-    h = 0.5 * dt
     for p in range(n_p):
         px, py, psi, v = x0[p, 0], x0[p, 1], x0[p, 2], x0[p, 3]
         s = 0.0
         r = rows[p]
         out[p, 0, 0], out[p, 0, 1], out[p, 0, 2], out[p, 0, 3] = px, py, psi, v
         for n in range(n_t):
-            a, w = u[p, n, 0], u[p, n, 1]
-            k1 = _f(px, py, psi, v, a, w, _grade_at(table, r, step_m, s))
-            k2 = _f(px + h * k1[0], py + h * k1[1], psi + h * k1[2], v + h * k1[3], a, w,
-                    _grade_at(table, r, step_m, s + h * k1[4]))
-            k3 = _f(px + h * k2[0], py + h * k2[1], psi + h * k2[2], v + h * k2[3], a, w,
-                    _grade_at(table, r, step_m, s + h * k2[4]))
-            k4 = _f(px + dt * k3[0], py + dt * k3[1], psi + dt * k3[2], v + dt * k3[3], a, w,
-                    _grade_at(table, r, step_m, s + dt * k3[4]))
-            c = dt / 6.0
-            px += c * (k1[0] + 2.0 * k2[0] + 2.0 * k3[0] + k4[0])
-            py += c * (k1[1] + 2.0 * k2[1] + 2.0 * k3[1] + k4[1])
-            psi += c * (k1[2] + 2.0 * k2[2] + 2.0 * k3[2] + k4[2])
-            v = max(v + c * (k1[3] + 2.0 * k2[3] + 2.0 * k3[3] + k4[3]), 0.0)
-            s += c * (k1[4] + 2.0 * k2[4] + 2.0 * k3[4] + k4[4])
+            px, py, psi, v, s = _rk4_table(px, py, psi, v, s, u[p, n, 0], u[p, n, 1], dt, table, r, step_m)
             out[p, n + 1, 0], out[p, n + 1, 1], out[p, n + 1, 2], out[p, n + 1, 3] = px, py, psi, v
 
 

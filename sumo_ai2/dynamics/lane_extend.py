@@ -82,12 +82,14 @@ def _project(centre, ds_m, rows, points, out):
 
 
 @njit(cache=True, nogil=True)
-def _along(centre, ds_m, rows, s_m, d_m, out):
+def _along(centre, ds_m, rows, s_m, d_m, origin, cos_h, sin_h, out):
     """Kernel of :func:`lane_extension`: out[k, e] = C(s) + d n(s) on centreline rows[k], s = s_m[k, e],
-    d = d_m[k, e] (the segment holding s; the end segments extended)."""
+    d = d_m[k, e] (the segment holding s; the end segments extended), written in the frame of origin[k]
+    heading (cos_h[k], sin_h[k]) (origin 0, heading 0: the centrelines' own frame)."""
     p = centre.shape[1]
     for k in range(s_m.shape[0]):
         r = rows[k]
+        ox, oy, c, s = origin[k, 0], origin[k, 1], cos_h[k], sin_h[k]
         for e in range(s_m.shape[1]):
             pos = s_m[k, e] / ds_m
             i0 = min(max(int(math.floor(pos)), 0), p - 2)
@@ -96,8 +98,10 @@ def _along(centre, ds_m, rows, s_m, d_m, out):
             n = math.hypot(sx, sy)
             tx, ty = (sx / n, sy / n) if n > 1e-9 else (1.0, 0.0)
             f = pos - i0
-            out[k, e, 0] = ax + f * sx - d_m[k, e] * ty
-            out[k, e, 1] = ay + f * sy + d_m[k, e] * tx
+            wx = ax + f * sx - d_m[k, e] * ty - ox
+            wy = ay + f * sy + d_m[k, e] * tx - oy
+            out[k, e, 0] = c * wx + s * wy
+            out[k, e, 1] = c * wy - s * wx
 
 
 def project(centre_xy: np.ndarray, ds_m: float, point_xy: np.ndarray,
@@ -125,7 +129,7 @@ def project(centre_xy: np.ndarray, ds_m: float, point_xy: np.ndarray,
 
 def lane_extension(last_xy: np.ndarray, ref: LaneReference, dt_s: float, n_extra: int,
                    limits: ControlLimits = DEFAULT_LIMITS, settings: LaneFollowing = DEFAULT_LANE_FOLLOWING,
-                   rows: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+                   rows: np.ndarray | None = None, frame=None) -> tuple[np.ndarray, np.ndarray]:
     """The ``n_extra`` positions past the horizon end of K modes, along their lanes (module docstring).
 
     Args:
@@ -133,9 +137,11 @@ def lane_extension(last_xy: np.ndarray, ref: LaneReference, dt_s: float, n_extra
         ref: the lanes of the modes' vehicles, in the modes' frame (centrelines from each vehicle's station at
             t0). rows: (K,) the row of ``ref`` of each mode (default: row k for mode k).
         dt_s: spacing [s]. n_extra: steps to add (>= 1).
+        frame: None, or (origin (K, 2) [m], heading (K,) [rad]) of a frame to give each mode's positions in
+            (e.g. its scene's, :class:`FramedLanes`).
 
     Returns:
-        xy (K, n_extra, 2) [m] and used (K,) bool: False where the lane does not apply (module docstring); those
+        xy (K, n_extra, 2) [m] (in ``frame`` if given) and used (K,) bool: False where the lane does not apply (module docstring); those
         rows hold the lane positions anyway and are to be replaced by the controls extension.
     """
     k = len(last_xy)
@@ -156,8 +162,9 @@ def lane_extension(last_xy: np.ndarray, ref: LaneReference, dt_s: float, n_extra
                                           np.where(own, np.asarray(ref.has_right)[rows], True), settings)
     d = c[:, None] + lateral_offsets(d_e - c, rate, target, duration, t)  # (K, E)
     xy = np.empty(d.shape + (2,))
+    origin, heading = (np.zeros((k, 2)), np.zeros(k)) if frame is None else frame
     _along(np.ascontiguousarray(ref.centre_xy, dtype=np.float64), float(ref.ds_m), rows.astype(np.int64),
-           s_e[:, None] + s, d, xy)
+           s_e[:, None] + s, d, np.ascontiguousarray(origin, dtype=np.float64), np.cos(heading), np.sin(heading), xy)
     used = np.asarray(ref.valid, bool)[rows] & (np.abs(d_e) <= MAX_OFFSET_LANES * w)
     return xy, used
 
@@ -185,7 +192,6 @@ class FramedLanes:
         o = self.origin_xy[scene][:, None]
         world = o + np.stack([c * last_xy[..., 0] - s * last_xy[..., 1], s * last_xy[..., 0] + c * last_xy[..., 1]], -1)
         rows = self.rows[scene, slot]
-        xy, used = lane_extension(world, self.ref, dt_s, n_extra, rows=np.maximum(rows, 0))
-        d = xy - o
-        local = np.stack([c * d[..., 0] + s * d[..., 1], c * d[..., 1] - s * d[..., 0]], axis=-1)
-        return local, used & (rows >= 0)
+        xy, used = lane_extension(world, self.ref, dt_s, n_extra, rows=np.maximum(rows, 0),
+                                  frame=(self.origin_xy[scene], self.heading_rad[scene]))
+        return xy, used & (rows >= 0)

@@ -105,14 +105,17 @@ class Predictor:
                 part = x.take(sl).to(dev)
                 enc = model.encode(part.hist_xy, part.hist_valid, part.agent_mask, part.cur_vel,
                                    n_hist=None if n_hist is None else n_hist[sl], **part.model_inputs())
-                want = None if rows is None else torch.as_tensor(np.asarray(rows[sl], bool), device=dev)
-                tr, logits = model.decode(enc, plans[sl].to(dev), valid[sl].to(dev), want)
-                pr = torch.softmax(logits, dim=-1).cpu().numpy()
-                if want is None:
-                    traj[sl], prob[sl] = tr.cpu().numpy(), pr
-                else:
-                    si, ni = np.nonzero(np.asarray(rows[sl], bool))
-                    traj[si + lo, :, ni], prob[si + lo, :, ni] = tr.cpu().numpy(), pr
+                if rows is None:
+                    tr, logits = model.decode(enc, plans[sl].to(dev), valid[sl].to(dev))
+                    traj[sl], prob[sl] = tr.cpu().numpy(), torch.softmax(logits, dim=-1).cpu().numpy()
+                else:  # block by block straight into the output (model.decode_rows)
+                    want = np.asarray(rows[sl], bool)
+                    si, ni = np.nonzero(want)
+                    si += lo
+                    for a, b_, tr, logits in model.decode_rows(enc, plans[sl].to(dev), valid[sl].to(dev),
+                                                               torch.as_tensor(want, device=dev)):
+                        traj[si[a:b_], :, ni[a:b_]] = tr.cpu().numpy()
+                        prob[si[a:b_], :, ni[a:b_]] = torch.softmax(logits, dim=-1).cpu().numpy()
                 inc[sl] = enc.incidence.cpu().numpy()
         return traj, prob, inc
 

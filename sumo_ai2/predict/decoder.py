@@ -32,17 +32,25 @@ class PlanEmbedding(nn.Module):
         self.mlp = nn.Sequential(nn.Linear(2 * cfg.fut_steps, cfg.d_ffn), nn.ReLU(), nn.Linear(cfg.d_ffn, cfg.d_model))
         self.no_host = nn.Parameter(torch.zeros(cfg.d_model))
 
-    def forward(self, plan_xy, cur_xy, plan_valid, rows=None):
-        """``rows`` (s_idx, n_idx) of R agents -> Z (R, B, d) for those agents only."""
+    def per_plan(self, plan_xy):
+        """The first layer's plan term (S, B, F) of plans (S, B, T_p, 2) [m]."""
+        return plan_xy.flatten(-2) @ self.mlp[0].weight.T / _POS_SCALE_M
+
+    def per_agent(self, cur_xy):
+        """The first layer's position term (..., F) of agents at (..., 2) [m], to subtract."""
+        w = self.mlp[0].weight  # (F, 2 T_p), columns x_1, y_1, x_2, ...
+        return cur_xy @ torch.stack([w[:, 0::2].sum(1), w[:, 1::2].sum(1)]) / _POS_SCALE_M
+
+    def forward(self, plan_xy, cur_xy, plan_valid, rows=None, per_plan=None):
+        """``rows`` (s_idx, n_idx) of R agents -> Z (R, B, d) for those agents only; ``per_plan``:
+        :meth:`per_plan` of ``plan_xy`` computed before (``plan_xy`` is then not read)."""
         first, act, second = self.mlp
-        w = first.weight  # (F, 2 T_p), columns x_1, y_1, x_2, ...
-        per_plan = plan_xy.flatten(-2) @ w.T / _POS_SCALE_M  # (S, B, F)
-        per_agent = cur_xy @ torch.stack([w[:, 0::2].sum(1), w[:, 1::2].sum(1)]) / _POS_SCALE_M  # (S, N, F)
+        per_plan = self.per_plan(plan_xy) if per_plan is None else per_plan  # (S, B, F)
         if rows is None:
-            pre = per_plan[:, :, None] - per_agent[:, None]  # (S, B, N, F)
+            pre = per_plan[:, :, None] - self.per_agent(cur_xy)[:, None]  # (S, B, N, F)
             valid = plan_valid[:, None, None, None]
         else:
-            pre = per_plan[rows[0]] - per_agent[rows][:, None]  # (R, B, F)
+            pre = per_plan[rows[0]] - self.per_agent(cur_xy[rows])[:, None]  # (R, B, F)
             valid = plan_valid[rows[0]][:, None, None]
         z = second(act(pre + first.bias))
         return torch.where(valid, z, self.no_host)
@@ -52,7 +60,9 @@ class DecoderHeads(nn.Module):
     """M independent MLP heads on [n^(L); n^(0); Z] -> residual trajectories (..., M, T_p, 2), logits (..., M).
 
     The first layer acts on the concatenation; it is evaluated as the nodes' part (once per agent) plus the
-    plan's part (once per agent and plan), which is the same sum."""
+    plan's part (once per agent and plan), which is the same sum, with the M heads side by side as one matrix
+    (one product instead of M). The smooth basis expands each mode's 2K coefficients into its T_p positions as
+    one product with kron(basis^T, I_2)."""
 
     def __init__(self, cfg: HGTConfig):
         super().__init__()
@@ -62,8 +72,9 @@ class DecoderHeads(nn.Module):
         self.fut_steps = cfg.fut_steps
         if cfg.decoder_basis:
             self.register_buffer("basis", smooth_basis(cfg.fut_steps, k), persistent=False)
+            self.register_buffer("expand", torch.kron(self.basis.T, torch.eye(2)), persistent=False)  # (2K, 2T)
         else:
-            self.basis = None
+            self.basis = self.expand = None
         self.drop = nn.Dropout(cfg.dropout)
         self.w1 = nn.Parameter(torch.randn(cfg.n_modes, d_in, hid) / math.sqrt(d_in))
         self.b1 = nn.Parameter(torch.zeros(cfg.n_modes, hid))
@@ -72,12 +83,19 @@ class DecoderHeads(nn.Module):
 
     def forward(self, nodes, z):
         """nodes (..., 2d) broadcastable against z (..., d) (e.g. (S, 1, N, 2d) and (S, B, N, d))."""
-        dn = self.d_nodes
-        pre = (torch.einsum("...i,mih->...mh", self.drop(nodes), self.w1[:, :dn]) + self.b1
-               + torch.einsum("...i,mih->...mh", self.drop(z), self.w1[:, dn:]))
-        hidden = self.drop(F.relu(pre))  # (..., M, hid)
-        out = torch.einsum("...mh,mho->...mo", hidden, self.w2) + self.b2  # (..., M, 2K + 1)
-        coef = out[..., :-1].unflatten(-1, (-1, 2))  # (..., M, K, 2)
-        if self.basis is not None:
-            coef = torch.einsum("tk,...kc->...tc", self.basis, coef)
-        return coef, out[..., -1]
+        dn, (m, hid) = self.d_nodes, self.b1.shape
+        w1 = self.w1.transpose(0, 1).reshape(self.w1.shape[1], m * hid)  # (d_in, M hid): column m hid + h
+        nodes = self.drop(nodes)
+        per_agent = torch.addmm(self.b1.flatten(), nodes.flatten(0, -2), w1[:dn]).view(*nodes.shape[:-1], m * hid)
+        pre = self.drop(z) @ w1[dn:]  # (..., M hid)
+        if torch.is_grad_enabled():
+            hidden = self.drop(F.relu(pre + per_agent))
+        else:  # inference: in place, no temporaries
+            hidden = pre.add_(per_agent).relu_()
+        lead = hidden.shape[:-1]
+        per_mode = hidden.reshape(-1, m, hid).transpose(0, 1)  # (M, X, hid)
+        out = torch.baddbmm(self.b2[:, None], per_mode, self.w2).transpose(0, 1).reshape(*lead, m, -1)
+        coef = out[..., :-1]  # (..., M, 2K): k-major, (x, y) within
+        if self.expand is not None:
+            coef = coef @ self.expand  # (..., M, 2 T_p)
+        return coef.unflatten(-1, (self.fut_steps, 2)), out[..., -1]

@@ -106,20 +106,36 @@ class GroupAttention(nn.Module):
 
     def forward(self, n, h, incidence, allowed, pair):
         """n (S, N, d), h (S, E, d) or None, incidence (S, N, E), allowed (S, N, N) query i may attend key j,
-        pair (S, N, N, d) pair embedding (used with relative attention)."""
+        pair: (pair_hidden (S, N, N, d'), pair_out) with the pair embedding pair_ij = pair_out(pair_hidden_ij)
+        (used with relative attention; None without it).
+
+        r_ij = W_r pair_ij + b_r is affine in pair_hidden_ij: r_ij = W_c pair_hidden_ij + b_c with
+        W_c = W_r W_out, b_c = W_r b_out + b_r. Per head (W_c^h, b_c^h its rows) the same sums are then taken
+        without forming r (S, N, N, d):
+            q_i . r_ij = (W_c^h^T q_i) . pair_hidden_ij + q_i . b_c^h
+            sum_j alpha_ij r_ij = W_c^h (sum_j alpha_ij pair_hidden_ij) + b_c^h     (sum_j alpha_ij = 1)
+        """
         s, k, d = n.shape
         nh, hs = self.n_heads, d // self.n_heads
         qkv = self.node_qkv(n)
         if self.edge_qkv is not None:
             qkv = qkv + _mean_over(incidence, self.edge_qkv(h))  # (S, N, 3d)
-        q, key, v = (t.view(s, k, nh, hs).transpose(1, 2) for t in qkv.split(d, -1))  # (S, nh, N, hs)
+        q_n, key, v = (t.view(s, k, nh, hs) for t in qkv.split(d, -1))  # (S, N, nh, hs)
+        q, key, v = q_n.transpose(1, 2), key.transpose(1, 2), v.transpose(1, 2)  # (S, nh, N, hs)
         if self.pair_proj is None:
             y = F.scaled_dot_product_attention(q, key, v, attn_mask=allowed[:, None])  # (S, nh, N, hs)
         else:
-            r = self.pair_proj(pair).view(s, k, k, nh, hs).permute(0, 3, 1, 2, 4)  # (S, nh, N, N, hs)
-            att = (q[:, :, :, None] * (key[:, :, None] + r)).sum(-1) / math.sqrt(hs)  # (S, nh, N, N)
+            pair_hidden, pair_out = pair
+            w_c = (self.pair_proj.weight @ pair_out.weight).view(nh, hs, -1)  # (nh, hs, d')
+            b_c = (self.pair_proj.weight @ pair_out.bias + self.pair_proj.bias).view(nh, hs)
+            q_w = torch.einsum("sihc,hce->sihe", q_n, w_c)  # (S, i, nh, d')
+            q_r = (pair_hidden @ q_w.transpose(-1, -2)).permute(0, 3, 1, 2)  # (S, nh, i, j)
+            q_b = (q_n * b_c).sum(-1).transpose(1, 2)[..., None]  # (S, nh, i, 1)
+            att = (q @ key.transpose(-1, -2) + q_r + q_b) / math.sqrt(hs)  # (S, nh, N, N)
             att = torch.softmax(att.masked_fill(~allowed[:, None], float("-inf")), dim=-1)
-            y = att @ v + (att[..., None] * r).sum(-2)  # (S, nh, N, hs)
+            a_h = att.transpose(1, 2) @ pair_hidden  # (S, i, nh, d')
+            att_r = torch.einsum("sihe,hce->sihc", a_h, w_c) + b_c  # (S, i, nh, hs)
+            y = att @ v + att_r.transpose(1, 2)  # (S, nh, N, hs)
         return self.proj(y.transpose(1, 2).reshape(s, k, d))  # (S, N, d)
 
 
@@ -139,6 +155,7 @@ class HGTLayer(nn.Module):
             self.ln_edge = nn.LayerNorm(cfg.d_model)
 
     def forward(self, n, h, incidence, allowed, pair):
+        """``pair``: as in :meth:`GroupAttention.forward`."""
         n = self.ln_node(n + self.ffn(self.attn(n, h, incidence, allowed, pair)))
         if self.with_edges:
             members = _mean_over(incidence.transpose(-1, -2), n)  # (S, E, d)
@@ -256,7 +273,9 @@ class HGT(nn.Module):
             rel = torch.cat([(cur_xy[:, None] - cur_xy[:, :, None]) / _POS_SCALE_M,
                              (cur_vel[:, None] - cur_vel[:, :, None]) / _VEL_SCALE_MPS]
                             + ([_pair_history(hist_xy, valid)] if self.cfg.pair_history else []), dim=-1)
-            pair = self.pair(rel)  # (S, N, N, d): row i = query agent, column j = key agent
+            # the pair MLP's hidden layer (S, N, N, d): row i = query agent, column j = key agent; its output
+            # layer is folded into each attention layer's pair terms (GroupAttention.forward)
+            pair = (self.pair[1](self.pair[0](rel)), self.pair[2])
         for layer in self.layers:
             n, h = layer(n, h, incidence, allowed, pair)
         return Encoded(n0, n, incidence, cur_xy, cur_vel)
@@ -269,22 +288,41 @@ class HGT(nn.Module):
         plan-independent part of the heads' first layer is computed once per agent, not once per plan
         (:class:`DecoderHeads`), and the plan embedding's first layer once per plan (:class:`PlanEmbedding`).
         """
-        nodes = torch.cat([enc.n_final, enc.n0], dim=-1)  # (S, N, 2d)
         if rows is None:
             z = self.plan(plan_xy, enc.cur_xy, plan_valid)  # (S, B, N, d)
-            nodes = nodes[:, None]  # (S, 1, N, 2d)
-            prior = self.anchors(enc.cur_xy, enc.cur_vel)[:, None]  # (S, 1, N, M, T_p, 2)
-        else:
-            s_idx, n_idx = torch.nonzero(rows, as_tuple=True)
-            z = self.plan(plan_xy, enc.cur_xy, plan_valid, (s_idx, n_idx))  # (R, B, d)
-            nodes = nodes[s_idx, n_idx][:, None]  # (R, 1, 2d)
-            prior = self.anchors(enc.cur_xy[s_idx, n_idx][None], enc.cur_vel[s_idx, n_idx][None])[0][:, None]
+            nodes = torch.cat([enc.n_final, enc.n0], dim=-1)[:, None]  # (S, 1, N, 2d)
+            return self._decode(nodes, z, self.anchors(enc.cur_xy, enc.cur_vel)[:, None])
+        parts = list(self.decode_rows(enc, plan_xy, plan_valid, rows))
+        return torch.cat([p[2] for p in parts]), torch.cat([p[3] for p in parts])
+
+    def decode_rows(self, enc: Encoded, plan_xy, plan_valid, rows, block: int = 256):
+        """:meth:`decode` of the agents ``rows`` (S, N) bool in blocks of ``block`` agents: yields (lo, hi, traj
+        (hi - lo, B, M, T_p, 2), logits (hi - lo, B, M)) for the agents lo..hi of ``nonzero(rows)`` order.
+
+        Blocks keep a block's temporaries (about 3 MB for 256 agents and 4 plans) in the CPU's cache; the
+        plans' first-layer term is computed once for all blocks."""
+        s_idx, n_idx = torch.nonzero(rows, as_tuple=True)
+        per_plan = self.plan.per_plan(plan_xy)
+        nodes = torch.cat([enc.n_final, enc.n0], dim=-1)  # (S, N, 2d)
+        for lo in range(0, len(s_idx), block):
+            si, ni = s_idx[lo:lo + block], n_idx[lo:lo + block]
+            z = self.plan(None, enc.cur_xy, plan_valid, (si, ni), per_plan=per_plan)  # (R, B, d)
+            prior = self.anchors(enc.cur_xy[si, ni][None], enc.cur_vel[si, ni][None])[0][:, None]
+            traj, logits = self._decode(nodes[si, ni][:, None], z, prior)
+            yield lo, lo + len(si), traj, logits
+
+    def _decode(self, nodes, z, prior):
+        """Heads plus priors, and the central mode: (..., B, M, T_p, 2) paths and (..., B, M) logits."""
         residual, logits = self.heads(nodes, z)
-        traj = prior + residual
+        grad = torch.is_grad_enabled()
+        traj = prior + residual if grad else residual.add_(prior)
         if self.cfg.central_mode and self.cfg.n_modes > 1:
             w = torch.softmax(logits[..., 1:], dim=-1)[..., None, None]  # (..., M-1, 1, 1)
             centre = (w * traj[..., 1:, :, :]).sum(-3, keepdim=True)
-            traj = torch.cat([centre, traj[..., 1:, :, :]], dim=-3)
+            if grad:
+                traj = torch.cat([centre, traj[..., 1:, :, :]], dim=-3)
+            else:  # in place: mode 0 is not read by the centre
+                traj[..., :1, :, :] = centre
         return traj, logits
 
     def forward(self, hist_xy, hist_valid, agent_mask, cur_vel, plan_xy, plan_valid, lead=None, heading=None,

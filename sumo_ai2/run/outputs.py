@@ -12,6 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
+from sumo_ai2.clock import DT_S
 from sumo_ai2.errors import UserError
 from sumo_ai2.predict.checkpoint import resolve
 from sumo_ai2.predict.model_card import card_path, load_card
@@ -55,6 +56,10 @@ class RunOutputs:
                  "scale": self.scenario.scale,
                  "analysis": dataclasses.asdict(self.cfg), "hfttc_rows": self.hfttc.rows,
                  "conflicts_by_criterion": self.by_criterion(), **self.extra}
+        if state.window_wall_s > 0 and state.window_begin_s is not None:  # warm-up and report excluded
+            analysed_s = state.simulated_s - state.window_begin_s + DT_S  # steps of DT_S from window_begin_s
+            extra["analysis_rate"] = {"window_wall_s": state.window_wall_s, "analysed_s": analysed_s,
+                                      "wall_per_simulated_s": state.window_wall_s / analysed_s}
         if state.interrupted:
             extra["stopped"] = state.interrupted
         if self.scenario.auto_warmup:

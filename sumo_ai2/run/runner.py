@@ -60,8 +60,12 @@ def _loop(session, scenario, analyzer: Analyzer, state: RunState, progress, stop
     n_steps = None if warmup_s is None else int(round(warmup_s / DT_S)) + duration_steps
     counts: dict[int, int] = {}  # vehicles every 10 s of the warm-up (auto warm-up)
     k = 0
+    window_start = None
     while n_steps is None or k < n_steps:
         k += 1
+        tic = time.perf_counter()
+        if window_start is not None:
+            state.window_wall_s = tic - window_start
         stop.check()  # a Ctrl-C stops here, between steps, never inside SUMO, torch or a file write
         t = session.step()
         frame = puller()
@@ -80,6 +84,8 @@ def _loop(session, scenario, analyzer: Analyzer, state: RunState, progress, stop
                   f"{' or the bound was reached' if t >= WARMUP_MAX_S else ''})", file=sys.stderr)
         if t < warmup_s - 1e-9:
             continue
+        if window_start is None:
+            window_start, state.window_begin_s = tic, t
         if k % 10 == 0:  # persons are SUMO's, not the analysis' (said once, and in the summary)
             persons = session.person_count
             if persons > state.persons_max:
@@ -88,6 +94,8 @@ def _loop(session, scenario, analyzer: Analyzer, state: RunState, progress, stop
                           "analysed (no host, no ambient vehicle)", file=sys.stderr)
                 state.persons_max = persons
         analyzer.step(frame, *leaders(frame.ids))
+    if window_start is not None:
+        state.window_wall_s = time.perf_counter() - window_start
 
 
 def domain_check(cfg, predictor, grade_map):

@@ -177,7 +177,7 @@ def hf_ttc(host: np.ndarray, ambient: np.ndarray, dt_s: float, r_long_m, r_lat_m
         (..., M) HF-TTC [s] measured from t0; inf where no breach within the horizon.
     """
     host = check_array("host", host, trailing=(None, 3))
-    ambient = check_array("ambient", ambient, trailing=(None, None, 2))
+    ambient = check_array("ambient", ambient, trailing=(None, None, 2), keep_float32=True)
     n_t, n_m = host.shape[-2], ambient.shape[-3]
     if ambient.shape[-2] != n_t:
         raise ValueError(f"ambient: {ambient.shape[-2]} time samples, host has {n_t} ({host.shape})")

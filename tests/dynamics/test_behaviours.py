@@ -125,3 +125,25 @@ def test_padded_samples_of_a_short_history_do_not_enter_the_controls():
     for b in (Behaviour.LAST_STEP, Behaviour.AVERAGE):
         plan = plan_host(hist, 0.1, 50, b, valid=valid)
         np.testing.assert_allclose(plan[:, 3], 2.0, atol=1e-9)
+
+
+def test_compiled_path_tracking_equals_the_numpy_loop():
+    """track_path with a GradeProfile runs the compiled kernel; the same profile behind a lambda the numpy loop.
+    Paths that turn, brake hard (clipped), stand still and wrap the heading through +-pi."""
+    from sumo_ai2.dynamics import GradeProfile, track_path
+
+    rng = np.random.default_rng(4)
+    k, n = 7, 60
+    profile = GradeProfile(2.0, rng.uniform(-0.06, 0.06, (k, 120)))
+    x0 = np.column_stack([rng.normal(0, 5, (k, 2)), rng.uniform(-np.pi, np.pi, k), rng.uniform(0, 30, k)])
+    x0[0, 2], x0[1, 3] = np.pi - 0.01, 0.0  # heading about to wrap; a standing vehicle
+    controls = np.stack([rng.normal(0, 3, (k, n)), rng.normal(0, 0.3, (k, n))], -1)
+    controls[2, :, 0] = -12.0  # beyond the braking bound
+    path = rollout(x0, controls, 0.1)[:, 1:, :2] + rng.normal(0, 0.2, (k, n, 2))
+    path[1] = x0[1, :2]  # stays where it is
+    fast = track_path(x0, path, 0.1, grade=profile)
+    slow = track_path(x0, path, 0.1, grade=lambda s: profile(s))
+    np.testing.assert_allclose(fast, slow, atol=1e-9)
+    assert np.ptp(fast[0, :, 2]) > 0.1 and np.all(np.diff(fast[2, :, 3])[:5] < 0)
+    np.testing.assert_allclose(track_path(x0[:, None], path[:, None], 0.1, grade=0.02)[:, 0],
+                               track_path(x0, path, 0.1, grade=lambda s: np.full_like(s, 0.02)), atol=1e-9)
