@@ -192,6 +192,12 @@ class FramedLanes:
         o = self.origin_xy[scene][:, None]
         world = o + np.stack([c * last_xy[..., 0] - s * last_xy[..., 1], s * last_xy[..., 0] + c * last_xy[..., 1]], -1)
         rows = self.rows[scene, slot]
-        xy, used = lane_extension(world, self.ref, dt_s, n_extra, rows=np.maximum(rows, 0),
+        ok = (rows >= 0) & np.asarray(self.ref.valid, bool)[np.maximum(rows, 0)]  # modes with a known lane
+        xy, used = np.zeros((len(rows), n_extra, 2)), np.zeros(len(rows), bool)
+        if ok.all():
+            return lane_extension(world, self.ref, dt_s, n_extra, rows=rows,
                                   frame=(self.origin_xy[scene], self.heading_rad[scene]))
-        return xy, used & (rows >= 0)
+        if ok.any():  # the others keep the controls extension: nothing to project (recordings without a network)
+            xy[ok], used[ok] = lane_extension(world[ok], self.ref, dt_s, n_extra, rows=rows[ok],
+                                              frame=(self.origin_xy[scene[ok]], self.heading_rad[scene[ok]]))
+        return xy, used
