@@ -55,10 +55,11 @@ def _analyzer(scenario_name: str, warmup_s: float, window_s: float, overrides=()
         state, _ = run_scenario(sc, Path(tmp), predictor)
         total = time.perf_counter() - t0
         extra = inspect(sc, Path(tmp)) if inspect else {}
-    # the window's steps (SUMO, state reads, analysis), as the SUMO variants time theirs; the run's one-off
-    # closing work (events, report with its plots, summary) is reported apart: it does not grow with the window
-    return {"wall_s": state.window_wall_s, "window_steps": int(round((state.simulated_s - state.window_begin_s)
-                                                                    / 0.1)) + 1,
+    # the window's steps (SUMO, state reads, analysis), as the SUMO variants time theirs (the same count); the
+    # run's one-off closing work (events, report with its plots, summary) is reported apart: it does not grow
+    # with the window
+    steps = int(round((state.simulated_s - state.window_begin_s) / 0.1)) + 1
+    return {"wall_s": state.window_wall_s, "window_steps": steps,
             "warmup_and_close_s": total - state.window_wall_s, "analysis_steps": state.analysis_steps,
             "conflicts": state.conflicts, "vehicles_seen": len(state.vehicles), **extra}
 

@@ -26,6 +26,9 @@ def test_outputs_are_complete(incident_run):
     assert domain["inside"] is True and domain["predictor"] == "model" and domain["reasons"] == []
     assert domain["network"]["traffic_lights"] == 0 and domain["network"]["fast_share"] > 0.9
     assert summary["complete"] is True and summary["analysis_steps"] == 50
+    rate = summary["extra"]["analysis_rate"]  # the window's 250 frames of 0.1 s: --duration 25
+    assert rate["analysed_s"] == pytest.approx(25.0) and 0 < rate["window_wall_s"] < summary["wall_s"]
+    assert rate["wall_per_simulated_s"] == pytest.approx(rate["window_wall_s"] / 25.0)
     assert summary["conflicts"] == len(pd.read_parquet(incident_run / "conflicts.parquet"))
     for name in ("ssm.xml", "conflicts.csv", "hfttc.parquet", "network.parquet", "report.html"):
         assert (incident_run / name).stat().st_size > 0
