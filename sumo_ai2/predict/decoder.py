@@ -94,7 +94,8 @@ class DecoderHeads(nn.Module):
             hidden = pre.add_(per_agent).relu_()
         lead = hidden.shape[:-1]
         per_mode = hidden.reshape(-1, m, hid).transpose(0, 1)  # (M, X, hid)
-        out = torch.baddbmm(self.b2[:, None], per_mode, self.w2).transpose(0, 1).reshape(*lead, m, -1)
+        out = torch.baddbmm(self.b2[:, None], per_mode, self.w2)  # (M, X, 2K + 1)
+        out = out.transpose(0, 1).reshape(*lead, m, self.b2.shape[1])
         coef = out[..., :-1]  # (..., M, 2K): k-major, (x, y) within
         if self.expand is not None:
             coef = coef @ self.expand  # (..., M, 2 T_p)

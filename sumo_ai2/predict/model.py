@@ -304,7 +304,7 @@ class HGT(nn.Module):
         s_idx, n_idx = torch.nonzero(rows, as_tuple=True)
         per_plan = self.plan.per_plan(plan_xy)
         nodes = torch.cat([enc.n_final, enc.n0], dim=-1)  # (S, N, 2d)
-        for lo in range(0, len(s_idx), block):
+        for lo in range(0, max(len(s_idx), 1), block):  # no rows: one empty block (empty outputs)
             si, ni = s_idx[lo:lo + block], n_idx[lo:lo + block]
             z = self.plan(None, enc.cur_xy, plan_valid, (si, ni), per_plan=per_plan)  # (R, B, d)
             prior = self.anchors(enc.cur_xy[si, ni][None], enc.cur_vel[si, ni][None])[0][:, None]

@@ -78,3 +78,7 @@ def test_inference_decode_equals_the_autograd_path():
     assert torch.allclose(fast, traj.detach(), atol=1e-5) and torch.allclose(fast_logits, logits.detach())
     w = F.softmax(fast_logits[..., 1:], -1)[..., None, None]
     assert torch.allclose(fast[..., 0, :, :], (w * fast[..., 1:, :, :]).sum(-3), atol=1e-4)  # the central mode
+    with torch.inference_mode():  # no agent asked for: empty outputs, not an error
+        enc = model.encode(hist, valid, mask, vel)
+        none, none_logits = model.decode(enc, plans, plan_valid, torch.zeros(s, k, dtype=torch.bool))
+    assert none.shape == (0, 3, 4, 50, 2) and none_logits.shape == (0, 3, 4)
