@@ -141,8 +141,9 @@ def lane_extension(last_xy: np.ndarray, ref: LaneReference, dt_s: float, n_extra
             (e.g. its scene's, :class:`FramedLanes`).
 
     Returns:
-        xy (K, n_extra, 2) [m] (in ``frame`` if given) and used (K,) bool: False where the lane does not apply (module docstring); those
-        rows hold the lane positions anyway and are to be replaced by the controls extension.
+        xy (K, n_extra, 2) [m] (in ``frame`` if given) and used (K,) bool: False where the lane does not apply
+        (module docstring); those rows hold the lane positions anyway and are to be replaced by the controls
+        extension.
     """
     k = len(last_xy)
     rows = np.arange(k) if rows is None else np.asarray(rows)
@@ -193,10 +194,10 @@ class FramedLanes:
         world = o + np.stack([c * last_xy[..., 0] - s * last_xy[..., 1], s * last_xy[..., 0] + c * last_xy[..., 1]], -1)
         rows = self.rows[scene, slot]
         ok = (rows >= 0) & np.asarray(self.ref.valid, bool)[np.maximum(rows, 0)]  # modes with a known lane
-        xy, used = np.zeros((len(rows), n_extra, 2)), np.zeros(len(rows), bool)
-        if ok.all():
+        if ok.all():  # a live run's usual case: no subset, no copies
             return lane_extension(world, self.ref, dt_s, n_extra, rows=rows,
                                   frame=(self.origin_xy[scene], self.heading_rad[scene]))
+        xy, used = np.zeros((len(rows), n_extra, 2)), np.zeros(len(rows), bool)
         if ok.any():  # the others keep the controls extension: nothing to project (recordings without a network)
             xy[ok], used[ok] = lane_extension(world[ok], self.ref, dt_s, n_extra, rows=rows[ok],
                                               frame=(self.origin_xy[scene[ok]], self.heading_rad[scene[ok]]))

@@ -26,7 +26,8 @@ def _plain_attention(att_layer, n, h, incidence, allowed, pair_hidden, pair_out)
     for si in range(s):
         for i in range(k):
             for hd in range(nh):
-                logit = torch.stack([q[si, i, hd] @ (key[si, j, hd] + r[si, i, j, hd]) for j in range(k)]) / math.sqrt(hs)
+                logit = torch.stack([q[si, i, hd] @ (key[si, j, hd] + r[si, i, j, hd]) for j in range(k)])
+                logit = logit / math.sqrt(hs)
                 logit = logit.masked_fill(~allowed[si, i], float("-inf"))
                 alpha = torch.softmax(logit, 0)
                 y[si, i, hd] = sum(alpha[j] * (v[si, j, hd] + r[si, i, j, hd]) for j in range(k))
