@@ -29,6 +29,7 @@ from sumo_ai2.dynamics import Behaviour, LaneReference, plan_hosts
 from sumo_ai2.dynamics.class_limits import limit_acceleration
 from sumo_ai2.dynamics.extend import extension
 from sumo_ai2.dynamics.lane_extend import FramedLanes
+from sumo_ai2.dynamics.reach import reachable
 from sumo_ai2.dynamics.stopping import stop_profile
 from sumo_ai2.safety import default_thresholds, hf_ttc, p_conflict, ttc_rectangles
 from sumo_ai2.safety.hfttc import hf_ttc_rows
@@ -144,9 +145,11 @@ def analyse(scenes, slope_hist: np.ndarray, predictor, config, grade=None,
     n_ext = int(round(config.horizon.extension_s / DT_S))
     wants_self = any(Behaviour(b).uses_self_prediction for b in behaviours)
     scene_lane = None if lane is None else lane.rotated(batch.origin_xy, batch.origin_heading_rad)
+    # the scenes' tensors and history embeddings, shared by the hosts' self-prediction and the prediction
+    shared = {"prepared": predictor.prepare(batch)} if hasattr(predictor, "prepare") else {}
     plans = host_plans(batch.host_hist_state, batch.hist_valid[:, 0], slope_hist, behaviours, grade,
-                       predictor.self_predictor(batch.host_lead_feat, batch.hist_valid[:, 0]) if wants_self else None,
-                       FUTURE_STEPS + n_ext, scene_lane)
+                       predictor.self_predictor(batch.host_lead_feat, batch.hist_valid[:, 0], **shared)
+                       if wants_self else None, FUTURE_STEPS + n_ext, scene_lane)
     if accel_bounds is not None:  # the vehicle's own bounds (a bus does not pull away at 5 m/s^2)
         plans = limit_acceleration(plans, DT_S, *accel_bounds)
     if held is not None and held[:, 0].any():  # before the prediction: the plans condition it
@@ -159,7 +162,7 @@ def analyse(scenes, slope_hist: np.ndarray, predictor, config, grade=None,
     modes = np.empty(shape, np.float32) if scratch is None else scratch.get("modes", shape, np.float32)
     modes[..., 0, :] = batch.hist_xy[:, None, :, None, -1]
     pred = predictor.predict(batch, plans[:, :, 1:FUTURE_STEPS + 1, :2], rows=valid,  # the host's rows unused
-                             out=modes[..., 1:, :])
+                             out=modes[..., 1:, :], **shared)
     prob = pred.prob / pred.prob.sum(axis=-1, keepdims=True)  # float32 softmax sums to 1 +- 1e-7
     if held is not None and held[:, 1:].any():
         slots = held.copy()
@@ -201,44 +204,24 @@ def _oncoming_cap(r_lat: np.ndarray, batch, oncoming: np.ndarray) -> np.ndarray:
     return np.where(oncoming, np.minimum(r_lat, ONCOMING_LAT_SHARE * lat0), r_lat)
 
 
-LANE_REACH_M = 7.0
-
-
 def _extend_breaches(ttc, host_path, modes, r_long, r_lat, n_ext: int, valid: np.ndarray,
                      ambient_lanes: FramedLanes | None = None) -> None:
     """Fill in HF-TTC past the horizon (in place) for the pair-modes that can still breach there.
 
     A pair-mode with no breach within the horizon is extended (eq. state_space_horizon) only if its vehicles
-    can reach each other within the extension time t: their distance at the horizon end minus a bound on how
-    much it can shrink is below r_long + r_lat. With the clipped controls (longitudinal -9..5 m/s^2, lateral
-    <= 6 m/s^2) a vehicle's path grows by at most v t + 2.5 t^2 and its velocity vector changes at most at
-    sqrt(9^2 + 6^2) m/s^2, so the distance shrinks by at most
-
-        min((|v_h| + |v_a|) t + 5 t^2,  |v_a - v_h| t + 10.82 t^2)      (+ 0.5 m/s of slack on the speeds)
-
-    The others cannot breach, so they keep inf without being integrated. Only the pair-modes to extend are
-    gathered and extended (:func:`~sumo_ai2.dynamics.extend.extension`), and only the extension is scanned
+    can come within the breach distance in the extension time: :func:`~sumo_ai2.dynamics.reach.reachable`
+    bounds how far each extended path (the host's plan, the ambient mode's controls or lane extension) leaves a
+    straight line and keeps the pair-mode if the straight lines come that close (on the default scenario about
+    a fifth of the pair-modes without a breach). The others cannot breach, so they keep inf without being
+    integrated. Only the pair-modes to extend are gathered and extended (:func:`~sumo_ai2.dynamics.extend.
+    extension`, or along their lanes with ``ambient_lanes``: :func:`~sumo_ai2.dynamics.lane_extend.
+    lane_extension` where a lane applies), and only the extension is scanned
     (:func:`~sumo_ai2.safety.hfttc.hf_ttc_rows`). ``valid`` (S, N) marks real ambient slots (not the host, not
     padding).
-
-    With ``ambient_lanes`` the ambient modes follow their lanes
-    (:func:`~sumo_ai2.dynamics.lane_extend.lane_extension`) where one applies: their path is no longer bounded
-    by the clipped controls but by the distance travelled (the same v t + 2.5 t^2) plus the move sideways to a
-    lane centre, at most 1.5 lane widths plus the cubic's rate term; ``LANE_REACH_M`` = 7 m (two 3.5 m lanes)
-    is added to the reach for it.
     """
-    t_ext = n_ext * DT_S
     t_end = modes.shape[-2] - 1
-    end_host = host_path[:, :, None, None, t_end, :2]  # (S, B, 1, 1, 2)
-    vel_host = (end_host - host_path[:, :, None, None, t_end - 1, :2]) / DT_S
-    vel_amb = (modes[..., -1, :] - modes[..., -2, :]) / DT_S  # (S, B, N, M, 2)
-    slack = 0.5
-    reach_abs = (np.linalg.norm(vel_host, axis=-1) + np.linalg.norm(vel_amb, axis=-1) + 2 * slack) * t_ext \
-        + 5.0 * t_ext**2
-    reach_rel = (np.linalg.norm(vel_amb - vel_host, axis=-1) + 2 * slack) * t_ext + np.hypot(9.0, 6.0) * t_ext**2
-    reach = np.minimum(reach_abs, reach_rel) if ambient_lanes is None else reach_abs + LANE_REACH_M
-    gap = np.linalg.norm(modes[..., -1, :] - end_host, axis=-1)
-    near = np.isinf(ttc) & (gap - reach < (r_long + r_lat)[:, None, :, None]) & valid[:, None, :, None]
+    near = reachable(ttc, host_path, modes, r_long, r_lat, n_ext, DT_S, valid,
+                     None if ambient_lanes is None else ambient_lanes.bend())
     idx = np.nonzero(near)  # (s, b, n, m) of the pair-modes to extend
     if not idx[0].size:
         return

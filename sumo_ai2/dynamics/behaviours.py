@@ -80,6 +80,8 @@ def plan_hosts(history: np.ndarray, dt_s: float, n_steps: int, behaviours, lane:
     """
     behaviours = [Behaviour(b) for b in behaviours]
     on_lane = lane is not None and bool(np.any(lane.valid))
+    if "controls" not in kwargs and any(b.longitudinal in _FROM_CONTROLS for b in behaviours):
+        kwargs["controls"] = _history_controls(history, dt_s, kwargs)  # once for all the behaviours holding them
     plans = []
     for b in behaviours:  # the road-aware forms' longitudinal motion relaxes its acceleration (LaneFollowing)
         relax = lane_following.accel_relax_s if on_lane and b.follows_lane and not b.uses_self_prediction else None
@@ -104,10 +106,23 @@ def plan_hosts(history: np.ndarray, dt_s: float, n_steps: int, behaviours, lane:
     return plans
 
 
+_FROM_CONTROLS = (Behaviour.LAST_STEP_HELD_YAW, Behaviour.AVERAGE_HELD_YAW)
+
+
+def _history_controls(history, dt_s: float, kwargs: dict):
+    """:func:`~sumo_ai2.dynamics.controls.estimate_controls` of histories (..., Th, 4) with ``plan_host``'s
+    keyword arguments: (controls (..., Th, 2), usable (..., Th))."""
+    hist = check_array("history", history, trailing=(None, 4))
+    return estimate_controls(hist[..., 3], hist[..., 2], dt_s, xy_m=hist[..., :2],
+                             grade_rad=kwargs.get("history_grade_rad", 0.0),
+                             limits=kwargs.get("limits", DEFAULT_LIMITS), valid=kwargs.get("valid"))
+
+
 def plan_host(history: np.ndarray, dt_s: float, n_steps: int, behaviour: Behaviour | str,
               grade: GradeLike = None, self_predictor: SelfPredictor | None = None,
               history_grade_rad: np.ndarray | float = 0.0, valid: np.ndarray | None = None,
-              limits: ControlLimits = DEFAULT_LIMITS, accel_relax_s: float | None = None) -> np.ndarray:
+              limits: ControlLimits = DEFAULT_LIMITS, accel_relax_s: float | None = None,
+              controls: tuple[np.ndarray, np.ndarray] | None = None) -> np.ndarray:
     """The host's planned trajectory under one behaviour hypothesis.
 
     Args:
@@ -125,6 +140,8 @@ def plan_host(history: np.ndarray, dt_s: float, n_steps: int, behaviour: Behavio
         accel_relax_s: None (the paper's hold) or tau [s]: ``LAST_STEP`` / ``AVERAGE`` then command
             a_k = a_hold + (a - a_hold) exp(-t_k / tau), a_hold = g sin(alpha(t0)) (the command that held the
             speed at t0), instead of holding a: the held-acceleration error grows like t^2 over 5 s.
+        controls: the history's (controls, usable) from :func:`~sumo_ai2.dynamics.controls.estimate_controls`
+            with these arguments, computed before (:func:`plan_hosts`: once for several behaviours), or None.
 
     Returns:
         (..., n_steps + 1, 4) states; index 0 is the last history sample.
@@ -142,8 +159,8 @@ def plan_host(history: np.ndarray, dt_s: float, n_steps: int, behaviour: Behavio
             full = np.concatenate([np.broadcast_to(x0[..., None, :2], path.shape[:-2] + (1, 2)), path], axis=-2)
             path = extend_modes(full[..., None, :, :], dt_s, n_steps - path.shape[-2], limits=limits)[..., 0, 1:, :]
         return track_path(x0, path[..., :n_steps, :], dt_s, grade=grade, limits=limits)
-    controls, usable = estimate_controls(hist[..., 3], hist[..., 2], dt_s, xy_m=hist[..., :2],
-                                         grade_rad=history_grade_rad, limits=limits, valid=valid)
+    controls, usable = controls if controls is not None else _history_controls(
+        hist, dt_s, {"history_grade_rad": history_grade_rad, "limits": limits, "valid": valid})
     if behaviour is Behaviour.LAST_STEP_HELD_YAW:
         u = controls[..., -1, :]
     else:

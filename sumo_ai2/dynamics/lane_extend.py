@@ -36,8 +36,9 @@ from numba import njit
 from sumo_ai2.arrays import wrap_angle
 from sumo_ai2.dynamics.controls import DEFAULT_LIMITS, ControlLimits
 from sumo_ai2.dynamics.extend import end_state
-from sumo_ai2.dynamics.lane_follow import (DEFAULT_LANE_FOLLOWING, LaneFollowing, LaneReference, lane_change_target,
-                                           lateral_offsets)
+from sumo_ai2.dynamics.reach import lane_bend
+from sumo_ai2.dynamics.lane_follow import (DEFAULT_LANE_FOLLOWING, LaneFollowing, LaneReference, along_kernel,
+                                           lane_change_target, lateral_offsets)
 
 MAX_OFFSET_LANES = 2.5
 
@@ -79,29 +80,6 @@ def _project(centre, ds_m, rows, points, out):
                 out[k, 0] = j * ds_m + along * ds_m / length
                 out[k, 1] = dist if cross > 0 else (-dist if cross < 0 else 0.0)
                 out[k, 2] = math.atan2(ty, tx)
-
-
-@njit(cache=True, nogil=True)
-def _along(centre, ds_m, rows, s_m, d_m, origin, cos_h, sin_h, out):
-    """Kernel of :func:`lane_extension`: out[k, e] = C(s) + d n(s) on centreline rows[k], s = s_m[k, e],
-    d = d_m[k, e] (the segment holding s; the end segments extended), written in the frame of origin[k]
-    heading (cos_h[k], sin_h[k]) (origin 0, heading 0: the centrelines' own frame)."""
-    p = centre.shape[1]
-    for k in range(s_m.shape[0]):
-        r = rows[k]
-        ox, oy, c, s = origin[k, 0], origin[k, 1], cos_h[k], sin_h[k]
-        for e in range(s_m.shape[1]):
-            pos = s_m[k, e] / ds_m
-            i0 = min(max(int(math.floor(pos)), 0), p - 2)
-            ax, ay = centre[r, i0, 0], centre[r, i0, 1]
-            sx, sy = centre[r, i0 + 1, 0] - ax, centre[r, i0 + 1, 1] - ay
-            n = math.hypot(sx, sy)
-            tx, ty = (sx / n, sy / n) if n > 1e-9 else (1.0, 0.0)
-            f = pos - i0
-            wx = ax + f * sx - d_m[k, e] * ty - ox
-            wy = ay + f * sy + d_m[k, e] * tx - oy
-            out[k, e, 0] = c * wx + s * wy
-            out[k, e, 1] = c * wy - s * wx
 
 
 def project(centre_xy: np.ndarray, ds_m: float, point_xy: np.ndarray,
@@ -164,7 +142,7 @@ def lane_extension(last_xy: np.ndarray, ref: LaneReference, dt_s: float, n_extra
     d = c[:, None] + lateral_offsets(d_e - c, rate, target, duration, t)  # (K, E)
     xy = np.empty(d.shape + (2,))
     origin, heading = (np.zeros((k, 2)), np.zeros(k)) if frame is None else frame
-    _along(np.ascontiguousarray(ref.centre_xy, dtype=np.float64), float(ref.ds_m), rows.astype(np.int64),
+    along_kernel(np.ascontiguousarray(ref.centre_xy, dtype=np.float64), float(ref.ds_m), rows.astype(np.int64),
            s_e[:, None] + s, d, np.ascontiguousarray(origin, dtype=np.float64), np.cos(heading), np.sin(heading), xy)
     used = np.asarray(ref.valid, bool)[rows] & (np.abs(d_e) <= MAX_OFFSET_LANES * w)
     return xy, used
@@ -184,6 +162,18 @@ class FramedLanes:
     rows: np.ndarray
     origin_xy: np.ndarray
     heading_rad: np.ndarray
+
+    def bend(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Per scene slot (S, N): whether its vehicle has a known lane, the unit direction (S, N, 2) of that
+        lane's first segment in the scene frame, its e_C and its width [m] (the lane bound of
+        :func:`~sumo_ai2.dynamics.reach.reachable`)."""
+        direction, err = lane_bend(self.ref.centre_xy, self.ref.ds_m)
+        rows = np.maximum(self.rows, 0)
+        ok = (self.rows >= 0) & np.asarray(self.ref.valid, bool)[rows] & np.isfinite(err[rows])
+        c, s = np.cos(self.heading_rad)[:, None], np.sin(self.heading_rad)[:, None]
+        d = direction[rows]  # (S, N, 2) world frame
+        scene = np.stack([c * d[..., 0] + s * d[..., 1], c * d[..., 1] - s * d[..., 0]], axis=-1)
+        return ok, scene, np.where(ok, err[rows], 0.0), np.asarray(self.ref.lane_width_m, float)[rows]
 
     def extend(self, last_xy: np.ndarray, scene: np.ndarray, slot: np.ndarray, dt_s: float,
                n_extra: int) -> tuple[np.ndarray, np.ndarray]:

@@ -32,6 +32,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import math
+
 import numpy as np
 from numba import njit
 
@@ -122,6 +124,30 @@ def centreline_at(centre_xy: np.ndarray, ds_m: float, s_m: np.ndarray) -> tuple[
     return a + frac * seg, tangent
 
 
+@njit(cache=True, nogil=True)
+def along_kernel(centre, ds_m, rows, s_m, d_m, origin, cos_h, sin_h, out):
+    """out[k, e] = C(s) + d n(s) on centreline rows[k], s = s_m[k, e],
+    d = d_m[k, e] (the segment holding s; the end segments extended), written in the frame of origin[k]
+    heading (cos_h[k], sin_h[k]) (origin 0, heading 0: the centrelines' own frame). The kernel of :func:`lane_reference_path` and of
+    :func:`~sumo_ai2.dynamics.lane_extend.lane_extension`."""
+    p = centre.shape[1]
+    for k in range(s_m.shape[0]):
+        r = rows[k]
+        ox, oy, c, s = origin[k, 0], origin[k, 1], cos_h[k], sin_h[k]
+        for e in range(s_m.shape[1]):
+            pos = s_m[k, e] / ds_m
+            i0 = min(max(int(math.floor(pos)), 0), p - 2)
+            ax, ay = centre[r, i0, 0], centre[r, i0, 1]
+            sx, sy = centre[r, i0 + 1, 0] - ax, centre[r, i0 + 1, 1] - ay
+            n = math.hypot(sx, sy)
+            tx, ty = (sx / n, sy / n) if n > 1e-9 else (1.0, 0.0)
+            f = pos - i0
+            wx = ax + f * sx - d_m[k, e] * ty - ox
+            wy = ay + f * sy + d_m[k, e] * tx - oy
+            out[k, e, 0] = c * wx + s * wy
+            out[k, e, 1] = c * wy - s * wx
+
+
 def lateral_rate(speed_mps: np.ndarray, heading_rad: np.ndarray, centre_xy: np.ndarray) -> np.ndarray:
     """d'_0 = v sin(psi - theta_C) (...,) [m/s], theta_C the heading of the centreline's first segment."""
     seg = centre_xy[..., 1, :] - centre_xy[..., 0, :]
@@ -181,6 +207,9 @@ def lane_reference_path(plans: np.ndarray, ref: LaneReference, dt_s: float,
                                           settings)
     t = np.arange(1, plans.shape[-2]) * dt_s
     d = lateral_offsets(ref.offset_m, rate, target, duration, t)  # (K, T)
-    xy, tangent = centreline_at(ref.centre_xy[:, None], ref.ds_m, s)  # (K, B, T, 2)
-    normal = np.stack([-tangent[..., 1], tangent[..., 0]], axis=-1)
-    return xy + d[:, None, :, None] * normal
+    k, b = s.shape[:2]
+    out = np.empty((k * b, s.shape[-1], 2))
+    along_kernel(np.ascontiguousarray(ref.centre_xy, dtype=np.float64), float(ref.ds_m), np.repeat(np.arange(k), b),
+                 np.ascontiguousarray(s.reshape(k * b, -1)), np.repeat(d, b, axis=0), np.zeros((k * b, 2)),
+                 np.ones(k * b), np.zeros(k * b), out)
+    return out.reshape(k, b, -1, 2)  # C(s) + d n(s), as centreline_at gives C and its tangent

@@ -21,6 +21,7 @@ from sumo_ai2.errors import UserError
 from sumo_ai2.predict import checkpoint
 from sumo_ai2.predict.checkpoint import HostPlan
 from sumo_ai2.predict.features import SceneTensors, scene_tensors
+from sumo_ai2.predict.finish import finish_rows
 
 
 @dataclass(frozen=True)
@@ -75,13 +76,31 @@ class Predictor:
     def n_modes(self) -> int:
         return self.model.cfg.n_modes
 
+    def embed_histories(self, x: SceneTensors):
+        """The history encoder's output (S, N, d) of every slot of ``x``, each vehicle encoded once (an
+        agent-frame checkpoint and vehicle keys), or None (then each call encodes its own)."""
+        if not (self.model.cfg.agent_frame and x.key is not None):
+            return None
+        torch.set_num_threads(self.num_threads)
+        with torch.inference_mode():
+            full = x.to(self.device)
+            return self.model.embed_history(full.hist_xy, full.hist_valid & full.agent_mask[..., None],
+                                            full.agent_mask, full.cur_vel, full.heading, full.key)
+
+    def prepare(self, batch) -> tuple[SceneTensors, object]:
+        """A step's tensors and history embeddings (:meth:`embed_histories`), shared by the self-prediction
+        of the hosts (:meth:`self_predictor`) and the prediction of their scenes (:meth:`predict`)."""
+        x = scene_tensors(batch)
+        return x, self.embed_histories(x)
+
     def predict_tensors(self, x: SceneTensors, host_plans_xy, plan_valid=None, chunk: int = 512, rows=None,
-                        out=None):
+                        out=None, n_hist=None):
         """Like :meth:`predict` on prepared tensors; returns numpy (traj, prob, incidence).
 
         ``rows`` (S, N) bool: decode only those agents (default: every slot); the others' paths are 0 and
         their modes equally likely. ``out`` (S, B, N, M, T_p, 2), any float dtype, receives the paths (and is
-        returned as traj); default a new float32 array."""
+        returned as traj); default a new float32 array. ``n_hist`` (S, N, d): the history embeddings computed
+        before (:meth:`embed_histories`; default: computed here)."""
         torch.set_num_threads(self.num_threads)
         model, dev = self.model, self.device
         plans = torch.as_tensor(np.asarray(host_plans_xy), dtype=torch.float32)
@@ -94,12 +113,11 @@ class Predictor:
             traj[si, :, ni] = 0.0
         prob = np.full((s, b, n, m), 1.0 / m, np.float32)
         inc = np.zeros((s, n, n), bool)
+        accel, t_s = model.accel_mps2.cpu().numpy(), model.t_s.cpu().numpy()
+        central = model.cfg.central_mode and m > 1
         with torch.inference_mode():
-            n_hist = None
-            if model.cfg.agent_frame and x.key is not None:  # each vehicle's history once over all chunks
-                full = x.to(dev)
-                n_hist = model.embed_history(full.hist_xy, full.hist_valid & full.agent_mask[..., None],
-                                             full.agent_mask, full.cur_vel, full.heading, full.key)
+            if n_hist is None:  # each vehicle's history once over all chunks (with vehicle keys)
+                n_hist = self.embed_histories(x)
             for lo in range(0, s, chunk):
                 sl = slice(lo, min(s, lo + chunk))
                 part = x.take(sl).to(dev)
@@ -108,24 +126,27 @@ class Predictor:
                 if rows is None:
                     tr, logits = model.decode(enc, plans[sl].to(dev), valid[sl].to(dev))
                     traj[sl], prob[sl] = tr.cpu().numpy(), torch.softmax(logits, dim=-1).cpu().numpy()
-                else:  # block by block straight into the output (model.decode_rows)
+                else:  # block by block straight into the output (model.decode_rows, predict/finish.py)
                     want = np.asarray(rows[sl], bool)
                     si, ni = np.nonzero(want)
+                    xy, vel = enc.cur_xy.cpu().numpy()[si, ni], enc.cur_vel.cpu().numpy()[si, ni]
                     si += lo
-                    for a, b_, tr, logits in model.decode_rows(enc, plans[sl].to(dev), valid[sl].to(dev),
-                                                               torch.as_tensor(want, device=dev)):
-                        traj[si[a:b_], :, ni[a:b_]] = tr.cpu().numpy()
-                        prob[si[a:b_], :, ni[a:b_]] = torch.softmax(logits, dim=-1).cpu().numpy()
+                    for a, b_, res, logits in model.decode_rows(enc, plans[sl].to(dev), valid[sl].to(dev),
+                                                                torch.as_tensor(want, device=dev), residual=True):
+                        finish_rows(res.cpu().numpy(), logits.cpu().numpy(), xy[a:b_], vel[a:b_], accel, t_s,
+                                    central, si[a:b_], ni[a:b_], traj, prob)
                 inc[sl] = enc.incidence.cpu().numpy()
         return traj, prob, inc
 
-    def predict(self, batch, host_plans_xy, rows=None, out=None) -> PredictionResult:
+    def predict(self, batch, host_plans_xy, rows=None, out=None, prepared=None) -> PredictionResult:
         """batch: SceneBatch (S scenes); host_plans_xy (S, B, 50, 2) [m]; rows (S, N) bool, the agents to
-        decode (default all); out: an array for the paths (:meth:`predict_tensors`) -> :class:`PredictionResult`."""
-        traj, prob, inc = self.predict_tensors(scene_tensors(batch), host_plans_xy, rows=rows, out=out)
+        decode (default all); out: an array for the paths (:meth:`predict_tensors`); prepared: :meth:`prepare`
+        of ``batch`` (default: prepared here) -> :class:`PredictionResult`."""
+        x, n_hist = self.prepare(batch) if prepared is None else prepared
+        traj, prob, inc = self.predict_tensors(x, host_plans_xy, rows=rows, out=out, n_hist=n_hist)
         return PredictionResult(traj, prob.astype(np.float64), inc)
 
-    def self_predictor(self, host_lead=None, host_valid=None):
+    def self_predictor(self, host_lead=None, host_valid=None, prepared=None):
         """A ``plan_host`` self-predictor: host history (..., T_h, 4) -> positions (..., T_p, 2).
 
         The host is put alone in a scene as an ordinary agent with no host plan (the "no host" embedding the
@@ -134,7 +155,11 @@ class Predictor:
         ``batch.host_lead_feat``), lets a model trained with leader features see the host's leaders; without
         it the host has none. ``host_valid`` (..., T_h) marks the observed history samples in the same order
         (False for the zero padding of a young host); without it every sample counts as observed.
+        ``prepared``: :meth:`prepare` of the scenes whose hosts (slot 0) these histories are, in that order:
+        their history embeddings are reused (the host alone in its scene frame is encoded as in its scene, up
+        to float32 rounding) instead of encoding the histories again.
         """
+        host_hist = None if prepared is None or prepared[1] is None else prepared[1][:, :1]
 
         def predict(history: np.ndarray) -> np.ndarray:
             hist = np.asarray(history, dtype=float)
@@ -151,7 +176,9 @@ class Predictor:
                              torch.ones(k, 1, dtype=torch.bool), torch.as_tensor(vel[:, None], dtype=torch.float32),
                              leaders, heading=torch.as_tensor(flat[:, -1:, 2], dtype=torch.float32))
             plans = np.zeros((k, 1, self.model.cfg.fut_steps, 2))
-            traj, prob, _ = self.predict_tensors(x, plans, plan_valid=np.zeros(k, dtype=bool))
+            reuse = host_hist is not None and host_hist.shape[0] == k
+            traj, prob, _ = self.predict_tensors(x, plans, plan_valid=np.zeros(k, dtype=bool),
+                                                 n_hist=host_hist if reuse else None)
             best = prob[:, 0, 0].argmax(-1)
             out = traj[np.arange(k), 0, 0, best]  # (K, T_p, 2)
             return out.reshape(*lead, *out.shape[-2:]).astype(np.float64)

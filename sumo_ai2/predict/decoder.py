@@ -82,21 +82,24 @@ class DecoderHeads(nn.Module):
         self.b2 = nn.Parameter(torch.zeros(cfg.n_modes, out))
 
     def forward(self, nodes, z):
-        """nodes (..., 2d) broadcastable against z (..., d) (e.g. (S, 1, N, 2d) and (S, B, N, d))."""
-        dn, (m, hid) = self.d_nodes, self.b1.shape
-        w1 = self.w1.transpose(0, 1).reshape(self.w1.shape[1], m * hid)  # (d_in, M hid): column m hid + h
-        nodes = self.drop(nodes)
-        per_agent = torch.addmm(self.b1.flatten(), nodes.flatten(0, -2), w1[:dn]).view(*nodes.shape[:-1], m * hid)
-        pre = self.drop(z) @ w1[dn:]  # (..., M hid)
-        if torch.is_grad_enabled():
+        """nodes (..., 2d) broadcastable against z (..., d) (e.g. (S, 1, N, 2d) and (S, B, N, d)).
+
+        Computed mode-major, (M, ..., hid) throughout, so that the second layer is a batched product of
+        contiguous operands; the outputs are (..., M, T_p, 2) and (..., M) views of it."""
+        dn, m = self.d_nodes, self.b1.shape[0]
+        nodes, z = self.drop(nodes), self.drop(z)
+        lead = torch.broadcast_shapes(nodes.shape[:-1], z.shape[:-1])
+        flat = nodes.reshape(1, -1, dn).expand(m, -1, dn)
+        hid = self.b1.shape[1]
+        per_agent = torch.baddbmm(self.b1[:, None], flat, self.w1[:, :dn]).view(m, *nodes.shape[:-1], hid)
+        pre = torch.matmul(z.reshape(-1, z.shape[-1]), self.w1[:, dn:]).view(m, *z.shape[:-1], hid)  # (M, .., hid)
+        if torch.is_grad_enabled() or tuple(z.shape[:-1]) != tuple(lead):
             hidden = self.drop(F.relu(pre + per_agent))
         else:  # inference: in place, no temporaries
             hidden = pre.add_(per_agent).relu_()
-        lead = hidden.shape[:-1]
-        per_mode = hidden.reshape(-1, m, hid).transpose(0, 1)  # (M, X, hid)
-        out = torch.baddbmm(self.b2[:, None], per_mode, self.w2)  # (M, X, 2K + 1)
-        out = out.transpose(0, 1).reshape(*lead, m, self.b2.shape[1])
-        coef = out[..., :-1]  # (..., M, 2K): k-major, (x, y) within
+        out = torch.baddbmm(self.b2[:, None], hidden.reshape(m, -1, hid), self.w2)  # (M, X, 2K + 1)
+        coef = out[..., :-1]  # (M, X, 2K): k-major, (x, y) within
         if self.expand is not None:
-            coef = coef @ self.expand  # (..., M, 2 T_p)
-        return coef.unflatten(-1, (self.fut_steps, 2)), out[..., -1]
+            coef = coef @ self.expand  # (M, X, 2 T_p)
+        paths = coef.view(m, *lead, self.fut_steps, 2).movedim(0, -3)
+        return paths, out[..., -1].view(m, *lead).movedim(0, -1)

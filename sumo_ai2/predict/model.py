@@ -295,18 +295,22 @@ class HGT(nn.Module):
         parts = list(self.decode_rows(enc, plan_xy, plan_valid, rows))
         return torch.cat([p[2] for p in parts]), torch.cat([p[3] for p in parts])
 
-    def decode_rows(self, enc: Encoded, plan_xy, plan_valid, rows, block: int = 256):
+    def decode_rows(self, enc: Encoded, plan_xy, plan_valid, rows, block: int = 256, residual: bool = False):
         """:meth:`decode` of the agents ``rows`` (S, N) bool in blocks of ``block`` agents: yields (lo, hi, traj
         (hi - lo, B, M, T_p, 2), logits (hi - lo, B, M)) for the agents lo..hi of ``nonzero(rows)`` order.
 
         Blocks keep a block's temporaries (about 3 MB for 256 agents and 4 plans) in the CPU's cache; the
-        plans' first-layer term is computed once for all blocks."""
+        plans' first-layer term is computed once for all blocks. ``residual``: traj is the heads' output alone,
+        before the priors and the central mode (:mod:`~sumo_ai2.predict.finish` adds them at inference)."""
         s_idx, n_idx = torch.nonzero(rows, as_tuple=True)
         per_plan = self.plan.per_plan(plan_xy)
         nodes = torch.cat([enc.n_final, enc.n0], dim=-1)  # (S, N, 2d)
         for lo in range(0, max(len(s_idx), 1), block):  # no rows: one empty block (empty outputs)
             si, ni = s_idx[lo:lo + block], n_idx[lo:lo + block]
             z = self.plan(None, enc.cur_xy, plan_valid, (si, ni), per_plan=per_plan)  # (R, B, d)
+            if residual:
+                yield (lo, lo + len(si), *self.heads(nodes[si, ni][:, None], z))
+                continue
             prior = self.anchors(enc.cur_xy[si, ni][None], enc.cur_vel[si, ni][None])[0][:, None]
             traj, logits = self._decode(nodes[si, ni][:, None], z, prior)
             yield lo, lo + len(si), traj, logits

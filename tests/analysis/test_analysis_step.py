@@ -78,20 +78,38 @@ def test_exposure_uses_the_leader_ttc_and_p_below_ttc_star():
     assert p5[0] == pytest.approx(1.0)  # slot 1: both modes (1.0 s and 4.0 s) are below TTC* = 5 s
 
 
-@pytest.mark.parametrize("along_lanes", [False, True])
+def _lane(rng, x0, y0, bend: str, n: int = 401) -> np.ndarray:
+    """(n, 2) centreline samples 1 m apart from 50 m behind (x0, y0) along +x: straight, or turning at a random
+    station into an arc of random radius and side (``arc``), or by a corner of 0.2-0.5 rad (``kink``)."""
+    sigma = np.arange(n - 1, dtype=float)
+    start = rng.uniform(30.0, 250.0)
+    if bend == "arc":
+        theta = np.maximum(sigma - start, 0.0) / (rng.choice([-1, 1]) * rng.uniform(40.0, 300.0))
+    elif bend == "kink":
+        theta = np.where(sigma >= start, rng.choice([-1, 1]) * rng.uniform(0.2, 0.5), 0.0)
+    else:
+        theta = np.zeros(n - 1)
+    steps = np.stack([np.cos(theta), np.sin(theta)], -1)
+    return np.array([x0 - 50.0, y0]) + np.concatenate([np.zeros((1, 2)), np.cumsum(steps, axis=0)])
+
+
+@pytest.mark.parametrize("lanes", [None, "straight", "arc", "kink"])
 @pytest.mark.parametrize("seed", range(3))
-def test_pruning_the_extension_loses_no_breach(seed, along_lanes):
-    """Extending every pair-mode and extending only the unpruned ones give the same HF-TTC (modes extended by
-    their controls, or along straight lanes at the slots' lane centres)."""
+def test_pruning_the_extension_loses_no_breach(seed, lanes):
+    """Extending every pair-mode without a breach and extending only those :func:`~sumo_ai2.dynamics.reach.
+    reachable` keeps give the same HF-TTC, for hosts that brake, speed up and turn, and ambient modes extended by
+    their controls or along their slots' lanes (straight, bending into an arc, or with a corner), drifting
+    across them; the filter drops most pair-modes where the lanes are straight."""
     from sumo_ai2.dynamics import LaneReference, extend_modes, rollout
     from sumo_ai2.dynamics.lane_extend import FramedLanes, lane_extension
+    from sumo_ai2.dynamics.reach import reachable
     from sumo_ai2.safety import hf_ttc
 
     rng = np.random.default_rng(seed)
-    s_, b_, n_, m_ = 6, 2, 5, 4
+    s_, b_, n_, m_ = 24, 2, 6, 4
     x0 = np.zeros((s_, b_, 4))
     x0[..., 3] = rng.uniform(5, 35, (s_, b_))
-    u = np.stack([rng.uniform(-3, 2, (s_, b_)), rng.uniform(-0.05, 0.05, (s_, b_))], -1)
+    u = np.stack([rng.uniform(-3, 2, (s_, b_)), rng.uniform(-0.08, 0.08, (s_, b_))], -1)
     plans = rollout(x0, np.broadcast_to(u[:, :, None], (s_, b_, 70, 2)), DT_S)  # horizon + extension
     a0 = np.column_stack([rng.uniform(-40, 160, s_ * n_), rng.choice([-3.6, 0.0, 3.6], s_ * n_),
                           rng.uniform(-0.1, 0.1, s_ * n_), rng.uniform(0, 35, s_ * n_)]).reshape(s_, 1, n_, 1, 4)
@@ -106,29 +124,32 @@ def test_pruning_the_extension_loses_no_breach(seed, along_lanes):
                  r_lat[:, None, :, None])
     ttc = np.where(valid[:, None, :, None], ttc, np.inf)
     pruned = ttc.copy()
-    lanes = None
+    ref = None
     extended = extend_modes(modes, DT_S, 20)
-    if along_lanes:  # each slot's lane: straight along x at its lane centre, from 50 m behind it
+    if lanes is not None:  # each slot's lane, from 50 m behind it at its lane centre
         k = s_ * n_
-        centre = np.zeros((k, 401, 2))
-        centre[..., 0] = a0[:, 0, :, 0, 0].reshape(-1, 1) - 50.0 + np.arange(401)
-        centre[..., 1] = a0[:, 0, :, 0, 1].reshape(-1, 1)
-        lanes = LaneReference(1.0, centre, np.zeros(k), np.full(k, 3.6), np.ones(k, bool), np.ones(k, bool),
-                              np.ones(k, bool))
+        centre = np.stack([_lane(rng, x, y, lanes) for x, y in a0[:, 0, :, 0, :2].reshape(-1, 2)])
+        ref = LaneReference(1.0, centre, np.zeros(k), np.full(k, 3.6), rng.random(k) < 0.7, rng.random(k) < 0.7,
+                            np.ones(k, bool))
         last = modes[..., -3:, :].reshape(-1, 3, 2)
         rows = np.broadcast_to(np.arange(s_)[:, None, None, None] * n_ + np.arange(n_)[None, None, :, None],
                                modes.shape[:4]).reshape(-1)
-        along, used = lane_extension(last, lanes.take(rows), DT_S, 20)
+        along, used = lane_extension(last, ref.take(rows), DT_S, 20)
+        assert used.any() and not used.all()  # both extensions occur
         tail = np.where(used[:, None, None], along, extended[..., 51:, :].reshape(-1, 20, 2))
         extended = np.concatenate([modes, tail.reshape(modes.shape[:4] + (20, 2))], axis=-2)
-    framed = None if lanes is None else FramedLanes(lanes, np.arange(s_ * n_).reshape(s_, n_), np.zeros((s_, 2)),
-                                                    np.zeros(s_))
+    framed = None if ref is None else FramedLanes(ref, np.arange(s_ * n_).reshape(s_, n_), np.zeros((s_, 2)),
+                                                  np.zeros(s_))
     _extend_breaches(pruned, host_ext, modes, r_long, r_lat, 20, valid, framed)
     full = hf_ttc(host_ext[:, :, None], extended, DT_S, r_long[:, None, :, None],
                   r_lat[:, None, :, None])
     full = np.where(valid[:, None, :, None], full, np.inf)
     assert np.isfinite(full).sum() > np.isfinite(ttc).sum()  # some breaches lie past the horizon
     np.testing.assert_allclose(pruned, full, atol=1e-9)
+    kept = reachable(ttc, host_ext, modes, r_long, r_lat, 20, DT_S, valid, None if framed is None else framed.bend())
+    # the lane bound holds for the whole stored lane: a lane bending into an arc anywhere ahead keeps most
+    share = kept.sum() / (np.isinf(ttc) & valid[:, None, :, None]).sum()
+    assert share < {None: 0.1, "straight": 0.15, "kink": 0.5, "arc": 1.0}[lanes]
 
 
 def test_oncoming_vehicles_passing_in_narrow_lanes_are_no_collision():

@@ -1,6 +1,7 @@
-"""The analysis' predictor path (each vehicle's history encoded once per step, only ambient rows decoded, the
-decoder in per-agent and per-plan parts) against the slow reference it replaced: every scene slot encoded on its
-own and every row decoded, through the same shipped model, on a real SUMO run of the incident scenario."""
+"""The analysis' predictor path (each vehicle's history encoded once per step and shared with the hosts'
+self-prediction, only ambient rows decoded and finished by the compiled kernel, the decoder in per-agent and
+per-plan parts) against the slow reference it replaced: every scene slot encoded on its own, the hosts again
+alone, and every row decoded, through the same shipped model, on a real SUMO run of the incident scenario."""
 
 import dataclasses
 
@@ -16,9 +17,13 @@ REFERENCE_S = 10.0
 
 
 class PerScenePredictor(Predictor):
-    """The reference: no vehicle keys (each slot encoded in its scene), every row decoded."""
+    """The reference: no vehicle keys (each slot encoded in its scene, the hosts encoded again alone for their
+    self-prediction), every row decoded."""
 
-    def predict(self, batch, host_plans_xy, rows=None, out=None):
+    def prepare(self, batch):
+        return None, None  # nothing shared
+
+    def predict(self, batch, host_plans_xy, rows=None, out=None, prepared=None):
         x = dataclasses.replace(scene_tensors(batch), key=None)
         traj, prob, inc = self.predict_tensors(x, host_plans_xy)
         if out is not None:

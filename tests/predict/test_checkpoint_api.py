@@ -129,3 +129,30 @@ def test_device_choice():
     if not torch.cuda.is_available():
         with pytest.raises(UserError, match="no CUDA GPU"):
             resolve_device("cuda")
+
+
+def test_compiled_finish_and_shared_history_equal_the_model_path(ngsim_scenes):
+    """The analysis path of the shipped checkpoint (agents decoded by rows, priors, central mode and
+    probabilities written by the compiled finish, predict/finish.py) equals the model's own decode of whole
+    scenes; and the hosts' self-prediction from the scenes' shared history embeddings (Predictor.prepare)
+    equals encoding the hosts alone."""
+    p = Predictor.load("ngsim")
+    batch = ngsim_scenes.batch
+    x, n_hist = p.prepare(batch)
+    assert n_hist is not None  # agent-frame checkpoint, vehicle keys: the embeddings are shared
+    s = min(len(batch.agent_mask), 60)
+    sub = x.take(slice(0, s))
+    plans = np.cumsum(np.random.default_rng(0).normal(0.0, 1.0, (s, 2, 50, 2)), axis=-2)
+    rows = np.asarray(batch.ambient_mask[:s])
+    fast, fast_p, _ = p.predict_tensors(sub, plans, rows=rows, n_hist=n_hist[:s])
+    with torch.inference_mode():
+        enc = p.model.encode(sub.hist_xy, sub.hist_valid, sub.agent_mask, sub.cur_vel, **sub.model_inputs())
+        traj, logits = p.model.decode(enc, torch.as_tensor(plans, dtype=torch.float32), torch.ones(s, dtype=bool))
+    sel = rows[:, None].repeat(2, 1)  # (S, B, N)
+    assert sel.sum() > 100
+    np.testing.assert_allclose(fast[sel], traj.numpy()[sel], atol=2e-4)
+    np.testing.assert_allclose(fast_p[sel], torch.softmax(logits, -1).numpy()[sel], atol=1e-5)
+    hist = batch.host_hist_state.astype(float)
+    alone = p.self_predictor(batch.host_lead_feat, batch.hist_valid[:, 0])(hist)
+    shared = p.self_predictor(batch.host_lead_feat, batch.hist_valid[:, 0], prepared=(x, n_hist))(hist)
+    np.testing.assert_allclose(shared, alone, atol=2e-4)
