@@ -6,7 +6,9 @@ holds one simulation per process). The analyzer's window is its run's ``window_w
 reads and analysis of the window's steps); its warm-up and its one-off closing work (the events, the HTML
 report with its plots, summary.json) are printed apart as ``warmup_and_close_s``. Prints one JSON object.
 
-Usage: ``python benchmarks/bench_run.py [--warmup 120] [--window 60] [--scenario default]``
+Usage: ``python benchmarks/bench_run.py [--warmup 120] [--window 60] [--scenario default] [--threads 2 ...]``
+(``--threads``: the analyzer again with those torch thread counts, reported as ``analyzer_threads_N`` and
+``analyzer_threads_N_over_ssm``).
 """
 
 from __future__ import annotations
@@ -69,31 +71,38 @@ def main() -> None:
     p.add_argument("--scenario", default="default")
     p.add_argument("--warmup", type=float, default=120.0)
     p.add_argument("--window", type=float, default=60.0)
+    p.add_argument("--threads", type=int, nargs="*", default=[],
+                   help="also run the analyzer with these torch thread counts (num_threads), reported apart")
     p.add_argument("--variant", choices=["bare", "ssm", "analyzer"], help=argparse.SUPPRESS)
+    p.add_argument("--set", dest="overrides", action="append", default=[], help=argparse.SUPPRESS)
     a = p.parse_args()
     if a.variant:  # child process: one measurement, JSON on stdout
         if a.variant == "analyzer":
-            out = _analyzer(a.scenario, a.warmup, a.window)
+            out = _analyzer(a.scenario, a.warmup, a.window, a.overrides)
         else:
             out = _sumo_only(a.scenario, a.warmup, a.window, ssm=a.variant == "ssm")
         print(json.dumps(out))
         return
     results = {}
-    for variant in ("bare", "ssm", "analyzer"):
+    runs = [(v, v, []) for v in ("bare", "ssm", "analyzer")]
+    runs += [(f"analyzer_threads_{n}", "analyzer", ["--set", f"num_threads={n}"]) for n in a.threads]
+    for name, variant, extra in runs:
         cmd = [sys.executable, __file__, "--variant", variant, "--scenario", a.scenario,
-               "--warmup", str(a.warmup), "--window", str(a.window)]
+               "--warmup", str(a.warmup), "--window", str(a.window), *extra]
         proc = subprocess.run(cmd, capture_output=True, text=True)
         line = [ln for ln in proc.stdout.splitlines() if ln.startswith("{")]
         if proc.returncode or not line:
-            raise SystemExit(f"{variant} failed: {proc.stderr[-2000:]}")
+            raise SystemExit(f"{name} failed: {proc.stderr[-2000:]}")
         r = json.loads(line[-1])
         r["wall_per_sim_s"] = r["wall_s"] / a.window
         r["real_time_factor"] = a.window / r["wall_s"]
-        results[variant] = r
+        results[name] = r
+    ratios = {f"{k}_over_ssm": r["wall_s"] / results["ssm"]["wall_s"] for k, r in results.items()
+              if k.startswith("analyzer_threads_")}
     print(json.dumps({"scenario": a.scenario, "warmup_s": a.warmup, "window_s": a.window,
                       "vehicles": results["bare"]["vehicles_at_start"], **results,
                       "analyzer_over_bare": results["analyzer"]["wall_s"] / results["bare"]["wall_s"],
-                      "analyzer_over_ssm": results["analyzer"]["wall_s"] / results["ssm"]["wall_s"],
+                      "analyzer_over_ssm": results["analyzer"]["wall_s"] / results["ssm"]["wall_s"], **ratios,
                       "ssm_over_bare": results["ssm"]["wall_s"] / results["bare"]["wall_s"]}, indent=2))
 
 

@@ -223,7 +223,10 @@ class PredictorChoice:
 
     Attributes:
         checkpoint: predictor checkpoint, a shipped name (highway, ngsim) or a file (default highway).
-        num_threads: torch threads (default 1; the analysis is sized for 2 shared cores).
+        num_threads: torch threads, or 0 (default: auto, :func:`~sumo_ai2.predict.api.resolve_threads`:
+            ``OMP_NUM_THREADS`` if set, e.g. by a study's workers, else the cores this process may use, at most
+            2; on 2 cores two threads analysed the default scenario 1.3x faster than one, bench_run.py
+            ``--threads``).
         device: where the predictor runs: "auto" (default: a CUDA GPU when torch sees one, else the CPU), "cpu"
             or "cuda".
         outside_domain: what a run outside the checkpoint's training domain does (its model card's ``domain``;
@@ -233,7 +236,7 @@ class PredictorChoice:
     """
 
     checkpoint: str = _f("highway", doc="predictor checkpoint name or file")
-    num_threads: int = _f(1, 1, 64, "torch threads")
+    num_threads: int = _f(0, 0, 64, "torch threads (0: auto, at most 2 unless OMP_NUM_THREADS says)")
     device: Device = _f(Device.AUTO, doc='"auto", "cpu" or "cuda"')
     outside_domain: OutsideDomain = _f(OutsideDomain.PHYSICS, doc='"physics" or "model" outside the training domain')
 

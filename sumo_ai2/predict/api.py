@@ -55,16 +55,35 @@ def resolve_device(device: str = "auto") -> torch.device:
     return torch.device(device)
 
 
+AUTO_THREADS_MAX = 2
+"""Most torch threads ``num_threads = 0`` (auto) picks: measured on 2 cores (bench_run.py ``--threads``)."""
+
+
+def resolve_threads(num_threads: int = 0) -> int:
+    """torch threads for ``num_threads``: itself if positive; 0 (auto): ``OMP_NUM_THREADS`` when set (a study's
+    workers set it to 1 so that parallel runs do not share cores), else the cores this process may use, at most
+    ``AUTO_THREADS_MAX``."""
+    n = int(num_threads)
+    if n > 0:
+        return n
+    env = os.environ.get("OMP_NUM_THREADS", "")
+    if env.isdigit() and int(env) > 0:
+        return int(env)
+    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+    return max(1, min(cores, AUTO_THREADS_MAX))
+
+
 class Predictor:
     """A loaded HGT checkpoint ready for batched inference, on the CPU or a CUDA GPU (``device``, default
-    ``auto``: the GPU when there is one). Inputs and outputs are numpy on the host either way."""
+    ``auto``: the GPU when there is one), with ``num_threads`` torch threads (0: :func:`resolve_threads`).
+    Inputs and outputs are numpy on the host either way."""
 
     def __init__(self, model, config: dict, num_threads: int = 1, device: str = "auto"):
         self.device = resolve_device(device)
         self.model = model.eval().to(self.device)
         self.config = config
         self.host_plan = HostPlan(config.get("host_plan", HostPlan.BICYCLE.value))
-        self.num_threads = int(num_threads)
+        self.num_threads = resolve_threads(num_threads)
 
     @classmethod
     def load(cls, name_or_path: str | os.PathLike, num_threads: int = 1, device: str = "auto") -> "Predictor":

@@ -156,3 +156,19 @@ def test_compiled_finish_and_shared_history_equal_the_model_path(ngsim_scenes):
     alone = p.self_predictor(batch.host_lead_feat, batch.hist_valid[:, 0])(hist)
     shared = p.self_predictor(batch.host_lead_feat, batch.hist_valid[:, 0], prepared=(x, n_hist))(hist)
     np.testing.assert_allclose(shared, alone, atol=2e-4)
+
+
+def test_thread_choice(monkeypatch):
+    """num_threads: a positive count as given; 0 (auto): OMP_NUM_THREADS when set (a study's workers: 1), else
+    the process's cores, at most 2."""
+    import os
+
+    from sumo_ai2.predict.api import resolve_threads
+
+    assert resolve_threads(3) == 3
+    monkeypatch.setenv("OMP_NUM_THREADS", "1")
+    assert resolve_threads(0) == 1
+    monkeypatch.delenv("OMP_NUM_THREADS")
+    assert resolve_threads(0) == min(2, len(os.sched_getaffinity(0)))
+    monkeypatch.setattr(os, "sched_getaffinity", lambda pid: {0})
+    assert resolve_threads(0) == 1
