@@ -25,6 +25,7 @@ import numpy as np
 from sumo_ai2.arrays import wrap_angle
 from sumo_ai2.errors import UserError
 from sumo_ai2.memory import Scratch, release_free_memory, reuse_freed_memory
+from sumo_ai2.threads import resolve_threads, set_kernel_threads
 
 from sumo_ai2.analysis import observe
 from sumo_ai2.analysis.config import AmbientExtension, Candidates, Distributions
@@ -127,6 +128,7 @@ class Analyzer:
     def __init__(self, cfg, predictor, outputs, state: RunState, seed: int, grade_map, signals=None,
                  routes=None, accel_limits=None, window: tuple[float, float] | None = None) -> None:
         reuse_freed_memory()  # each step's temporaries from reused heap pages, not fresh ones (sumo_ai2/memory.py)
+        set_kernel_threads(resolve_threads(cfg.predictor.num_threads))  # the kernels take the predictor's count
         check_frames(predictor, cfg.predictor.checkpoint)
         self.cfg, self.predictor, self.outputs, self.state = cfg, predictor, outputs, state
         self.grade_map = grade_map  # None: no network (a recording without one): flat road, no lane paths

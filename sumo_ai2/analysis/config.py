@@ -223,7 +223,7 @@ class PredictorChoice:
 
     Attributes:
         checkpoint: predictor checkpoint, a shipped name (highway, ngsim) or a file (default highway).
-        num_threads: torch threads, or 0 (default: auto, :func:`~sumo_ai2.predict.api.resolve_threads`:
+        num_threads: torch threads (the compiled kernels take the same), or 0 (default: auto, :func:`~sumo_ai2.threads.resolve_threads`:
             ``OMP_NUM_THREADS`` if set, e.g. by a study's workers, else the cores this process may use, at most
             2; on 2 cores two threads analysed the default scenario 1.3x faster than one, bench_run.py
             ``--threads``).

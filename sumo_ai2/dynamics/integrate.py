@@ -20,7 +20,7 @@ and a numpy loop over steps for an arbitrary grade callable. Tests hold them equ
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
+from numba import njit, prange
 
 from sumo_ai2.arrays import check_array
 from sumo_ai2.dynamics.bicycle import CONTROL_DIM, G_MPS2, STATE_DIM, derivative
@@ -86,11 +86,11 @@ def _rk4_table(px, py, psi, v, s, a, w, dt, table, r, step_m):
             s + c * (k1[4] + 2.0 * k2[4] + 2.0 * k3[4] + k4[4]))
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, parallel=True)
 def _rollout_table(x0, u, dt, table, rows, step_m, out):
     """x0 (P, 4), u (P, T, 2), grade table (G, S) sampled every step_m, rows (P,) -> out (P, T + 1, 4)."""
     n_p, n_t = u.shape[0], u.shape[1]
-    for p in range(n_p):
+    for p in prange(n_p):
         px, py, psi, v = x0[p, 0], x0[p, 1], x0[p, 2], x0[p, 3]
         s = 0.0
         r = rows[p]

@@ -31,7 +31,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
+from numba import njit, prange
 
 from sumo_ai2.arrays import wrap_angle
 from sumo_ai2.dynamics.controls import DEFAULT_LIMITS, ControlLimits
@@ -43,11 +43,11 @@ from sumo_ai2.dynamics.lane_follow import (DEFAULT_LANE_FOLLOWING, LaneFollowing
 MAX_OFFSET_LANES = 2.5
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, parallel=True)
 def _project(centre, ds_m, rows, points, out):
     """Kernel of :func:`project`: out[k] = (s, d, theta) of points[k] on centreline rows[k]."""
     p = centre.shape[1]
-    for k in range(points.shape[0]):
+    for k in prange(points.shape[0]):
         r, px, py = rows[k], points[k, 0], points[k, 1]
         guess = int(round(math.hypot(px - centre[r, 0, 0], py - centre[r, 0, 1]) / ds_m))
         lo, hi = max(guess - 4, 0), min(guess + 20, p - 1)

@@ -35,7 +35,7 @@ from dataclasses import dataclass
 import math
 
 import numpy as np
-from numba import njit
+from numba import njit, prange
 
 from sumo_ai2.arrays import check_array, wrap_angle
 
@@ -124,14 +124,14 @@ def centreline_at(centre_xy: np.ndarray, ds_m: float, s_m: np.ndarray) -> tuple[
     return a + frac * seg, tangent
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, parallel=True)
 def along_kernel(centre, ds_m, rows, s_m, d_m, origin, cos_h, sin_h, out):
     """out[k, e] = C(s) + d n(s) on centreline rows[k], s = s_m[k, e],
     d = d_m[k, e] (the segment holding s; the end segments extended), written in the frame of origin[k]
     heading (cos_h[k], sin_h[k]) (origin 0, heading 0: the centrelines' own frame). The kernel of :func:`lane_reference_path` and of
     :func:`~sumo_ai2.dynamics.lane_extend.lane_extension`."""
     p = centre.shape[1]
-    for k in range(s_m.shape[0]):
+    for k in prange(s_m.shape[0]):
         r = rows[k]
         ox, oy, c, s = origin[k, 0], origin[k, 1], cos_h[k], sin_h[k]
         for e in range(s_m.shape[1]):

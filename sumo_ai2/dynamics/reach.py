@@ -43,7 +43,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
+from numba import njit, prange
 
 from sumo_ai2.dynamics.controls import DEFAULT_LIMITS, ControlLimits
 from sumo_ai2.dynamics.lane_follow import DEFAULT_LANE_FOLLOWING, LaneFollowing
@@ -142,13 +142,13 @@ def _mode_lines(x1, y1, x2, y2, x3, y3, tx, ty, e_c, width, t_s, dt_s, a_min, a_
     return True, v, v + max(a, 0.0) * t_s, ux, uy, dev_c, dev_l
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, parallel=True)
 def _reachable(modes, ttc, valid, host_path, n_ext, r_breach, lane_ok, lane_dir, lane_err, lane_w, dt_s, a_min,
                a_max, w_max, a_lat, v_min, cubic_t_s, out):
     """Kernel of :func:`reachable` (shapes there); out (S, B, N, M) bool."""
     n_s, n_b, n_n, n_m, n_t = modes.shape[0], modes.shape[1], modes.shape[2], modes.shape[3], modes.shape[4]
     t_s = n_ext * dt_s
-    for s in range(n_s):
+    for s in prange(n_s):
         for b in range(n_b):
             hx, hy, hvx, hvy, host_dev, turn, host_vmax = _host_line(host_path[s, b], n_t - 1, n_ext, dt_s)
             for n in range(n_n):

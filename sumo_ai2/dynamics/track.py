@@ -11,7 +11,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
+from numba import njit, prange
 
 from sumo_ai2.arrays import check_array, wrap_angle
 from sumo_ai2.dynamics.bicycle import G_MPS2
@@ -81,12 +81,12 @@ def _limits(limits: ControlLimits) -> np.ndarray:
     return np.array([limits.a_min_mps2, limits.a_max_mps2, limits.omega_max_radps, limits.a_lat_max_mps2])
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, parallel=True)
 def _track_table(x0, pts, v_target, dt, lookahead, table, rows, step_m, bounds, out):
     """x0 (P, 4), pts (P, n + 1, 2) with pts[:, 0] = x0's position, v_target (P, n), grade table (G, S) sampled
     every step_m, rows (P,), bounds [a_min, a_max, omega_max, a_lat_max] -> out (P, n + 1, 4)."""
     n_p, n = v_target.shape
-    for p in range(n_p):
+    for p in prange(n_p):
         px, py, psi, v = x0[p, 0], x0[p, 1], x0[p, 2], x0[p, 3]
         s = 0.0
         r = rows[p]

@@ -22,6 +22,7 @@ from sumo_ai2.predict import checkpoint
 from sumo_ai2.predict.checkpoint import HostPlan
 from sumo_ai2.predict.features import SceneTensors, scene_tensors
 from sumo_ai2.predict.finish import finish_rows
+from sumo_ai2.threads import resolve_threads
 
 
 @dataclass(frozen=True)
@@ -53,24 +54,6 @@ def resolve_device(device: str = "auto") -> torch.device:
     if device == "cuda" and not torch.cuda.is_available():
         raise UserError("device 'cuda': torch sees no CUDA GPU here (use 'auto' or 'cpu')")
     return torch.device(device)
-
-
-AUTO_THREADS_MAX = 2
-"""Most torch threads ``num_threads = 0`` (auto) picks: measured on 2 cores (bench_run.py ``--threads``)."""
-
-
-def resolve_threads(num_threads: int = 0) -> int:
-    """torch threads for ``num_threads``: itself if positive; 0 (auto): ``OMP_NUM_THREADS`` when set (a study's
-    workers set it to 1 so that parallel runs do not share cores), else the cores this process may use, at most
-    ``AUTO_THREADS_MAX``."""
-    n = int(num_threads)
-    if n > 0:
-        return n
-    env = os.environ.get("OMP_NUM_THREADS", "")
-    if env.isdigit() and int(env) > 0:
-        return int(env)
-    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
-    return max(1, min(cores, AUTO_THREADS_MAX))
 
 
 class Predictor:

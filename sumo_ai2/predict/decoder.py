@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 import torch
 import torch.nn.functional as F
 from torch import nn
@@ -88,7 +89,7 @@ class DecoderHeads(nn.Module):
         contiguous operands; the outputs are (..., M, T_p, 2) and (..., M) views of it."""
         dn, m = self.d_nodes, self.b1.shape[0]
         nodes, z = self.drop(nodes), self.drop(z)
-        lead = torch.broadcast_shapes(nodes.shape[:-1], z.shape[:-1])
+        lead = np.broadcast_shapes(tuple(nodes.shape[:-1]), tuple(z.shape[:-1]))  # torch's imports torch.fx
         flat = nodes.reshape(1, -1, dn).expand(m, -1, dn)
         hid = self.b1.shape[1]
         per_agent = torch.baddbmm(self.b1[:, None], flat, self.w1[:, :dn]).view(m, *nodes.shape[:-1], hid)

@@ -16,18 +16,18 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
+from numba import njit, prange
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, parallel=True)
 def _finish(residual, logits, xy, vel, accel, t_s, central, s_idx, n_idx, out, prob):
     """Kernel of :func:`finish_rows` (shapes there)."""
     n_r, n_b, n_m, n_t = residual.shape[0], residual.shape[1], residual.shape[2], residual.shape[3]
-    s_m = np.empty((n_m, n_t))
-    w = np.empty(n_m)
-    centre = np.empty((n_t, 2))
     first = 1 if central and n_m > 1 else 0
-    for r in range(n_r):
+    for r in prange(n_r):  # rows write distinct (scene, slot) entries
+        s_m = np.empty((n_m, n_t))
+        w = np.empty(n_m)
+        centre = np.empty((n_t, 2))
         s, n = s_idx[r], n_idx[r]
         v0 = math.sqrt(vel[r, 0] * vel[r, 0] + vel[r, 1] * vel[r, 1])
         ux, uy = vel[r, 0] / max(v0, 1e-3), vel[r, 1] / max(v0, 1e-3)

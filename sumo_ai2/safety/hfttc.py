@@ -30,7 +30,7 @@ Choices where the paper is silent (documented):
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
+from numba import njit, prange
 
 from sumo_ai2.arrays import broadcast_lead, check_array
 
@@ -72,7 +72,7 @@ def _outcode(lon: float, lat: float, rl: float, rq: float) -> int:
     return code
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, parallel=True)
 def _first_breach(frame, frame_row, amb, amb_row, r_long, r_lat, same_level, dt_s, out):
     """Kernel. frame (Ph, T, 4) [x, y, cos, sin]; amb (Pa, M, T, 2); frame_row, amb_row (P,) map each output
     row to its host / ambient row (broadcasting without copies); r_* (P, M); same_level (P, M, T) bool or
@@ -84,7 +84,7 @@ def _first_breach(frame, frame_row, amb, amb_row, r_long, r_lat, same_level, dt_
     """
     n_p, n_m, n_t = frame_row.shape[0], amb.shape[1], amb.shape[2]
     check_level = same_level.shape[0] > 0
-    for p in range(n_p):
+    for p in prange(n_p):  # pair-modes in parallel (rows are independent)
         fp = frame_row[p]
         ap = amb_row[p]
         for m in range(n_m):

@@ -20,6 +20,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 import numpy as np
+from numba import njit
 
 from sumo_ai2.dynamics.lane_follow import LaneReference
 from sumo_ai2.sim.grade import GradeMap
@@ -86,11 +87,10 @@ class LanePaths:
         for i, (lane, ahead) in enumerate(zip(lane_ids, edges_ahead)):
             if self._map.has_lane(lane):
                 groups.setdefault((lane, tuple(ahead)), []).append(i)
-        steps = np.arange(p) * ds_m
         for (lane, ahead), rows in groups.items():
             xy, arc, first = self.centreline(lane, ahead)
             station, off = _project(xy[:first], arc[:first], centre_xy[rows])
-            centre[rows] = _sample(xy, arc, station[:, None] + steps[None, :])
+            _sample_into(xy, arc, station, float(ds_m), np.asarray(rows, dtype=np.int64), centre)
             offset[rows] = off
             width[rows], has_left[rows], has_right[rows] = self.lane_info(lane)
             valid[rows] = True
@@ -113,10 +113,18 @@ def _project(xy: np.ndarray, arc: np.ndarray, points: np.ndarray) -> tuple[np.nd
     return station, np.sign(cross) * dist[r, j]
 
 
-def _sample(xy: np.ndarray, arc: np.ndarray, s: np.ndarray) -> np.ndarray:
-    """Points (..., 2) at arc lengths s (...) of the polyline; past either end its end segment is extended."""
-    q = len(arc)
-    j = np.clip(np.searchsorted(arc, s, side="right") - 1, 0, q - 2)
-    seg_len = np.maximum(arc[j + 1] - arc[j], 1e-12)
-    frac = (s - arc[j]) / seg_len
-    return xy[j] + frac[..., None] * (xy[j + 1] - xy[j])
+@njit(cache=True, nogil=True)
+def _sample_into(xy, arc, station, ds_m, rows, out):
+    """out[rows[i], k] = the point at arc length station[i] + k ds_m of the polyline xy (Q, 2) with arc (Q,);
+    past either end its end segment is extended. One forward walk along the polyline per row."""
+    q, p = arc.shape[0], out.shape[1]
+    for i in range(rows.shape[0]):
+        j = 0
+        for k in range(p):
+            s = station[i] + k * ds_m
+            while j < q - 2 and arc[j + 1] <= s:
+                j += 1
+            seg = max(arc[j + 1] - arc[j], 1e-12)
+            f = (s - arc[j]) / seg
+            out[rows[i], k, 0] = xy[j, 0] + f * (xy[j + 1, 0] - xy[j, 0])
+            out[rows[i], k, 1] = xy[j, 1] + f * (xy[j + 1, 1] - xy[j, 1])

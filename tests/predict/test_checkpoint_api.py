@@ -163,7 +163,7 @@ def test_thread_choice(monkeypatch):
     the process's cores, at most 2."""
     import os
 
-    from sumo_ai2.predict.api import resolve_threads
+    from sumo_ai2.threads import resolve_threads
 
     assert resolve_threads(3) == 3
     monkeypatch.setenv("OMP_NUM_THREADS", "1")
