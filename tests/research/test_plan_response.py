@@ -61,7 +61,9 @@ def test_known_plan_conditions_bicycle_checkpoints_on_the_true_host_future(scene
     bicycle = Predictor(model, {"model": {}, "host_plan": "bicycle"})
     traj, prob = model_forecasts(bicycle, scenes, known_plan=True)
     want, want_p, _ = bicycle.predict_tensors(scenes.x, scenes.host_fut_xy.numpy()[:, None])
-    np.testing.assert_allclose(traj, want[:, 0][sel], rtol=0, atol=1e-6)
+    # model_forecasts decodes the scored rows only (finished by the compiled kernel, predict/finish.py), the
+    # reference every row through torch: float32 rounding apart
+    np.testing.assert_allclose(traj, want[:, 0][sel], rtol=0, atol=1e-4)
     np.testing.assert_allclose(prob, want_p[:, 0][sel], rtol=0, atol=1e-6)
     assert not np.allclose(traj, model_forecasts(bicycle, scenes)[0])  # the Average plan is another plan
     for name in ("kinematic", "kinematic_only"):  # both keep their constant-velocity plan
