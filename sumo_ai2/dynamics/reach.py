@@ -34,8 +34,10 @@ acceleration a and yaw rate omega):
   |dpsi| |d| closer than the straight interpolant: the breach distance is widened by the host's largest heading
   step over the extension (and the relative speed it can reach), and 0.5 m is added for float32 modes.
 
-The bounds hold for any input (they use no tolerance tuned on data); the analysis test holds the filtered
-HF-TTC equal to extending every pair-mode without a breach, on straight and bending lanes.
+The bounds use no tolerance tuned on data; the one term not proved is the relative step speed in the turning
+widening, taken generously (the host's largest step speed plus twice the ambient's largest speed plus 2 m/s;
+it is multiplied by the host's heading step, about 0.001 rad on a highway). The analysis test holds the
+filtered HF-TTC equal to extending every pair-mode without a breach, on straight and bending lanes.
 """
 
 from __future__ import annotations
