@@ -32,6 +32,7 @@ from sumo_ai2.analysis.config import AmbientExtension, Candidates, Distributions
 from sumo_ai2.analysis.encounters import ClassicMonitor
 from sumo_ai2.analysis.events import EventTracker
 from sumo_ai2.analysis.live_scenes import build_live_scenes, frame_leaders, nearest_on_level
+from sumo_ai2.analysis.prime import prime
 from sumo_ai2.analysis.selection import HostSelector
 from sumo_ai2.analysis.step import DT_S, FUTURE_STEPS, analyse
 from sumo_ai2.analysis.straight_lanes import TrafficLanes
@@ -140,7 +141,7 @@ class Analyzer:
         self.junctions = junctions if junctions is not None and junctions.active else None
         self.follows_lane = any(Behaviour(b).follows_lane for b in cfg.horizon.behaviours)
         horizon = cfg.horizon
-        self._extends_along_lanes = horizon.ambient_extension == AmbientExtension.LANE and horizon.extension_s > 0
+        self.extends_along_lanes = horizon.ambient_extension == AmbientExtension.LANE and horizon.extension_s > 0
         self.history = HistoryBuffer(1024, HISTORY_STEPS)
         self.selector = HostSelector(cfg.selection.hosts, seed)
         self.monitor = ClassicMonitor(cfg.rule.ssm_range_m, cfg.selection.dz_max_m, cfg.rule.ttc_threshold_s,
@@ -166,6 +167,7 @@ class Analyzer:
         # (frame, host index) -> (accel_max, decel_max) [m/s^2] per host: the vTypes' in a live run
         # (sim/vtype_limits.py), SUMO's class defaults otherwise (dynamics/class_limits.py)
         self.accel_limits = accel_limits or (lambda frame, hosts: class_limits([frame.vclass[h] for h in hosts]))
+        prime(self, HISTORY_STEPS)  # the kernels' one-off loading before the analysed window (analysis/prime.py)
 
     def buffer(self, frame) -> None:
         """Buffer every vehicle's state (every step, warm-up included)."""
@@ -249,10 +251,11 @@ class Analyzer:
         if rel is None and junctions is None:
             return None
         edges = np.asarray(frame.edge_id, dtype=object)
+        index = None if rel is None else rel.index_of(frame.edge_id)  # each vehicle's edge looked up once
         links = None if junctions is None else junctions.links(frame.lane_id, self._routes_all(frame))
 
         def can_meet(h, o):
-            ok = rel.allowed(edges[h], edges[o]) if rel is not None else np.ones(len(h), dtype=bool)
+            ok = rel.allowed_index(index[h], index[o]) if rel is not None else np.ones(len(h), dtype=bool)
             if links is not None:
                 for k in np.nonzero(ok & (edges[h] != edges[o]))[0]:
                     ok[k] = junctions.can_meet(links[h[k]], links[o[k]])
@@ -277,7 +280,7 @@ class Analyzer:
         """The hosts' lanes ahead (None unless a behaviour follows its lane), grade ahead, and every vehicle's lane
         (world frame; None unless something needs it); for the physics-only predictor also each slot's lane.
         Without a network: lanes learnt from the traffic and a flat road."""
-        needs_all = getattr(self.predictor, "follows_lanes", False) or self._extends_along_lanes
+        needs_all = getattr(self.predictor, "follows_lanes", False) or self.extends_along_lanes
         ref_all = ahead = None
         if self.grade_map is None:  # lanes learnt from the traffic (analysis/straight_lanes.py)
             if needs_all:
@@ -304,7 +307,7 @@ class Analyzer:
 
     def _extension_lanes(self, ref_all, agents: np.ndarray, batch) -> FramedLanes | None:
         """The slots' lanes for extending ambient modes along them (``ambient_extension = "lane"``), or None."""
-        if not self._extends_along_lanes or ref_all is None:
+        if not self.extends_along_lanes or ref_all is None:
             return None
         return FramedLanes(ref_all, agents, np.asarray(batch.origin_xy, float),
                            np.asarray(batch.origin_heading_rad, float))
@@ -349,9 +352,13 @@ class Analyzer:
         mask = observe.conflict_mask(res, scenes, cfg)
         flagged = mask.copy()  # the HF-TTC values of pairs with an open event (e.g. a classic one) are recorded too
         ids = frame.ids
-        for s, n in zip(*np.nonzero(scenes.batch.agent_mask[:, 1:])):
-            if self.tracker.tracks(ids[scenes.agents[s, 0]], ids[scenes.agents[s, n + 1]]):
-                mask[s, n + 1] = True
+        involved = self.tracker.open_vehicles()
+        if involved:  # only slots whose host and vehicle both have an open event can be an open event's pair
+            both = np.fromiter((v in involved for v in ids), bool, len(ids))[np.maximum(scenes.agents, 0)]
+            both &= both[:, :1]
+            for s, n in zip(*np.nonzero(scenes.batch.agent_mask[:, 1:] & both[:, 1:])):
+                if self.tracker.tracks(ids[scenes.agents[s, 0]], ids[scenes.agents[s, n + 1]]):
+                    mask[s, n + 1] = True
         for s, n in zip(*np.nonzero(flagged)) if reports else ():
             score = (float(res.p_threshold[s, :, n].max()), -float(res.ttc_s[s, n]))
             pair = tuple(sorted((frame.ids[scenes.agents[s, 0]], frame.ids[scenes.agents[s, n]])))

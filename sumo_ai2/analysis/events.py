@@ -267,6 +267,10 @@ class EventTracker:
         """Whether the pair has an open event (its HF-TTC values are then recorded at every analysis step)."""
         return ((a, b) if a < b else (b, a)) in self._open
 
+    def open_vehicles(self) -> set[str]:
+        """The vehicles of the open events."""
+        return {v for key in self._open for v in key}
+
     def _span(self, key) -> tuple[float, float] | None:
         return None if self.encounters is None else self.encounters.span(*key)
 

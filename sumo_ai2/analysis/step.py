@@ -124,7 +124,8 @@ def analyse(scenes, slope_hist: np.ndarray, predictor, config, grade=None,
     Args:
         scenes: :class:`~sumo_ai2.analysis.live_scenes.LiveScenes`.
         slope_hist: (S, T_h) the hosts' road slope history [rad] (NaN where invalid).
-        predictor: a :class:`sumo_ai2.predict.api.Predictor`.
+        predictor: a :class:`sumo_ai2.predict.api.Predictor` (or one with its ``prepare``, ``self_predictor``
+            and ``predict``, e.g. :class:`~sumo_ai2.predict.physics.PhysicsPredictor`).
         config: :class:`~sumo_ai2.analysis.config.AnalysisConfig`.
         grade: grade ahead of each host, a callable of distance travelled (S, ...) -> rad, or None (flat).
         lane: the hosts' lanes ahead in the world frame (:class:`~sumo_ai2.dynamics.LaneReference`), or None.
@@ -146,7 +147,7 @@ def analyse(scenes, slope_hist: np.ndarray, predictor, config, grade=None,
     wants_self = any(Behaviour(b).uses_self_prediction for b in behaviours)
     scene_lane = None if lane is None else lane.rotated(batch.origin_xy, batch.origin_heading_rad)
     # the scenes' tensors and history embeddings, shared by the hosts' self-prediction and the prediction
-    shared = {"prepared": predictor.prepare(batch)} if hasattr(predictor, "prepare") else {}
+    shared = {"prepared": predictor.prepare(batch)}
     plans = host_plans(batch.host_hist_state, batch.hist_valid[:, 0], slope_hist, behaviours, grade,
                        predictor.self_predictor(batch.host_lead_feat, batch.hist_valid[:, 0], **shared)
                        if wants_self else None, FUTURE_STEPS + n_ext, scene_lane)

@@ -33,10 +33,15 @@ class PhysicsPredictor:
     def __init__(self) -> None:
         self.slot_lanes = None
 
-    def predict(self, batch, host_plans_xy, rows=None, out=None) -> PredictionResult:
+    def prepare(self, batch) -> tuple[None, None]:
+        """The learnt predictor's interface (:meth:`~sumo_ai2.predict.api.Predictor.prepare`): nothing is
+        shared between the hosts' self-prediction and the scenes' prediction."""
+        return None, None
+
+    def predict(self, batch, host_plans_xy, rows=None, out=None, prepared=None) -> PredictionResult:
         """batch: SceneBatch (S scenes of N); host_plans_xy (S, B, T, 2) (only B is used) -> (S, B, N, M, 50, 2).
-        ``rows`` is accepted for the learnt predictor's interface (every row is computed: it is cheap); ``out``,
-        when given, receives the paths."""
+        ``rows`` and ``prepared`` are accepted for the learnt predictor's interface (every row is computed: it
+        is cheap); ``out``, when given, receives the paths."""
         p0 = np.asarray(batch.hist_xy, float)[:, :, -1]
         speed = np.asarray(batch.agent_speed_mps, float)[:, :, -1]
         heading = np.asarray(batch.agent_heading_rad, float)[:, :, -1]
@@ -54,7 +59,7 @@ class PhysicsPredictor:
                                 np.broadcast_to(prob[:, None], (s, b) + prob.shape[1:]),
                                 np.zeros((s, n, n), dtype=bool))
 
-    def self_predictor(self, host_lead=None, host_valid=None):
+    def self_predictor(self, host_lead=None, host_valid=None, prepared=None):
         """Host history (..., T_h, 4) [x, y, heading, speed] -> its constant-velocity path (..., 50, 2)."""
 
         def predict(history: np.ndarray) -> np.ndarray:

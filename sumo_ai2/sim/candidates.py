@@ -71,8 +71,14 @@ class EdgeRelations:
 
     def allowed(self, edges_a: Sequence[str], edges_b: Sequence[str]) -> np.ndarray:
         """(P,) bool: the vehicles on ``edges_a[k]`` and ``edges_b[k]`` can meet (unknown edges: True)."""
-        ia = np.fromiter((self._index.get(e, -1) for e in edges_a), np.int64, len(edges_a))
-        ib = np.fromiter((self._index.get(e, -1) for e in edges_b), np.int64, len(edges_b))
+        return self.allowed_index(self.index_of(edges_a), self.index_of(edges_b))
+
+    def index_of(self, edges: Sequence[str]) -> np.ndarray:
+        """(K,) int64: each edge's index for :meth:`allowed_index` (-1: an edge the network does not know)."""
+        return np.fromiter((self._index.get(e, -1) for e in edges), np.int64, len(edges))
+
+    def allowed_index(self, ia: np.ndarray, ib: np.ndarray) -> np.ndarray:
+        """:meth:`allowed` of pairs of edge indices (:meth:`index_of`), e.g. looked up once per vehicle."""
         unknown = (ia < 0) | (ib < 0)
         keys = np.where(unknown, 0, ia * self._n + ib)
         pos = np.searchsorted(self._keys, keys)

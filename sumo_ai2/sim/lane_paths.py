@@ -20,19 +20,28 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 import numpy as np
-from numba import njit
+from numba import njit, prange
 
 from sumo_ai2.dynamics.lane_follow import LaneReference
 from sumo_ai2.sim.grade import GradeMap
 
 
 class LanePaths:
-    """Centrelines of a network's lane paths (one per run; shares the :class:`GradeMap`'s network)."""
+    """Centrelines of a network's lane paths (one per run; shares the :class:`GradeMap`'s network).
+
+    Every centreline met is kept once in one packed store (points, arc lengths, and per path its span, the
+    points of its first lane and its lane's width and neighbours), so that a step's K vehicles are projected
+    and sampled by one compiled pass (:func:`_reference_into`) whatever the number of distinct paths."""
 
     def __init__(self, grade_map: GradeMap) -> None:
         self._map = grade_map
         self._lines: dict[tuple[str, tuple[str, ...]], tuple[np.ndarray, np.ndarray, int]] = {}
         self._lanes: dict[str, tuple[float, bool, bool]] = {}
+        self._index: dict[tuple[str, tuple[str, ...]], int] = {}  # path key -> its row in the packed store
+        self._points = np.zeros((64, 3))  # (Q, 3): x, y [m], arc length [m] of every stored path, path after path
+        self._used = 0
+        self._span = np.zeros((16, 3), np.int64)  # per path: first point, end point, points of the first lane
+        self._info = np.zeros((16, 3))  # per path: lane width [m], has a lane on the left, on the right
 
     def lane_info(self, lane_id: str) -> tuple[float, bool, bool]:
         """(width [m], has a lane on the left, has one on the right) of a network lane."""
@@ -67,6 +76,28 @@ class LanePaths:
         self._lines[key] = cached
         return cached
 
+    def _path_row(self, key: tuple[str, tuple[str, ...]]) -> int:
+        """The packed store's row of a path (stored on first use); -1 for a lane the network does not have."""
+        row = self._index.get(key)
+        if row is not None:
+            return row
+        if not self._map.has_lane(key[0]):
+            self._index[key] = -1
+            return -1
+        xy, arc, first = self.centreline(*key)
+        q, row = len(xy), len(self._index)
+        while self._used + q > len(self._points):
+            self._points = np.concatenate([self._points, np.zeros_like(self._points)])
+        if row >= len(self._span):
+            self._span = np.concatenate([self._span, np.zeros_like(self._span)])
+            self._info = np.concatenate([self._info, np.zeros_like(self._info)])
+        self._points[self._used:self._used + q, :2], self._points[self._used:self._used + q, 2] = xy, arc
+        self._span[row] = (self._used, self._used + q, first)
+        self._info[row] = self.lane_info(key[0])
+        self._used += q
+        self._index[key] = row
+        return row
+
     def reference(self, lane_ids: Sequence[str], centre_xy: np.ndarray, edges_ahead: Sequence[Sequence[str]],
                   length_m: float = 400.0, ds_m: float = 1.0) -> LaneReference:
         """The :class:`LaneReference` (world frame) of K vehicles.
@@ -78,53 +109,58 @@ class LanePaths:
         """
         k = len(lane_ids)
         p = int(np.floor(length_m / ds_m + 1e-9)) + 1
-        centre = np.zeros((k, p, 2))
-        centre[..., 0] = np.arange(p) * ds_m
-        offset, width = np.zeros(k), np.full(k, 3.2)
-        has_left, has_right, valid = np.zeros(k, bool), np.zeros(k, bool), np.zeros(k, bool)
-        centre_xy = np.asarray(centre_xy, dtype=np.float64)
-        groups: dict[tuple[str, tuple[str, ...]], list[int]] = {}
-        for i, (lane, ahead) in enumerate(zip(lane_ids, edges_ahead)):
-            if self._map.has_lane(lane):
-                groups.setdefault((lane, tuple(ahead)), []).append(i)
-        for (lane, ahead), rows in groups.items():
-            xy, arc, first = self.centreline(lane, ahead)
-            station, off = _project(xy[:first], arc[:first], centre_xy[rows])
-            _sample_into(xy, arc, station, float(ds_m), np.asarray(rows, dtype=np.int64), centre)
-            offset[rows] = off
-            width[rows], has_left[rows], has_right[rows] = self.lane_info(lane)
-            valid[rows] = True
-        return LaneReference(ds_m, centre, offset, width, has_left, has_right, valid)
+        path = np.fromiter((self._path_row((lane, tuple(ahead))) for lane, ahead in zip(lane_ids, edges_ahead)),
+                           np.int64, k)
+        centre, offset = np.empty((k, p, 2)), np.zeros(k)
+        points = np.ascontiguousarray(centre_xy, dtype=np.float64).reshape(k, 2)
+        _reference_into(self._points, self._span, path, points, float(ds_m), centre, offset)
+        valid = path >= 0
+        info = self._info[np.maximum(path, 0)]
+        width = np.where(valid, info[:, 0], 3.2)
+        return LaneReference(ds_m, centre, offset, width, valid & (info[:, 1] > 0), valid & (info[:, 2] > 0),
+                             valid)
 
 
-def _project(xy: np.ndarray, arc: np.ndarray, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Station (R,) and signed left offset (R,) of points (R, 2) on the polyline xy (Q, 2) with arc (Q,)."""
-    a, seg = xy[:-1], np.diff(xy, axis=0)  # (Q-1, 2)
-    seg_len2 = np.maximum((seg**2).sum(-1), 1e-12)
-    rel = points[:, None, :] - a[None]  # (R, Q-1, 2)
-    u = np.clip((rel * seg).sum(-1) / seg_len2, 0.0, 1.0)
-    foot = a[None] + u[..., None] * seg[None]
-    dist = np.linalg.norm(points[:, None, :] - foot, axis=-1)
-    j = np.argmin(dist, axis=1)
-    r = np.arange(len(points))
-    station = arc[j] + u[r, j] * np.sqrt(seg_len2[j])
-    d = rel[r, j]
-    cross = seg[j, 0] * d[:, 1] - seg[j, 1] * d[:, 0]
-    return station, np.sign(cross) * dist[r, j]
+@njit(cache=True, nogil=True, parallel=True)
+def _reference_into(points, span, path, centre_xy, ds_m, centre, offset):
+    """Per vehicle i (K): the station s* and signed left offset of centre_xy[i] (K, 2) [m] on the first lane of
+    its path ``path[i]`` into offset[i], and the path's points at s* + k ds_m, k = 0 .. P - 1, into centre[i]
+    (K, P, 2) (past either end the end segment is extended). ``span[g]`` (first point, end point, points of the
+    first lane) locates path g in ``points`` (Q, 3): x, y [m] and the arc length from the path's start [m]. A
+    vehicle without a path (path[i] < 0) gets samples at k ds_m along +x and offset 0.
 
-
-@njit(cache=True, nogil=True)
-def _sample_into(xy, arc, station, ds_m, rows, out):
-    """out[rows[i], k] = the point at arc length station[i] + k ds_m of the polyline xy (Q, 2) with arc (Q,);
-    past either end its end segment is extended. One forward walk along the polyline per row."""
-    q, p = arc.shape[0], out.shape[1]
-    for i in range(rows.shape[0]):
-        j = 0
-        for k in range(p):
-            s = station[i] + k * ds_m
-            while j < q - 2 and arc[j + 1] <= s:
+    Projection: the nearest foot over the first lane's segments (the first such segment on a tie), a segment's
+    parameter clipped to [0, 1]; the offset's sign is that of the segment's cross product with the point."""
+    n_p = centre.shape[1]
+    for i in prange(path.shape[0]):
+        g = path[i]
+        if g < 0:
+            for k in range(n_p):
+                centre[i, k, 0] = k * ds_m
+                centre[i, k, 1] = 0.0
+            offset[i] = 0.0
+            continue
+        lo, hi, first = span[g, 0], span[g, 1], span[g, 2]
+        px, py = centre_xy[i, 0], centre_xy[i, 1]
+        best, jb, ub, cb = np.inf, lo, 0.0, 0.0
+        for j in range(lo, lo + first - 1):
+            sx, sy = points[j + 1, 0] - points[j, 0], points[j + 1, 1] - points[j, 1]
+            len2 = max(sx * sx + sy * sy, 1e-12)
+            rx, ry = px - points[j, 0], py - points[j, 1]
+            u = min(max((rx * sx + ry * sy) / len2, 0.0), 1.0)
+            dx, dy = px - (points[j, 0] + u * sx), py - (points[j, 1] + u * sy)
+            dist = np.sqrt(dx * dx + dy * dy)
+            if dist < best:
+                best, jb, ub, cb = dist, j, u, sx * ry - sy * rx
+        sx, sy = points[jb + 1, 0] - points[jb, 0], points[jb + 1, 1] - points[jb, 1]
+        station = points[jb, 2] + ub * np.sqrt(max(sx * sx + sy * sy, 1e-12))
+        offset[i] = np.sign(cb) * best
+        j = lo
+        for k in range(n_p):
+            s = station + k * ds_m
+            while j < hi - 2 and points[j + 1, 2] <= s:
                 j += 1
-            seg = max(arc[j + 1] - arc[j], 1e-12)
-            f = (s - arc[j]) / seg
-            out[rows[i], k, 0] = xy[j, 0] + f * (xy[j + 1, 0] - xy[j, 0])
-            out[rows[i], k, 1] = xy[j, 1] + f * (xy[j + 1, 1] - xy[j, 1])
+            seg = max(points[j + 1, 2] - points[j, 2], 1e-12)
+            f = (s - points[j, 2]) / seg
+            centre[i, k, 0] = points[j, 0] + f * (points[j + 1, 0] - points[j, 0])
+            centre[i, k, 1] = points[j, 1] + f * (points[j + 1, 1] - points[j, 1])

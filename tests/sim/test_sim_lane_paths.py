@@ -80,3 +80,57 @@ def test_a_wobbling_host_on_the_arc_keeps_to_the_centreline_for_7_s(arc_net):
     for b in (0, 1):
         assert distance_to_polyline(plans[0, b, :, :2], whole).max() < 0.3
     assert max(distance_to_polyline(plans[0, b, :, :2], whole).max() for b in (2, 3)) > 1.0
+
+
+def _reference_by_numpy(xy, arc, first, point, ds_m, n_p):
+    """Independent form of one vehicle's reference: the nearest foot on the first lane's segments, then
+    samples by linear interpolation in arc length (the last segment extended past the end)."""
+    a, seg = xy[:first - 1], np.diff(xy[:first], axis=0)
+    u = np.clip(((point - a) * seg).sum(-1) / (seg**2).sum(-1), 0.0, 1.0)
+    dist = np.linalg.norm(point - (a + u[:, None] * seg), axis=1)
+    j = int(np.argmin(dist))
+    station = arc[j] + u[j] * np.linalg.norm(seg[j])
+    rel = point - a[j]
+    offset = np.sign(seg[j, 0] * rel[1] - seg[j, 1] * rel[0]) * dist[j]
+    s = station + np.arange(n_p) * ds_m
+    out = np.column_stack([np.interp(s, arc, xy[:, 0]), np.interp(s, arc, xy[:, 1])])
+    past = s > arc[-1]
+    tail = (xy[-1] - xy[-2]) / (arc[-1] - arc[-2])
+    out[past] = xy[-1] + (s[past] - arc[-1])[:, None] * tail
+    return out, offset
+
+
+def test_packed_references_equal_the_lane_by_lane_projection():
+    """The one compiled pass over the packed store (sim/lane_paths._reference_into) against each vehicle
+    projected and sampled on its own path by numpy, on the shipped urban network (junction internal lanes,
+    bends): 300 vehicles on random lanes, some with the next edge of their route, points off the centreline,
+    before a lane's start and past its end, and vehicles without a lane; asked twice (the store's reuse)."""
+    from pathlib import Path
+    gm = GradeMap(Path(__file__).resolve().parents[2] / "networks" / "urban" / "urban.net.xml")
+    rng = np.random.default_rng(7)
+    lanes = [ln for e in gm.net.getEdges() for ln in e.getLanes()]
+    ids, points, aheads = [], [], []
+    for lane in rng.choice(lanes, 300):
+        out = [c.getTo().getID() for c in lane.getOutgoing()]
+        ahead = (out[rng.integers(len(out))],) if out and rng.random() < 0.7 else ()
+        shape = np.asarray([p[:2] for p in lane.getShape()])
+        f = rng.uniform(-0.2, 1.2)
+        i = int(np.clip(np.floor(f * (len(shape) - 1)), 0, len(shape) - 2))
+        p = shape[i] + (f * (len(shape) - 1) - i) * (shape[i + 1] - shape[i]) + rng.normal(0.0, 1.5, 2)
+        ids.append(lane.getID()), points.append(p), aheads.append(ahead)
+    ids[::37] = [""] * len(ids[::37])
+    paths = LanePaths(gm)
+    for _ in range(2):
+        ref = paths.reference(ids, np.asarray(points), aheads, length_m=150.0, ds_m=1.0)
+        for k, (lane, p, ahead) in enumerate(zip(ids, points, aheads)):
+            if lane == "":
+                assert not ref.valid[k] and ref.offset_m[k] == 0.0
+                np.testing.assert_array_equal(ref.centre_xy[k, :, 0], np.arange(151.0))
+                continue
+            xy, arc, first = paths.centreline(lane, ahead)
+            want, off = _reference_by_numpy(xy, arc, first, p, 1.0, 151)
+            np.testing.assert_allclose(ref.centre_xy[k], want, atol=1e-8)
+            assert ref.offset_m[k] == pytest.approx(off, abs=1e-9)
+            width, left, right = paths.lane_info(lane)
+            assert (ref.lane_width_m[k], ref.has_left[k], ref.has_right[k]) == (width, left, right)
+            assert ref.valid[k]
