@@ -6,15 +6,19 @@ holds one simulation per process). The analyzer's window is its run's ``window_w
 reads and analysis of the window's steps); its warm-up and its one-off closing work (the events, the HTML
 report with its plots, summary.json) are printed apart as ``warmup_and_close_s``. Prints one JSON object.
 
-Usage: ``python benchmarks/bench_run.py [--warmup 120] [--window 60] [--scenario default] [--threads 2 ...]``
-(``--threads``: the analyzer again with those torch thread counts, reported as ``analyzer_threads_N`` and
-``analyzer_threads_N_over_ssm``).
+Usage: ``python benchmarks/bench_run.py [--warmup 120] [--window 60] [--scenario default] [--threads 2 ...]
+[--repeat N]`` (``--threads``: the analyzer again with those torch thread counts, reported as
+``analyzer_threads_N`` and ``analyzer_threads_N_over_ssm``; ``--repeat``: N rounds of all of them, one after
+the other, each variant's ``wall_s`` the median of its rounds (``wall_s_runs`` all of them) and each ratio the
+median of the rounds' own ratios (``*_runs``): on a shared machine the load moves within minutes, and a ratio
+of two runs of the same round is less exposed to it than a ratio of two medians).
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -73,6 +77,7 @@ def main() -> None:
     p.add_argument("--window", type=float, default=60.0)
     p.add_argument("--threads", type=int, nargs="*", default=[],
                    help="also run the analyzer with these torch thread counts (num_threads), reported apart")
+    p.add_argument("--repeat", type=int, default=1, help="rounds of all the variants (medians reported)")
     p.add_argument("--variant", choices=["bare", "ssm", "analyzer"], help=argparse.SUPPRESS)
     p.add_argument("--set", dest="overrides", action="append", default=[], help=argparse.SUPPRESS)
     a = p.parse_args()
@@ -83,28 +88,35 @@ def main() -> None:
             out = _sumo_only(a.scenario, a.warmup, a.window, ssm=a.variant == "ssm")
         print(json.dumps(out))
         return
-    results = {}
     runs = [(v, v, []) for v in ("bare", "ssm", "analyzer")]
     runs += [(f"analyzer_threads_{n}", "analyzer", ["--set", f"num_threads={n}"]) for n in a.threads]
-    for name, variant, extra in runs:
-        cmd = [sys.executable, __file__, "--variant", variant, "--scenario", a.scenario,
-               "--warmup", str(a.warmup), "--window", str(a.window), *extra]
-        proc = subprocess.run(cmd, capture_output=True, text=True)
-        line = [ln for ln in proc.stdout.splitlines() if ln.startswith("{")]
-        if proc.returncode or not line:
-            raise SystemExit(f"{name} failed: {proc.stderr[-2000:]}")
-        r = json.loads(line[-1])
+    rounds = [{name: _measure(a, variant, extra) for name, variant, extra in runs} for _ in range(a.repeat)]
+    results = {name: {**rounds[-1][name], "wall_s": statistics.median(r[name]["wall_s"] for r in rounds),
+                      "wall_s_runs": [r[name]["wall_s"] for r in rounds]} for name, _, _ in runs}
+    for r in results.values():
         r["wall_per_sim_s"] = r["wall_s"] / a.window
         r["real_time_factor"] = a.window / r["wall_s"]
-        results[name] = r
-    ratios = {f"{k}_over_ssm": r["wall_s"] / results["ssm"]["wall_s"] for k, r in results.items()
-              if k.startswith("analyzer_threads_")}
-    print(json.dumps({"scenario": a.scenario, "warmup_s": a.warmup, "window_s": a.window,
-                      "vehicles": results["bare"]["vehicles_at_start"], **results,
-                      "analyzer_over_bare": results["analyzer"]["wall_s"] / results["bare"]["wall_s"],
-                      "analyzer_over_ssm": results["analyzer"]["wall_s"] / results["ssm"]["wall_s"], **ratios,
-                      "ssm_over_bare": results["ssm"]["wall_s"] / results["bare"]["wall_s"]}, indent=2))
+    pairs = [("analyzer", "bare"), ("analyzer", "ssm"), ("ssm", "bare")]
+    pairs += [(name, "ssm") for name, _, _ in runs if name.startswith("analyzer_threads_")]
+    ratios = {}
+    for num, den in pairs:
+        each = [r[num]["wall_s"] / r[den]["wall_s"] for r in rounds]
+        ratios[f"{num}_over_{den}"] = statistics.median(each)
+        if a.repeat > 1:
+            ratios[f"{num}_over_{den}_runs"] = each
+    print(json.dumps({"scenario": a.scenario, "warmup_s": a.warmup, "window_s": a.window, "rounds": a.repeat,
+                      "vehicles": results["bare"]["vehicles_at_start"], **results, **ratios}, indent=2))
 
+
+def _measure(a, variant: str, extra: list[str]) -> dict:
+    """One variant's measurement in its own process (the JSON its child prints)."""
+    cmd = [sys.executable, __file__, "--variant", variant, "--scenario", a.scenario,
+           "--warmup", str(a.warmup), "--window", str(a.window), *extra]
+    proc = subprocess.run(cmd, capture_output=True, text=True)
+    line = [ln for ln in proc.stdout.splitlines() if ln.startswith("{")]
+    if proc.returncode or not line:
+        raise SystemExit(f"{variant} {' '.join(extra)} failed: {proc.stderr[-2000:]}")
+    return json.loads(line[-1])
 
 if __name__ == "__main__":
     main()

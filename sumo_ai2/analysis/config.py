@@ -223,10 +223,11 @@ class PredictorChoice:
 
     Attributes:
         checkpoint: predictor checkpoint, a shipped name (highway, ngsim) or a file (default highway).
-        num_threads: torch threads (the compiled kernels take the same), or 0 (default: auto, :func:`~sumo_ai2.threads.resolve_threads`:
-            ``OMP_NUM_THREADS`` if set, e.g. by a study's workers, else the cores this process may use, at most
-            2; on 2 cores two threads analysed the default scenario 1.3x faster than one, bench_run.py
-            ``--threads``).
+        num_threads: torch threads (the compiled kernels take the same), or 0 (default: auto,
+            :func:`~sumo_ai2.threads.resolve_threads`: ``OMP_NUM_THREADS`` if set, e.g. by a study's workers,
+            else the cores this process may use, at most 2). On 2 shared cores (bench_run.py ``--threads 1``,
+            seven same-run pairs) two threads were up to 1.47x faster than one on a quiet machine and up to 1.25x
+            slower when a co-tenant loaded it (geometric mean 0.94 of one's time); 1 is the steadier choice there.
         device: where the predictor runs: "auto" (default: a CUDA GPU when torch sees one, else the CPU), "cpu"
             or "cuda".
         outside_domain: what a run outside the checkpoint's training domain does (its model card's ``domain``;
