@@ -18,6 +18,7 @@ events of ended encounters are written.
 from __future__ import annotations
 
 import dataclasses
+import time
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -25,7 +26,7 @@ import numpy as np
 from sumo_ai2.arrays import wrap_angle
 from sumo_ai2.errors import UserError
 from sumo_ai2.memory import Scratch, release_free_memory, reuse_freed_memory
-from sumo_ai2.threads import resolve_threads, set_kernel_threads
+from sumo_ai2.threads import resolve_threads, set_kernel_threads, tuner_for
 
 from sumo_ai2.analysis import observe
 from sumo_ai2.analysis.config import AmbientExtension, Candidates, Distributions
@@ -82,6 +83,8 @@ class RunState:
     # report), from the start of its first step to the end of its last; the window's first simulated time [s]
     window_wall_s: float = 0.0
     window_begin_s: float | None = None
+    # analysis steps run at each thread count when auto threads follow the load (threads.ThreadTuner), or None
+    thread_steps: dict | None = None
 
 
 class CriticalPairs:
@@ -130,6 +133,7 @@ class Analyzer:
                  routes=None, accel_limits=None, window: tuple[float, float] | None = None) -> None:
         reuse_freed_memory()  # each step's temporaries from reused heap pages, not fresh ones (sumo_ai2/memory.py)
         set_kernel_threads(resolve_threads(cfg.predictor.num_threads))  # the kernels take the predictor's count
+        self.tuner = tuner_for(cfg.predictor.num_threads)  # auto threads follow the machine's load
         check_frames(predictor, cfg.predictor.checkpoint)
         self.cfg, self.predictor, self.outputs, self.state = cfg, predictor, outputs, state
         self.grade_map = grade_map  # None: no network (a recording without one): flat road, no lane paths
@@ -209,7 +213,7 @@ class Analyzer:
             self.tracker.observe(obs)
         if int(round(t / DT_S)) % self.every:
             return
-        self._analyse(frame, reports)
+        self._tuned_analyse(frame, reports)
         gone = self._previous - ids
         for obs in self.monitor.ended(t, gone):  # measured PET of crossing encounters that ended
             self.tracker.observe(obs)
@@ -219,6 +223,20 @@ class Analyzer:
         self._steps += 1
         if self._steps % max(1, int(round(TRIM_EVERY_S / self.interval_s))) == 0:
             release_free_memory()  # fragmentation, not a leak: without it RSS ratchets up over an hour
+
+    def _tuned_analyse(self, frame, reports: bool) -> None:
+        """:meth:`_analyse`, at the thread count the tuner chooses when auto threads follow the load."""
+        if self.tuner is None:
+            self._analyse(frame, reports)
+            return
+        n = self.tuner.next_count()
+        set_kernel_threads(n)
+        self.predictor.num_threads = n  # torch's, set by the predictor at each call
+        tic = time.perf_counter()
+        work = self._analyse(frame, reports)
+        if work:  # a step without hosts says nothing of the counts' costs
+            self.tuner.record(n, time.perf_counter() - tic, work)
+        self.state.thread_steps = {str(k): v for k, v in self.tuner.steps.items()}
 
     def finish(self) -> None:
         """Close every open encounter and write its event."""
@@ -312,7 +330,8 @@ class Analyzer:
         return FramedLanes(ref_all, agents, np.asarray(batch.origin_xy, float),
                            np.asarray(batch.origin_heading_rad, float))
 
-    def _analyse(self, frame, reports: bool = True) -> None:
+    def _analyse(self, frame, reports: bool = True) -> int:
+        """One analysis step; returns its work (the scenes' ambient slots, 0 without hosts)."""
         cfg = self.cfg
         self.state.analysis_steps += reports
         states, valid = self.history.window(frame.ids, HISTORY_STEPS)
@@ -323,7 +342,7 @@ class Analyzer:
             keep = self.tracker.claimed_vehicles()
             hosts = hosts[np.fromiter((frame.ids[h] in keep for h in hosts), bool, len(hosts))]
         if hosts.size == 0:
-            return
+            return 0
         sel = cfg.selection
         agents = nearest_on_level(frame.xyz_m, hosts, sel.radius_m, sel.dz_max_m, sel.max_ambient,
                                   self._pair_filter(frame))
@@ -366,11 +385,13 @@ class Analyzer:
                 self.critical.push(pair, score, lambda s=s, n=n: observe.snapshot(res, scenes, frame, s, n))
         for obs in observe.observations(res, scenes, frame, mask, self.monitor.leader_of):
             self.tracker.observe(obs)
+        work = int(scenes.batch.agent_mask.sum())
         if not reports:
-            return
+            return work
         self.outputs.write_distributions(frame.time_s, *observe.distribution_rows(
             res, scenes, frame, cfg.outputs.write_distributions == Distributions.ALL))
         r_lat = 0.5 * (scenes.batch.size_m[:, :1, 1] + scenes.batch.size_m[..., 1]) + cfg.rule.margin_lat_m
         ttc, p_exp = observe.exposure(res, scenes, r_lat, cfg)
         self.outputs.network.add_step(frame.time_s, self.interval_s, host_ids, [frame.edge_id[h] for h in hosts],
                                  [frame.lane_id[h] for h in hosts], ttc, p_exp)
+        return work

@@ -225,9 +225,11 @@ class PredictorChoice:
         checkpoint: predictor checkpoint, a shipped name (highway, ngsim) or a file (default highway).
         num_threads: torch threads (the compiled kernels take the same), or 0 (default: auto,
             :func:`~sumo_ai2.threads.resolve_threads`: ``OMP_NUM_THREADS`` if set, e.g. by a study's workers,
-            else the cores this process may use, at most 2). On 2 shared cores (bench_run.py ``--threads 1``,
-            seven same-run pairs) two threads were up to 1.47x faster than one on a quiet machine and up to 1.25x
-            slower when a co-tenant loaded it (geometric mean 0.94 of one's time); 1 is the steadier choice there.
+            else the cores this process may use, at most 2, and then each analysis step at 2 or 1 thread,
+            whichever the steps measure faster: :class:`~sumo_ai2.threads.ThreadTuner`). On 2 cores two
+            threads were 1.3-1.4x faster than one while both cores were free and 1.7-2.0x slower while another
+            process kept one busy; auto followed both (0.82 against 0.79 / 1.15 s per simulated second quiet,
+            1.29 against 2.31 / 1.30 s loaded). The answers are the same bits at any count.
         device: where the predictor runs: "auto" (default: a CUDA GPU when torch sees one, else the CPU), "cpu"
             or "cuda".
         outside_domain: what a run outside the checkpoint's training domain does (its model card's ``domain``;

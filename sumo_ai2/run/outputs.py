@@ -60,6 +60,8 @@ class RunOutputs:
             analysed_s = state.simulated_s - state.window_begin_s + DT_S  # steps of DT_S from window_begin_s
             extra["analysis_rate"] = {"window_wall_s": state.window_wall_s, "analysed_s": analysed_s,
                                       "wall_per_simulated_s": state.window_wall_s / analysed_s}
+        if state.thread_steps:  # auto threads following the load: analysis steps at each count
+            extra["threads"] = {"steps_at": state.thread_steps}
         if state.interrupted:
             extra["stopped"] = state.interrupted
         if self.scenario.auto_warmup:

@@ -39,7 +39,8 @@ class LanePaths:
         self._lanes: dict[str, tuple[float, bool, bool]] = {}
         self._index: dict[tuple[str, tuple[str, ...]], int] = {}  # path key -> its row in the packed store
         self._points = np.zeros((64, 3))  # (Q, 3): x, y [m], arc length [m] of every stored path, path after path
-        self._used = 0
+        self._used = 0  # points stored
+        self._paths = 0  # paths stored
         self._span = np.zeros((16, 3), np.int64)  # per path: first point, end point, points of the first lane
         self._info = np.zeros((16, 3))  # per path: lane width [m], has a lane on the left, on the right
 
@@ -85,7 +86,7 @@ class LanePaths:
             self._index[key] = -1
             return -1
         xy, arc, first = self.centreline(*key)
-        q, row = len(xy), len(self._index)
+        q, row = len(xy), self._paths
         while self._used + q > len(self._points):
             self._points = np.concatenate([self._points, np.zeros_like(self._points)])
         if row >= len(self._span):
@@ -95,6 +96,7 @@ class LanePaths:
         self._span[row] = (self._used, self._used + q, first)
         self._info[row] = self.lane_info(key[0])
         self._used += q
+        self._paths += 1
         self._index[key] = row
         return row
 
