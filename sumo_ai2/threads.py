@@ -15,14 +15,20 @@ import statistics
 AUTO_THREADS_MAX = 2
 
 
+def _env_threads() -> int | None:
+    """``OMP_NUM_THREADS`` when it is set to a positive count, else None."""
+    env = os.environ.get("OMP_NUM_THREADS", "")
+    return int(env) if env.isdigit() and int(env) > 0 else None
+
+
 def resolve_threads(num_threads: int = 0) -> int:
     """Threads for ``num_threads``: itself if positive; 0 (auto): see the module docstring."""
     n = int(num_threads)
     if n > 0:
         return n
-    env = os.environ.get("OMP_NUM_THREADS", "")
-    if env.isdigit() and int(env) > 0:
-        return int(env)
+    env = _env_threads()
+    if env is not None:
+        return env
     cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
     return max(1, min(cores, AUTO_THREADS_MAX))
 
@@ -31,7 +37,7 @@ def tuner_for(num_threads: int = 0) -> "ThreadTuner | None":
     """A :class:`ThreadTuner` between auto's count and one thread, for auto (0) without ``OMP_NUM_THREADS``
     when auto gives more than one; None otherwise (the count is fixed)."""
     n = resolve_threads(num_threads)
-    if int(num_threads) > 0 or os.environ.get("OMP_NUM_THREADS", "") or n < 2:
+    if int(num_threads) > 0 or _env_threads() is not None or n < 2:
         return None
     return ThreadTuner((n, 1))
 

@@ -147,9 +147,9 @@ def analyse(scenes, slope_hist: np.ndarray, predictor, config, grade=None,
     wants_self = any(Behaviour(b).uses_self_prediction for b in behaviours)
     scene_lane = None if lane is None else lane.rotated(batch.origin_xy, batch.origin_heading_rad)
     # the scenes' tensors and history embeddings, shared by the hosts' self-prediction and the prediction
-    shared = {"prepared": predictor.prepare(batch)}
+    prepared = predictor.prepare(batch)
     plans = host_plans(batch.host_hist_state, batch.hist_valid[:, 0], slope_hist, behaviours, grade,
-                       predictor.self_predictor(batch.host_lead_feat, batch.hist_valid[:, 0], **shared)
+                       predictor.self_predictor(batch.host_lead_feat, batch.hist_valid[:, 0], prepared=prepared)
                        if wants_self else None, FUTURE_STEPS + n_ext, scene_lane)
     if accel_bounds is not None:  # the vehicle's own bounds (a bus does not pull away at 5 m/s^2)
         plans = limit_acceleration(plans, DT_S, *accel_bounds)
@@ -163,7 +163,7 @@ def analyse(scenes, slope_hist: np.ndarray, predictor, config, grade=None,
     modes = np.empty(shape, np.float32) if scratch is None else scratch.get("modes", shape, np.float32)
     modes[..., 0, :] = batch.hist_xy[:, None, :, None, -1]
     pred = predictor.predict(batch, plans[:, :, 1:FUTURE_STEPS + 1, :2], rows=valid,  # the host's rows unused
-                             out=modes[..., 1:, :], **shared)
+                             out=modes[..., 1:, :], prepared=prepared)
     prob = pred.prob / pred.prob.sum(axis=-1, keepdims=True)  # float32 softmax sums to 1 +- 1e-7
     if held is not None and held[:, 1:].any():
         slots = held.copy()

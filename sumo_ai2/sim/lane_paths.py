@@ -35,7 +35,6 @@ class LanePaths:
 
     def __init__(self, grade_map: GradeMap) -> None:
         self._map = grade_map
-        self._lines: dict[tuple[str, tuple[str, ...]], tuple[np.ndarray, np.ndarray, int]] = {}
         self._lanes: dict[str, tuple[float, bool, bool]] = {}
         self._index: dict[tuple[str, tuple[str, ...]], int] = {}  # path key -> its row in the packed store
         self._points = np.zeros((64, 3))  # (Q, 3): x, y [m], arc length [m] of every stored path, path after path
@@ -55,11 +54,8 @@ class LanePaths:
         return info
 
     def centreline(self, lane_id: str, edges_ahead: Sequence[str]) -> tuple[np.ndarray, np.ndarray, int]:
-        """(xy (Q, 2) [m], arc length (Q,) [m], number of points of the first lane) of a path's centreline."""
-        key = (lane_id, tuple(edges_ahead))
-        cached = self._lines.get(key)
-        if cached is not None:
-            return cached
+        """(xy (Q, 2) [m], arc length (Q,) [m], number of points of the first lane) of a path's centreline
+        (built anew: :meth:`reference` keeps each path once, in its packed store)."""
         parts, first = [], 0
         for i, lane in enumerate(self._map.path_lanes(lane_id, edges_ahead)):
             xy = np.asarray([p[:2] for p in self._map.net.getLane(lane).getShape()], dtype=np.float64)
@@ -73,9 +69,7 @@ class LanePaths:
         if len(xy) < 2:  # a degenerate shape: a short stub along +x
             xy = np.vstack([xy[:1], xy[:1] + [1.0, 0.0]])
         arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(xy, axis=0), axis=1))])
-        cached = (xy, arc, max(first, 2))
-        self._lines[key] = cached
-        return cached
+        return xy, arc, max(first, 2)
 
     def _path_row(self, key: tuple[str, tuple[str, ...]]) -> int:
         """The packed store's row of a path (stored on first use); -1 for a lane the network does not have."""
