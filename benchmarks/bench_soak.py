@@ -122,7 +122,7 @@ def main() -> None:
         samples = []
         wall0 = time.perf_counter()
 
-        def progress(t: float) -> None:
+        def progress(t: float, analysing: bool = True) -> None:
             if t >= start and abs((t - start) / 60.0 - round((t - start) / 60.0)) < 1e-6:
                 samples.append({"analysed_min": round((t - start) / 60.0), "rss_mb": round(rss_mb(), 1),
                                 "open_fds": len(os.listdir("/proc/self/fd")), "output_mb": round(folder_mb(out), 2),

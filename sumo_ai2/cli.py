@@ -25,7 +25,7 @@ COMMANDS: dict[str, str] = {
     "validate": "sumo_ai2.run.cli_validate",
     "tables": "sumo_ai2.predict.cli_tables",
     "build-network": "sumo_ai2.sim.cli_network",
-    "calibrate": "sumo_ai2.sim.cli_calibrate",
+    "calibrate": "sumo_ai2.calibration.cli",
     "record": "sumo_ai2.sim.cli_record",
     "compare": "sumo_ai2.report.cli_compare",
     "export-trj": "sumo_ai2.report.cli_export_trj",

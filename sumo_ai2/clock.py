@@ -6,3 +6,7 @@ data (NGSIM, HighD, our recordings) and the frame of the predictor's histories a
 """
 
 DT_S = 0.1
+HISTORY_STEPS = 30
+"""Frames of history the analysis gives the predictor (3 s at :data:`DT_S`)."""
+FUTURE_STEPS = 50
+"""Frames of the predicted and planned futures (the 5 s horizon of HF-TTC)."""

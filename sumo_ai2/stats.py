@@ -82,3 +82,15 @@ def ratio(num: float, den: float) -> float:
     if den == 0:
         return math.inf if num > 0 else _NAN
     return num / den
+
+
+def poisson_rate(count: int, exposure: float, level: float = 0.95) -> tuple[float, float, float]:
+    """``(rate, low, high)`` of ``count`` events over ``exposure`` with the exact (Garwood) interval:
+    ``low = chi2.ppf(a/2, 2k) / 2``, ``high = chi2.ppf(1 - a/2, 2k + 2) / 2``, each over the exposure
+    (``low = 0`` for ``k = 0``); NaN for no exposure."""
+    if not exposure > 0:
+        return math.nan, math.nan, math.nan
+    alpha = 1.0 - level
+    low = 0.0 if count == 0 else stats.chi2.ppf(alpha / 2, 2 * count) / 2
+    high = stats.chi2.ppf(1 - alpha / 2, 2 * count + 2) / 2
+    return count / exposure, float(low) / exposure, float(high) / exposure

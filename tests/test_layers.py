@@ -8,7 +8,7 @@ import sumo_ai2
 ROOT = Path(sumo_ai2.__file__).parent
 #: Lower rooms first; a module may import only from its own room and the rooms before it. ``base`` is the
 #: package's top-level helper modules (arrays, atomic, errors, jsonio, paths, ...); ``cli`` the entry point.
-ORDER = ("base", "dynamics", "safety", "records", "data", "sim", "predict", "analysis", "report", "run", "study",
+ORDER = ("base", "dynamics", "safety", "records", "data", "sim", "calibration", "predict", "analysis", "report", "run", "study",
          "cli")
 #: Known back-arrows, each with its reason; the list may only shrink.
 ALLOWED: set[tuple[str, str]] = set()

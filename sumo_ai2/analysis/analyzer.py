@@ -35,7 +35,8 @@ from sumo_ai2.analysis.events import EventTracker
 from sumo_ai2.analysis.live_scenes import build_live_scenes, frame_leaders, nearest_on_level
 from sumo_ai2.analysis.prime import prime
 from sumo_ai2.analysis.selection import HostSelector
-from sumo_ai2.analysis.step import DT_S, FUTURE_STEPS, analyse
+from sumo_ai2.analysis.step import analyse
+from sumo_ai2.clock import DT_S, FUTURE_STEPS, HISTORY_STEPS
 from sumo_ai2.analysis.straight_lanes import TrafficLanes
 from sumo_ai2.dynamics import Behaviour
 from sumo_ai2.dynamics.class_limits import class_limits
@@ -47,7 +48,6 @@ from sumo_ai2.sim.history import HistoryBuffer, HistoryField
 from sumo_ai2.sim.junction_links import JunctionLinks
 from sumo_ai2.sim.lane_paths import LanePaths
 
-HISTORY_STEPS = 30
 TRIM_EVERY_S = 60.0
 """Freed heap memory is handed back to the OS this often (simulated seconds of analysis; sumo_ai2/memory.py)."""
 MIN_HISTORY_STEPS = 5

@@ -17,8 +17,8 @@ Measures at each step, each reported only where it passes its threshold (as the 
   > ``drac_threshold_mps2``; undefined (never ``inf``) at gap <= 0;
 - **2-D TTC**: constant-velocity oriented boxes (:func:`~sumo_ai2.safety.ttc_rectangles`) of every pair in
   range. Reported (``minTTC2D``) when < ``ttc_threshold_s`` but it does **not** make a conflict by itself:
-  extrapolating a lane-keeping sway along the heading crosses into the next lane (issue 18's incident
-  measurement: 51 of 53 such adjacent-lane pairs never entered each other's lane);
+  extrapolating a lane-keeping sway along the heading crosses into the next lane (measured on the incident
+  scenario: 51 of 53 such adjacent-lane pairs never entered each other's lane);
 - **PET** (measured, as SUMO's and SSAM's PET): for pairs whose headings differ by 30 to 150 degrees at some
   step (crossing paths; oncoming traffic runs on parallel paths), the recorded centre paths of the encounter
   are kept and, when it ends, PET is computed on them (:func:`~sumo_ai2.safety.pet_from_paths`: the second vehicle's front reaching the first crossing

@@ -11,7 +11,8 @@ from __future__ import annotations
 import numpy as np
 
 from sumo_ai2.analysis.live_scenes import build_live_scenes, frame_leaders
-from sumo_ai2.analysis.step import DT_S, analyse
+from sumo_ai2.analysis.step import analyse
+from sumo_ai2.clock import DT_S
 from sumo_ai2.dynamics.class_limits import class_limits
 from sumo_ai2.dynamics.grade import GradeProfile
 from sumo_ai2.dynamics.lane_extend import FramedLanes

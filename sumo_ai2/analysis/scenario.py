@@ -77,7 +77,14 @@ def analyzer_dir() -> Path:
 
 
 def shipped_scenarios() -> list[str]:
-    return sorted(p.stem for p in analyzer_dir().glob("*.toml") if not p.stem.startswith(("train_", "study_")))
+    """The runnable scenario files of ``analyzer/``: those with a ``[scenario]`` table (not the training or
+    study definitions beside them)."""
+    def runnable(path: Path) -> bool:
+        try:
+            return "scenario" in load_toml(path)
+        except UserError:
+            return False
+    return sorted(p.stem for p in analyzer_dir().glob("*.toml") if runnable(p))
 
 
 def _convert(where: str, key: str, value, kind):
@@ -226,22 +233,33 @@ def scenario_from_table(data: dict, where: str, base_dir: Path, default_name: st
                     seed=values.get("seed", 42), scale=scale, analysis=analysis)
 
 
-def load_scenario(spec: str | None, overrides: list[str] = ()) -> Scenario:
-    """Resolve ``--scenario NAME|FILE`` (None = ``default``) and apply ``--set`` overrides."""
+def _checked(data: dict, overrides: list[str], where: str, base_dir: Path, name: str,
+             labels: dict[str, str] | None) -> Scenario:
+    """The scenario of ``data`` with ``overrides``; a bad value is blamed on where it came from: the file (its
+    own values are checked first), or the one override that makes it bad (``--set KEY=VALUE``, or the flag that
+    ``labels`` names for it, e.g. ``--duration -5``)."""
+    scenario_from_table(data, where, base_dir, name)
+    for item in overrides:
+        origin = (labels or {}).get(item) or f"--set {item}"
+        scenario_from_table(apply_overrides(data, [item]), origin, base_dir, name)
+    return scenario_from_table(apply_overrides(data, overrides), where, base_dir, name)
+
+
+def load_scenario(spec: str | None, overrides: list[str] = (), labels: dict[str, str] | None = None) -> Scenario:
+    """Resolve ``--scenario NAME|FILE`` (None = ``default``) and apply ``--set`` overrides (``labels``: the
+    command-line flag behind an override, for its error messages)."""
     spec = spec or "default"
     path = Path(spec)
     if path.suffix == ".sumocfg":
-        return _bare_sumocfg(path, list(overrides))
+        return _bare_sumocfg(path, list(overrides), labels)
     if path.suffix != ".toml":
         path = analyzer_dir() / f"{spec}.toml"
-        if not path.is_file():
+        if spec not in shipped_scenarios():
             raise UserError(f"unknown scenario {spec!r} (shipped: {', '.join(shipped_scenarios())}; "
                             "or give a .toml or .sumocfg file)")
     if not path.is_file():
         raise UserError(f"{spec}: scenario file not found")
-    data = load_toml(path)
-    data = apply_overrides(data, list(overrides))
-    scenario = scenario_from_table(data, str(path), path.resolve().parent, path.stem)
+    scenario = _checked(load_toml(path), list(overrides), str(path), path.resolve().parent, path.stem, labels)
     return dataclasses.replace(scenario, source=path.resolve())
 
 
@@ -249,7 +267,7 @@ def load_scenario(spec: str | None, overrides: list[str] = ()) -> Scenario:
 GENERIC_STEMS = frozenset({"run", "sim", "simulation", "scenario", "config", "sumo", "osm", "main", "test"})
 
 
-def _bare_sumocfg(path: Path, overrides: list[str]) -> Scenario:
+def _bare_sumocfg(path: Path, overrides: list[str], labels: dict[str, str] | None = None) -> Scenario:
     """A user's ``.sumocfg`` with its own seed (unless ``--seed``), a warm-up chosen from the run (unless
     ``warmup_s`` is set) and its folder's name when the file's is generic (``run.sumocfg``)."""
     from sumo_ai2.sim.sumocfg import read_sumocfg
@@ -265,6 +283,6 @@ def _bare_sumocfg(path: Path, overrides: list[str]) -> Scenario:
     data = apply_overrides(table, overrides)
     if any(o.split("=", 1)[0].strip() in ("scenario.seed", "seed") for o in overrides):
         source = "scenario"  # --seed
-    scenario = scenario_from_table(data, str(path), path.resolve().parent, name)
+    scenario = _checked(table, overrides, str(path), path.resolve().parent, name, labels)
     auto = "warmup_s" not in data.get("analysis", {})
     return dataclasses.replace(scenario, auto_warmup=auto, seed_source=source)

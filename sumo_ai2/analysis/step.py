@@ -24,7 +24,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from sumo_ai2.clock import DT_S
+from sumo_ai2.clock import DT_S, FUTURE_STEPS
 from sumo_ai2.dynamics import Behaviour, LaneReference, plan_hosts
 from sumo_ai2.dynamics.class_limits import limit_acceleration
 from sumo_ai2.dynamics.extend import extension
@@ -34,7 +34,6 @@ from sumo_ai2.dynamics.stopping import stop_profile
 from sumo_ai2.safety import default_thresholds, hf_ttc, p_conflict, ttc_rectangles
 from sumo_ai2.safety.hfttc import hf_ttc_rows
 
-FUTURE_STEPS = 50
 
 
 @dataclass(frozen=True)
@@ -198,8 +197,8 @@ def _oncoming_cap(r_lat: np.ndarray, batch, oncoming: np.ndarray) -> np.ndarray:
     and a bus side by side; the |dy| <= (W_i + W_j) / 2 test then reads such a passing as a collision. With the
     cap such a pair is a conflict only when its predicted paths close in sideways by a tenth of their gap or
     more; on lanes wide enough for both (the shipped highway's 3.5 m) the cap never binds. Measured on Bologna
-    (120 s): HF-TTC set 776 -> 771, near-head-on (> 150 degrees) "crossing" conflicts 82 -> 77: most of those
-    are not narrow-lane passings (not explained yet).
+    (120 s): HF-TTC set 776 -> 771, near-head-on (> 150 degrees) "crossing" conflicts 82 -> 77, so the other 77
+    come from something other than narrow-lane passings.
     """
     lat0 = np.abs(np.asarray(batch.hist_xy[:, :, -1, 1], dtype=float))
     return np.where(oncoming, np.minimum(r_lat, ONCOMING_LAT_SHARE * lat0), r_lat)

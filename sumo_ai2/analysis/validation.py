@@ -33,7 +33,8 @@ import numpy as np
 
 from sumo_ai2.analysis.rule import rule_probability
 from sumo_ai2.analysis.scoring import reliability, score_summary
-from sumo_ai2.analysis.step import DT_S, analyse
+from sumo_ai2.analysis.step import analyse
+from sumo_ai2.clock import DT_S
 from sumo_ai2.safety import default_thresholds, hf_ttc
 
 #: (name, margin_long_m, margin_lat_m, horizon_s) of the alternative labels.

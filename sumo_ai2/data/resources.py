@@ -7,6 +7,8 @@ from pathlib import Path
 
 NGSIM_DEV_NAME = "i80-1600-carfollowing-dev.csv.xz"
 """File name of the NGSIM I-80 development subset (raw export format, xz-compressed)."""
+SHIPPED_NGSIM = "shipped:ngsim-dev"
+"""How a command's data argument names that subset (``ngsim:shipped:ngsim-dev``)."""
 
 
 def resource_path(*parts: str) -> Path:

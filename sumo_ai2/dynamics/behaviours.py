@@ -10,7 +10,7 @@
 All hypotheses start from the last history sample and integrate the gradient-aware bicycle model
 (:func:`sumo_ai2.dynamics.rollout`), except ``TRADITIONAL`` which is exactly straight-line motion.
 
-Road-aware plans (issue 18): given a :class:`~sumo_ai2.dynamics.lane_follow.LaneReference`, ``LAST_STEP``,
+Road-aware plans (docs/method.md, *Host behaviour hypotheses*): given a :class:`~sumo_ai2.dynamics.lane_follow.LaneReference`, ``LAST_STEP``,
 ``AVERAGE`` and ``SELF_PREDICTION`` keep only their longitudinal motion (distance travelled per step) and follow
 the host's lane (:mod:`sumo_ai2.dynamics.lane_follow`); their paper forms, which hold the yaw rate or track the
 predicted path as it is, stay available as ``LAST_STEP_HELD_YAW``, ``AVERAGE_HELD_YAW`` and

@@ -1,4 +1,4 @@
-"""Beyond-horizon extension of ambient modes along their lanes (issue 18, the road-aware counterpart of
+"""Beyond-horizon extension of ambient modes along their lanes (the road-aware counterpart of
 :func:`~sumo_ai2.dynamics.extend.extension`).
 
 Holding a mode's last yaw rate for the extension turns the lateral sway at the end of a predicted mode into a

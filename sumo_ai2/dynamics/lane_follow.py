@@ -3,7 +3,7 @@
 The paper's behaviours (Section 4.4) hold commanded controls [a, omega]. Holding the yaw rate for 5 s (plus the
 extension) turns a lane-keeping wobble or a lane-change yaw into a circle that leaves the road. Here a behaviour
 hypothesis supplies only the *longitudinal* motion: the distance its plan travels, s_k at t_k = k dt (its speed
-profile, with the grade ahead). The lateral motion follows the road (documented choice, issue 18):
+profile, with the grade ahead). The lateral motion follows the road (documented choice, docs/method.md *Host behaviour hypotheses*):
 
     R_k = C(s* + s_k) + d(t_k) n(s* + s_k)                                   (reference point at step k)
 
@@ -48,7 +48,7 @@ class LaneFollowing:
         accel_relax_s: time constant with which the road-aware ``last_step`` / ``average`` acceleration relaxes
             to the speed-holding command (:func:`~sumo_ai2.dynamics.behaviours.plan_host`) [s]; None holds it.
         rate_threshold_mps: lateral speed from which a move away from the lane centre is a lane change [m/s].
-            0.6 m/s, chosen by measurement (issue 18): on the NGSIM I-80 car-following subset, which holds no
+            0.6 m/s, chosen by measurement: on the NGSIM I-80 car-following subset, which holds no
             lane change, the rule fired on 2.18 % of samples at 0.4 m/s and 0.54 % at 0.6 (0.18 % at 0.8),
             while on a SUMO recording (incident, seed 7) the share of samples 4 s before a sideways move of
             2 m or more that it caught went from 0.397 to 0.385 (0.362), precision 0.93 throughout: SUMO's

@@ -9,13 +9,12 @@ import pandas as pd
 import torch
 
 from sumo_ai2.data.branches import branch_host_ids, read_branch_hosts
-from sumo_ai2.data.resources import ngsim_dev_path
+from sumo_ai2.data.resources import SHIPPED_NGSIM, ngsim_dev_path
 from sumo_ai2.data.scenes import SceneConfig, build_scenes, scored_mask
 from sumo_ai2.data.trajectories import load_trajectories
 from sumo_ai2.errors import UserError
 from sumo_ai2.predict.features import SceneTensors, scene_tensors
 
-SHIPPED_NGSIM = "shipped:ngsim-dev"
 
 
 @dataclass

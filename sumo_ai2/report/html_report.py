@@ -9,7 +9,6 @@ an appendix with the run summary, parameters, versions and the comparison with S
 
 from __future__ import annotations
 
-import base64
 import html
 import os
 from collections.abc import Sequence
@@ -20,6 +19,8 @@ import pandas as pd
 from sumo_ai2.report import plots
 from sumo_ai2.atomic import atomic_write_text
 from sumo_ai2.records.schema import CriticalPairSnapshot, RunSummary
+from sumo_ai2.report.driver_card import driver_section, trust_line
+from sumo_ai2.report.html_bits import img_tag
 from sumo_ai2.report.summary import summary_dict, utc_now_iso
 from sumo_ai2.report.tables import findings_table, ssam_summary
 
@@ -42,12 +43,6 @@ TOP_CONFLICTS = 25
 TOP_EDGES = 20
 
 
-def img_tag(png: bytes, alt: str) -> str:
-    """An ``<img>`` with the PNG embedded as a base64 data URI."""
-    data = base64.b64encode(png).decode("ascii")
-    return f'<img alt="{html.escape(alt)}" src="data:image/png;base64,{data}">'
-
-
 def _table(frame: pd.DataFrame, index: bool = False) -> str:
     return frame.to_html(index=index, float_format=lambda x: f"{x:.3g}", na_rep="NA", border=0)
 
@@ -67,6 +62,7 @@ def _findings_section(summary: RunSummary, conflicts: pd.DataFrame, network: pd.
         warn += (f'<p class="note">Analysed offline from the {html.escape(source.get("kind", ""))} file '
                  f'{html.escape(str(source.get("file", "")))}. Not in the file: '
                  f"{html.escape('; '.join(source.get('missing', [])))}.</p>")
+    warn += trust_line((summary.extra or {}).get("drivers"))
     persons = (summary.extra or {}).get("persons")
     if persons:  # pedestrians and passengers are in SUMO's run but not in the analysis
         warn += f'<p class="note">{html.escape(persons.get("note", ""))}</p>'
@@ -205,6 +201,7 @@ def render_report(
     title: str | None = None,
     validation_card: dict | None = None,
     against_base: tuple[str, pd.DataFrame] | None = None,
+    driver_record: dict | None = None,
 ) -> str:
     """The report page as a string.
 
@@ -218,6 +215,8 @@ def render_report(
         title: page title (default: "sumo-ai2 report: <scenario>").
         validation_card: the checkpoint's validation card (:mod:`sumo_ai2.predict.model_card`), or None.
         against_base: (base run folder, :func:`~sumo_ai2.report.compare.against_base` table), or None.
+        driver_record: the safety calibration record of the run's drivers
+            (:func:`~sumo_ai2.report.driver_card.load_record`), or None.
     """
     title = title or f"sumo-ai2 report: {summary.scenario}"
     body = [f"<h1>{html.escape(title)}</h1><p>Generated {utc_now_iso()}.</p>",
@@ -229,6 +228,7 @@ def render_report(
         body.append("<h2>Over time</h2>" + img_tag(plots.plot_timeline(timeline), "time series"))
     body.append(_listing_section(conflicts))
     body.append(_trust_section(validation_card))
+    body.append(driver_section((summary.extra or {}).get("drivers"), driver_record))
     body.append(_ssam_section(conflicts))
     if snapshots:
         body.append("<h2>Critical pairs</h2>")

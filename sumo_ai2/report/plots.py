@@ -193,3 +193,26 @@ def plot_reliability(reliability: dict[str, dict]) -> bytes:
     axc.set_xlabel("predicted P(HF-TTC <= threshold) [-]")
     axc.set_ylabel("pairs per bin [-]")
     return png_bytes(fig)
+
+
+def plot_driver_cdfs(cdf: dict) -> bytes:
+    """Real against simulated CDFs of the time gap per frame and the minimum TTC per pair (a calibration
+    record's ``cdf`` block: quantiles at ``levels`` of each side), side by side."""
+    levels = np.asarray(cdf["levels"], dtype=float)
+    fig, axes = plt.subplots(1, 2, figsize=(9, 3.4))
+    for ax, key, label, xmax in ((axes[0], "time_gap_s", "time gap (bumper gap / follower speed) [s]", 4.0),
+                                 (axes[1], "min_ttc_s", "minimum TTC per pair [s]", 10.0)):
+        for side, style in (("real", dict(color="black", lw=2)), ("simulated", dict(color="tab:blue", ls="--"))):
+            q = cdf[key].get(side)
+            if q is None:
+                continue
+            q = np.minimum(np.asarray(q, dtype=float), xmax * 1.5)  # inf (never closing) drawn past the edge
+            ax.step(q, levels, where="post", label=side, **style)
+        ax.axvline(3.0 if key == "min_ttc_s" else 1.0, color="0.7", lw=0.8)
+        ax.set_xlim(0, xmax)
+        ax.set_ylim(0, 1)
+        ax.set_xlabel(label)
+        ax.set_ylabel("share of samples [-]")
+        ax.legend(fontsize=8, loc="lower right")
+    fig.tight_layout()
+    return png_bytes(fig)

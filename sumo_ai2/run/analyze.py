@@ -24,7 +24,7 @@ import numpy as np
 
 from sumo_ai2.analysis.analyzer import Analyzer, RunState
 from sumo_ai2.analysis.scenario import Scenario
-from sumo_ai2.analysis.step import DT_S
+from sumo_ai2.clock import DT_S
 from sumo_ai2.errors import UserError
 from sumo_ai2.interrupt import StopRequest
 from sumo_ai2.run.outputs import RunOutputs

@@ -130,7 +130,7 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _done(args, rec, state, work, begin: float, end: float) -> int:
-    from sumo_ai2.analysis.step import DT_S
+    from sumo_ai2.clock import DT_S
 
     out = args.out if args.out is not None else work
     status = "complete" if state.interrupted is None else f"INCOMPLETE ({state.interrupted})"

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import sys
 from pathlib import Path
 
 
@@ -41,20 +40,22 @@ def run(args: argparse.Namespace) -> int:
     stop_with_parent()  # a run started by `sumo-ai2 study` stops when its Dask worker does
 
     overrides = list(args.overrides)
+    labels = {}  # the flag behind an override, for its error message
     if args.duration is not None:
         overrides.append(f"scenario.duration_s={args.duration}")
+        labels[overrides[-1]] = f"--duration {args.duration:g}"
     if args.seed is not None:
         overrides.append(f"scenario.seed={args.seed}")
+        labels[overrides[-1]] = f"--seed {args.seed}"
     if args.trj:
         overrides.append("write_trj=true")
-    scenario = load_scenario(args.scenario, overrides)
+    scenario = load_scenario(args.scenario, overrides, labels)
     from sumo_ai2.report.compare import load_base
 
     base = load_base(args.base) if args.base is not None else None  # checked before the run starts
 
-    from tqdm import tqdm
-
     from sumo_ai2.analysis.analyzer import check_frames
+    from sumo_ai2.run.progress import RunProgress
     from sumo_ai2.run.runner import run_scenario
     from sumo_ai2.predict.api import Predictor
     from sumo_ai2.report.run_dir import run_dir
@@ -63,19 +64,14 @@ def run(args: argparse.Namespace) -> int:
                                 device=scenario.analysis.predictor.device)
     check_frames(predictor, scenario.analysis.predictor.checkpoint)  # before any output
     with run_dir(args.out, prefix=scenario.name, overwrite=args.overwrite) as work:
-        total = None if scenario.auto_warmup else scenario.analysis.runtime.warmup_s + scenario.duration_s
-        bar = tqdm(total=total, unit="sim s", disable=args.no_progress, file=sys.stderr,
-                   bar_format="{l_bar}{bar}| {n:.1f}/{total:.0f} sim s [{elapsed}<{remaining}]")
-
-        def progress(t: float) -> None:
-            bar.update(t - bar.n)
-
+        progress = RunProgress(None if scenario.auto_warmup else scenario.analysis.runtime.warmup_s,
+                               scenario.duration_s, disable=args.no_progress)
         try:
             state, _ = run_scenario(scenario, work, predictor, progress,
                                     sumo_ssm_file=work / "sumo_ssm.xml" if args.compare_sumo_ssm else None,
                                     fcd_file=work / "fcd.xml.gz" if args.fcd else None, base=base)
         finally:
-            bar.close()
+            progress.close()
     out = args.out if args.out is not None else work  # --overwrite wrote into a sibling, now moved into place
     status = "complete" if state.interrupted is None else f"INCOMPLETE ({state.interrupted})"
     print(f"{scenario.name}: {state.simulated_s:.1f} s simulated, {len(state.vehicles)} vehicles, "

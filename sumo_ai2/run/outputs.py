@@ -18,6 +18,7 @@ from sumo_ai2.predict.checkpoint import resolve
 from sumo_ai2.predict.model_card import card_path, load_card
 from sumo_ai2.report.compare import against_base, records
 from sumo_ai2.report.hfttc_parquet import HfttcParquetWriter
+from sumo_ai2.report.driver_card import load_record
 from sumo_ai2.report.html_report import write_report
 from sumo_ai2.report.network_stats import NetworkStats, NetworkStatsConfig
 from sumo_ai2.records.schema import NETWORK_FORMAT, RunSummary
@@ -128,5 +129,6 @@ class RunOutputs:
             self.extra["against_base"] = {"run": against[0], "rates": records(against[1])}
         summary = self.summary(state, wall_s, complete)
         write_report(self.dir / "report.html", summary, conflicts, network, self.network.timeline_frame(),
-                     self._lanes, snapshots, validation_card=self._card(), against_base=against)
+                     self._lanes, snapshots, validation_card=self._card(), against_base=against,
+                     driver_record=load_record(self.extra.get("drivers")))
         write_summary(self.dir / "summary.json", summary)

@@ -19,12 +19,13 @@ from sumo_ai2.analysis.analyzer import Analyzer, RunState
 from sumo_ai2.analysis.config import OutsideDomain
 from sumo_ai2.run.outputs import RunOutputs
 from sumo_ai2.analysis.scenario import Scenario
-from sumo_ai2.analysis.step import DT_S
+from sumo_ai2.clock import DT_S
 from sumo_ai2.analysis.sumo_ssm import compare_following, ssm_device_args
 from sumo_ai2.interrupt import StopRequest
 from sumo_ai2.predict.checkpoint import resolve
 from sumo_ai2.predict.model_card import checkpoint_domain, domain_verdict
 from sumo_ai2.predict.physics import PhysicsPredictor
+from sumo_ai2.sim.driver_origin import DriverOrigins
 from sumo_ai2.sim.grade import GradeMap
 from sumo_ai2.sim.leaders import LeaderReader
 from sumo_ai2.sim.network_profile import profile
@@ -52,7 +53,8 @@ def warmup_done(counts: dict[int, int], t: float, vehicles: int) -> bool:
     return t >= WARMUP_MIN_S and before is not None and vehicles > 0 and vehicles <= (1 + WARMUP_GROWTH) * before
 
 
-def _loop(session, scenario, analyzer: Analyzer, state: RunState, progress, stop: StopRequest):
+def _loop(session, scenario, analyzer: Analyzer, state: RunState, progress, stop: StopRequest,
+          origins: DriverOrigins):
     puller = FramePuller()
     leaders = LeaderReader(scenario.analysis.rule.ssm_range_m)
     duration_steps = int(round(scenario.duration_s / DT_S))
@@ -68,13 +70,14 @@ def _loop(session, scenario, analyzer: Analyzer, state: RunState, progress, stop
             state.window_wall_s = tic - window_start
         stop.check()  # a Ctrl-C stops here, between steps, never inside SUMO, torch or a file write
         t = session.step()
+        origins.note_departed()
         frame = puller()
         analyzer.buffer(frame)
         state.simulated_s = t
-        if progress is not None:
-            progress(t)
         if session.min_expected_vehicles <= 0 and not frame.ids and t > 1.0:
             break  # the demand is over (also during the warm-up)
+        if progress is not None:
+            progress(t, warmup_s is not None and t >= warmup_s - 1e-9)
         if warmup_s is None:
             if not warmup_done(counts, t, len(frame.ids)):
                 continue
@@ -185,7 +188,8 @@ def run_scenario(scenario: Scenario, out_dir: Path, predictor, progress=None,
     With ``base`` (a :class:`~sumo_ai2.report.compare.BaseRun`), summary.json and the report compare the run's
     conflict rates with that run's.
 
-    ``progress`` is called with the simulated time after every SUMO step (e.g. a tqdm update).
+    ``progress(t, analysing)`` is called after every SUMO step with the simulated time and whether the step is
+    in the analysed window (:class:`~sumo_ai2.run.progress.RunProgress`).
     Ctrl-C stops the run cleanly after the current step (:class:`~sumo_ai2.interrupt.StopRequest`; a second
     Ctrl-C aborts at once): files are closed and summary.json says ``complete: false``.
     """
@@ -203,6 +207,7 @@ def run_scenario(scenario: Scenario, out_dir: Path, predictor, progress=None,
     outputs = RunOutputs(out_dir, scenario, cfg, base=base)
     error: BaseException | None = None
     analyzer = None
+    origins = DriverOrigins()
     with StopRequest() as stop, session:  # a SUMO input error raises here, before any output file exists
         grade_map = GradeMap(session.net_file)
         outputs.set_network(session.net_file)
@@ -214,12 +219,16 @@ def run_scenario(scenario: Scenario, out_dir: Path, predictor, progress=None,
             signals = SignalReader(red=bool(domain["network"]["traffic_lights"]))
             analyzer = Analyzer(cfg, predictor, outputs, state, scenario.seed, grade_map, signals,
                                 accel_limits=VTypeLimits())
-            _loop(session, scenario, analyzer, state, progress, stop)
+            _loop(session, scenario, analyzer, state, progress, stop, origins)
         except KeyboardInterrupt:
             state.interrupted = "interrupted by the user"
         except BaseException as exc:  # still close every file below, then re-raise
             state.interrupted = f"failed: {type(exc).__name__}: {exc}"
             error = exc
+        try:  # vehicle types are read from the running simulation
+            outputs.extra["drivers"] = origins.summary()
+        except Exception as exc:  # noqa: BLE001 - a crashed simulation must not cost the run its outputs
+            outputs.extra["drivers"] = {"error": f"{type(exc).__name__}: {exc}"}
     wrap_up(analyzer, domain if analyzer is not None else None, outputs, state)
     if sumo_ssm_file is not None and error is None:
         try:

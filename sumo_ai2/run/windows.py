@@ -43,7 +43,7 @@ import pyarrow.parquet as pq
 
 from sumo_ai2.analysis.analyzer import RunState
 from sumo_ai2.analysis.scenario import Scenario
-from sumo_ai2.analysis.step import DT_S
+from sumo_ai2.clock import DT_S
 from sumo_ai2.errors import UserError
 from sumo_ai2.run.analyze import Recording, open_fcd, open_table, open_trj, prepare, replay
 from sumo_ai2.run.outputs import RunOutputs, network_stats

@@ -1,6 +1,6 @@
 """Which vehicles can collide at a junction: SUMO's junction foe relations (``<request foes>`` of the network).
 
-Rule (documented choice, issue 22): two vehicles on different edges whose next junction is the same one (the
+Rule (documented choice, docs/method.md *Conflicts and events*): two vehicles on different edges whose next junction is the same one (the
 junction at the end of a vehicle's normal lane, or the junction whose internal lane it is on) can meet there
 only when the links they take through it are foes in the network's right-of-way table, take the same link,
 start from the same lane or end on the same lane. Any other pair at a shared junction (two oncoming straight movements, two right turns

@@ -360,6 +360,9 @@ def apply_calibration(calibrated_json: Path, vtypes_path: Path | None = None, vt
             raise UserError(f"{calibrated_json}: parameters.{key} = {value!r} is not a positive number")
         values[attr] = float(value)
     tree = _parse_xml(vtypes_path)
+    if tree.getroot().xpath("//vTypeDistribution[@id=$id]", id=vtype_id):
+        raise UserError(f"{vtypes_path}: {vtype_id!r} is a calibrated driver population (a vTypeDistribution, "
+                        "sumo-ai2 calibrate --target safety --ship); a trajectory fit sets one vType")
     if not tree.getroot().xpath("//vType[@id=$id]", id=vtype_id):
         raise UserError(f"{vtypes_path}: no <vType id={vtype_id!r}>")
     # Edit the text in place (not a re-serialisation), so comments and the layout of the file survive.

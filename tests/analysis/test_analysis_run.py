@@ -147,3 +147,22 @@ def test_corrupt_checkpoint_exits_2_and_leaves_no_folder(tmp_path):
     proc = subprocess.run([sys.executable, "-m", "sumo_ai2", "run", "--out", str(out), "--set",
                            f'checkpoint="{bad}"'], capture_output=True, text=True, cwd=repo_root())
     assert proc.returncode == 2 and str(bad) in proc.stderr and not out.exists()
+
+
+def test_the_drivers_say_where_they_come_from(incident_run):
+    """Cars are drawn from the safety calibration, the truck and the scripted car are not: counted against
+    SUMO's own vehroute-output of the run (every vehicle with its type)."""
+    from lxml import etree
+
+    summary = json.loads((incident_run / "summary.json").read_text())
+    drivers = summary["extra"]["drivers"]
+    with gzip.open(incident_run / "vehroutes.xml.gz") as f:
+        types = [v.get("type") for v in etree.parse(f).getroot().iter("vehicle")]
+    cars = sum(t.startswith("car_") and t != "car_incident" for t in types)
+    assert drivers["vehicles"] == len(types) and drivers["calibrated_vehicles"] == cars > 0
+    assert drivers["records"] == {"routes/calibration/safety.json": cars}
+    assert set(drivers["uncalibrated_types"]) == {"truck", "car_incident"} and drivers["verdict"] == "partly calibrated"
+    page = (incident_run / "report.html").read_text()
+    assert "How real the simulated traffic is" in page and "Drivers: partly calibrated" in page
+    record = json.loads((repo_root() / "routes" / "calibration" / "safety.json").read_text())
+    assert f"KS distances: time gap {record['evaluation']['validation']['ks']['time_gap_s']:.2f}" in page

@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 
 from sumo_ai2.analysis.live_scenes import nearest_on_level
-from sumo_ai2.analysis.step import DT_S, _extend_breaches
+from sumo_ai2.analysis.step import _extend_breaches
+from sumo_ai2.clock import DT_S
 
 T = np.arange(51) * DT_S
 

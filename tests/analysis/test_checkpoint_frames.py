@@ -2,7 +2,8 @@
 
 import pytest
 
-from sumo_ai2.analysis.analyzer import FUTURE_STEPS, HISTORY_STEPS, Analyzer, RunState
+from sumo_ai2.analysis.analyzer import Analyzer, RunState
+from sumo_ai2.clock import FUTURE_STEPS, HISTORY_STEPS
 from sumo_ai2.analysis.config import AnalysisConfig
 from sumo_ai2.cli import main
 from sumo_ai2.errors import UserError

@@ -11,7 +11,8 @@ from lxml import etree
 
 from sumo_ai2.cli import main
 from sumo_ai2.sim._libsumo import libsumo, sumo_binary
-from sumo_ai2.sim.cli_calibrate import VTYPE_ID, track_network
+from sumo_ai2.calibration.trajectory import VTYPE_ID
+from sumo_ai2.sim.replay import track_network
 
 ROOT = Path(__file__).resolve().parents[2]
 NET = ROOT / "networks" / "calibration" / "calibration.net.xml"

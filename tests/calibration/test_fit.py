@@ -6,8 +6,8 @@ from pathlib import Path
 
 import pytest
 
-from sumo_ai2.sim.calibrate import SUMO_DEFAULTS, evaluate, read_pairs
-from sumo_ai2.sim.cli_calibrate import FitSettings, fit
+from sumo_ai2.calibration.trajectory import SUMO_DEFAULTS, FitSettings, evaluate, fit
+from sumo_ai2.data.pairs import read_pairs
 
 ROOT = Path(__file__).resolve().parents[2]
 NET = ROOT / "networks" / "calibration" / "calibration.net.xml"

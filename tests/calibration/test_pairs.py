@@ -11,7 +11,7 @@ import pytest
 
 from sumo_ai2.data.ngsim import load_ngsim_raw
 from sumo_ai2.errors import UserError
-from sumo_ai2.sim.calibrate import extract_pairs, read_pairs, split_pairs, subsample
+from sumo_ai2.data.pairs import extract_pairs, read_pairs, split_pairs, subsample
 
 FIXTURE = Path(__file__).resolve().parents[1] / "fixtures" / "ngsim_pairs_small.csv"
 """Four I-80 vehicles of one platoon, 92 <- 101 <- 113 <- 120; 92's own leader is not in the file."""

@@ -8,9 +8,9 @@ import numpy as np
 import pytest
 
 from sumo_ai2.errors import UserError
-from sumo_ai2.sim.calibrate import (
-    SUMO_DEFAULTS, CarFollowingParams, Pair, goodness_of_fit, n_tracks_of, read_pairs, simulate,
-)
+from sumo_ai2.calibration.trajectory import SUMO_DEFAULTS, CarFollowingParams, goodness_of_fit
+from sumo_ai2.data.pairs import Pair, read_pairs
+from sumo_ai2.sim.replay import n_tracks_of, simulate
 
 ROOT = Path(__file__).resolve().parents[2]
 NET = ROOT / "networks" / "calibration" / "calibration.net.xml"
@@ -24,7 +24,7 @@ def pairs() -> list[Pair]:
 
 @pytest.fixture(scope="module")
 def default_replays(pairs):
-    return simulate([(p, SUMO_DEFAULTS) for p in pairs], NET)
+    return simulate([(p, SUMO_DEFAULTS.driver()) for p in pairs], NET)
 
 
 def test_leader_replay_reproduces_the_record(pairs, default_replays):
@@ -59,7 +59,7 @@ def test_rmspe_equals_an_independent_numpy_computation(pairs, default_replays):
 
 
 def test_replays_are_deterministic_and_independent_of_packing(pairs, default_replays):
-    alone = simulate([(pairs[1], SUMO_DEFAULTS)], NET)[0]
+    alone = simulate([(pairs[1], SUMO_DEFAULTS.driver())], NET)[0]
     np.testing.assert_array_equal(alone.follower_front_m, default_replays[1].follower_front_m)
 
 
@@ -70,7 +70,7 @@ def test_free_follower_accelerates_at_accel_up_to_the_track_limit():
     pair = Pair(follower_id=1, leader_id=2, first_frame=0, leader_front_m=lead_x,
                 leader_speed_mps=np.full(n, 20.0), follower_front_m=np.full(n, 100.0),
                 follower_speed_mps=np.full(n, 20.0), leader_length_m=4.5, follower_length_m=4.5)
-    replay = simulate([(pair, CarFollowingParams(accel_mps2=accel))], NET)[0]
+    replay = simulate([(pair, CarFollowingParams(accel_mps2=accel).driver())], NET)[0]
     expected = np.minimum(20.0 + accel * 0.1 * np.arange(n), 29.06)
     np.testing.assert_allclose(replay.follower_speed_mps, expected, atol=1e-9)
     np.testing.assert_allclose(np.diff(replay.follower_front_m), 0.1 * expected[1:], atol=1e-6)  # Euler update
@@ -86,4 +86,4 @@ def test_departure_faster_than_the_track_limit_is_a_user_error():
                 leader_speed_mps=np.full(n, 35.0), follower_front_m=np.full(n, 100.0),
                 follower_speed_mps=np.full(n, 20.0), leader_length_m=4.5, follower_length_m=4.5)
     with pytest.raises(UserError, match=r"follower 7.*35\.00 m/s"):
-        simulate([(pair, SUMO_DEFAULTS)], NET)
+        simulate([(pair, SUMO_DEFAULTS.driver())], NET)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import shutil
+from pathlib import Path
 
 import pytest
 from lxml import etree
@@ -14,6 +15,8 @@ from sumo_ai2.paths import DEFAULT_SCENARIO, Scenario, networks_dir, repo_root, 
 from sumo_ai2.sim.network import apply_calibration
 
 VTYPES = routes_dir() / "vtypes.add.xml"
+#: The shipped vtypes before the safety calibration: one ``<vType id="car">`` (a trajectory fit's target).
+SINGLE_CAR = Path(__file__).resolve().parents[1] / "fixtures" / "vtypes_single_car.add.xml"
 
 
 def test_paths_point_into_the_checkout():
@@ -53,7 +56,7 @@ def _calibration(tmp_path, **params):
 
 def test_apply_calibration_replaces_only_the_car_following_attributes(tmp_path):
     vtypes = tmp_path / "vtypes.add.xml"
-    shutil.copy(VTYPES, vtypes)
+    shutil.copy(SINGLE_CAR, vtypes)
     before = {t.get("id"): dict(t.attrib) for t in etree.parse(str(vtypes)).getroot().iter("vType")}
     new = {"accel_mps2": 2.1, "decel_mps2": 4.9, "tau_s": 1.1, "min_gap_m": 1.5}  # differ from the committed
     written = apply_calibration(_calibration(tmp_path, **new), vtypes)
@@ -68,7 +71,7 @@ def test_apply_calibration_replaces_only_the_car_following_attributes(tmp_path):
 
 def test_apply_calibration_refuses_bad_input(tmp_path):
     vtypes = tmp_path / "vtypes.add.xml"
-    shutil.copy(VTYPES, vtypes)
+    shutil.copy(SINGLE_CAR, vtypes)
     good = vtypes.read_bytes()
     with pytest.raises(UserError, match=r"parameters.tau_s = -1.0 is not a positive number"):
         apply_calibration(_calibration(tmp_path, tau_s=-1.0), vtypes)
@@ -81,3 +84,8 @@ def test_apply_calibration_refuses_bad_input(tmp_path):
     with pytest.raises(UserError, match="no <vType id='bus'>"):
         apply_calibration(_calibration(tmp_path), vtypes, vtype_id="bus")
     assert vtypes.read_bytes() == good
+
+
+def test_apply_calibration_refuses_the_shipped_population_with_a_reason():
+    with pytest.raises(UserError, match="calibrated driver population"):
+        apply_calibration(routes_dir() / "calibration" / "calibrated.json", VTYPES)

@@ -110,7 +110,8 @@ def test_scenario_config_runs_60_s_with_continuous_lane_changes(scenario):
         assert libsumo.simulation.getTime() == pytest.approx(60.0)
     finally:
         libsumo.close()
-    assert stats["departed"] > 60 and stats["types"] >= {"car", "truck"}
+    # cars are drawn from the calibrated population (car_0, car_1, ...), trucks keep their one type
+    assert stats["departed"] > 60 and {t.split("_")[0] for t in stats["types"]} >= {"car", "truck"}
     assert stats["collisions"] == 0
     assert stats["lane_changes"] > 0
     # a 3.6 m lane change spread over 3 s moves at most ~0.12 m per 0.1 s step (default SUMO: 3.6 m at once)

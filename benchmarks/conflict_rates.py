@@ -1,0 +1,89 @@
+"""Conflict rates of run folders, as README's conflict-rate table gives them, with exact 95 % intervals.
+
+    python benchmarks/conflict_rates.py RUN [RUN ...] [--congested-mps 15]
+
+Prints one JSON object: for each run folder (of ``sumo-ai2 run`` or ``sumo-ai2 analyze``), its vehicles and
+vehicle-hours, and for the HF-TTC set and the classic set (SUMO's device rule) the conflicts per vehicle-hour
+in total, by type and with severity <= 1 s (HF-TTC for the HF-TTC set, lane TTC for the classic set), each
+with its exact Poisson (Garwood) interval. A run with its fcd-output (``sumo-ai2 run --fcd``) also gets the
+**congested part**: the lanes whose mean speed over the fcd frames is under ``--congested-mps``, their
+vehicle-hours and classic rear-end conflicts per vehicle-hour there.
+"""
+
+from __future__ import annotations
+
+import argparse
+import gzip
+import json
+import sys
+from collections import defaultdict
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+from lxml import etree
+
+from sumo_ai2.jsonio import jsonable
+from sumo_ai2.report.tables import MIN_HFTTC_PREFIX
+from sumo_ai2.stats import poisson_rate
+
+TYPES = ("rear-end", "lane-change", "crossing")
+
+
+def _rate(count: int, hours: float) -> dict:
+    rate, low, high = poisson_rate(int(count), hours)
+    return {"count": int(count), "per_veh_h": rate, "ci95": [low, high]}
+
+
+def lane_speeds(fcd: Path) -> dict[str, float]:
+    """Mean speed per lane over the fcd frames [m/s] (SUMO's fcd-output: ``<vehicle lane speed>``)."""
+    total, n = defaultdict(float), defaultdict(int)
+    with gzip.open(fcd) as f:
+        for _, el in etree.iterparse(f, tag="vehicle"):
+            lane = el.get("lane")
+            if lane is not None:
+                total[lane] += float(el.get("speed"))
+                n[lane] += 1
+            el.clear()
+    return {lane: total[lane] / n[lane] for lane in total}
+
+
+def rates(run: Path, congested_mps: float) -> dict:
+    summary = json.loads((run / "summary.json").read_text())
+    network = pd.read_parquet(run / "network.parquet")
+    conflicts = pd.read_parquet(run / "conflicts.parquet")
+    hours = float(network["vehicle_seconds"].sum()) / 3600.0
+    hf_cols = [c for c in conflicts.columns if c.startswith(MIN_HFTTC_PREFIX)]
+    hf_min = conflicts[hf_cols].min(axis=1) if hf_cols else pd.Series(np.inf, index=conflicts.index)
+    sets = {"hfttc": (conflicts["criterion"].isin(["hfttc", "both"]), hf_min),
+            "classic": (conflicts["criterion"].isin(["classic", "both"]), conflicts["TTC"])}
+    out = {"run": str(run), "scenario": summary.get("scenario"), "vehicles": summary.get("vehicles"),
+           "vehicle_hours": hours, "drivers": (summary.get("extra") or {}).get("drivers", {}).get("verdict")}
+    for name, (mask, severity) in sets.items():
+        out[name] = {"all": _rate(mask.sum(), hours), "severity_le_1s": _rate((mask & (severity <= 1.0)).sum(), hours),
+                     **{t: _rate((mask & (conflicts["ConflictType"] == t)).sum(), hours) for t in TYPES}}
+    fcd = run / "fcd.xml.gz"
+    if fcd.is_file():
+        speeds = lane_speeds(fcd)
+        slow = {lane for lane, v in speeds.items() if v < congested_mps}
+        part = network[network["lane"].isin(slow)]
+        part_hours = float(part["vehicle_seconds"].sum()) / 3600.0
+        classic, rear = sets["classic"][0], conflicts["ConflictType"] == "rear-end"
+        out["congested"] = {"below_mps": congested_mps, "lanes": sorted(slow), "vehicle_hours": part_hours,
+                            "classic_rear_end": _rate((classic & rear & conflicts["lane"].isin(slow)).sum(),
+                                                      part_hours)}
+    return out
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("runs", nargs="+", type=Path)
+    ap.add_argument("--congested-mps", type=float, default=15.0)
+    args = ap.parse_args()
+    json.dump(jsonable([rates(r, args.congested_mps) for r in args.runs]), sys.stdout, indent=2)
+    print()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,196 @@
+"""The safety target and the evaluation of ``sumo-ai2 calibrate`` (see :mod:`sumo_ai2.calibration.cli`)."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from tqdm import tqdm
+
+from sumo_ai2.calibration.evaluation import SAFETY_FORMAT, Population, evaluate_population, load_population
+from sumo_ai2.calibration.population import FAMILIES
+from sumo_ai2.calibration.safety import GUARD_RATIO, WEIGHTS, reference
+from sumo_ai2.errors import UserError
+from sumo_ai2.jsonio import write_json
+from sumo_ai2.paths import repo_root
+
+TARGETS = {"episodes_ratio": (0.67, 1.5), "tet_ratio": (0.67, 1.5), "ks_time_gap_max": 0.10,
+           "ks_min_ttc_max": 0.20, "rmspe_vs_trajectory_max": 1.10}
+"""The issue's targets on the validation pairs."""
+RMSPE_TODAY = 0.311
+"""Validation spacing RMSPE of the trajectory fit (routes/calibration/calibrated.json) the guard target uses."""
+
+
+RECORD = "routes/calibration/safety.json"
+"""Where the shipped record lives (repository-relative; each drawn vType names it)."""
+CHOICE = ("among the families whose best search trial has no collision on the network check, the one with the "
+          "lowest objective on the validation (later) pairs ({seeds} replicates); without such a family, the "
+          "fewest colliding pairs, then the objective")
+
+
+def _relative(path: Path) -> str:
+    """``path`` relative to the repository when inside it (records are read on other machines)."""
+    try:
+        return Path(path).resolve().relative_to(repo_root().resolve()).as_posix()
+    except ValueError:
+        return str(path)
+
+
+def choose(results: dict) -> str:
+    """The family :data:`CHOICE` describes."""
+    return min(results, key=lambda f: (results[f]["network_check"]["colliding_pairs"],
+                                       results[f]["objective_validation"]))
+
+
+def _families(spec: str) -> list[str]:
+    names = [n.strip() for n in spec.split(",") if n.strip()]
+    unknown = [n for n in names if n not in FAMILIES]
+    if not names or unknown:
+        raise UserError(f"--families {spec}: unknown {unknown or 'empty'}; choose from {', '.join(FAMILIES)}")
+    return names
+
+
+def _split(args, pairs, data: Path, split: int):
+    from sumo_ai2.data.pairs import drop_overlapping, split_pairs
+
+    kept, dropped = drop_overlapping(pairs)
+    calib, valid = split_pairs(kept, split)
+    if not calib or not valid:
+        raise UserError(f"{data}: --split-frame {split} leaves {len(calib)} calibration and {len(valid)} "
+                        "validation pairs; both need at least one")
+    return kept, dropped, calib, valid
+
+
+def _trajectory_rmspe(pairs, net: Path) -> tuple[float, dict]:
+    """RMSPE of the shipped trajectory fit on ``pairs`` (the guard's reference) and its parameters."""
+    from sumo_ai2.calibration.trajectory import CarFollowingParams, evaluate
+
+    record = repo_root() / "routes" / "calibration" / "calibrated.json"
+    population, _ = load_population(record)
+    return evaluate(pairs, CarFollowingParams(**population.hyper), net).rmspe_spacing, population.hyper
+
+
+def target_checks(evaluation: dict, rmspe_reference: float) -> dict:
+    """Each target of :data:`TARGETS` on an evaluation record: the value and whether it is met."""
+    real, sim, ks = evaluation["real"], evaluation["simulated"], evaluation["ks"]
+
+    def ratio(key):
+        return sim[key] / real[key] if real[key] else None
+
+    ep, tet = ratio("ttc3_episodes_per_veh_h"), ratio("tet3_s_per_veh_h")
+    rm = sim["rmspe_spacing"] / rmspe_reference
+    lo, hi = TARGETS["episodes_ratio"]
+    return {
+        "episodes_ratio": {"value": ep, "met": ep is not None and lo <= ep <= hi},
+        "tet_ratio": {"value": tet, "met": tet is not None and lo <= tet <= hi},
+        "ks_time_gap": {"value": ks["time_gap_s"], "met": ks["time_gap_s"] <= TARGETS["ks_time_gap_max"]},
+        "ks_min_ttc": {"value": ks["min_ttc_s"], "met": ks["min_ttc_s"] <= TARGETS["ks_min_ttc_max"]},
+        "rmspe_vs_trajectory": {"value": rm, "reference": rmspe_reference,
+                                "met": rm <= TARGETS["rmspe_vs_trajectory_max"]},
+        "collisions": {"value": sim["collisions"], "met": sim["collisions"] <= real["collisions"]},
+    }
+
+
+def run_safety(args: argparse.Namespace, data: Path, pairs, net: Path, started: float) -> int:
+    from sumo_ai2.atomic import atomic_write_bytes
+    from sumo_ai2.calibration.cli import SPLIT_FRAMES, provenance
+    from sumo_ai2.calibration.search import completed, search_family
+    from sumo_ai2.calibration.ship import population_element, population_file_text, ship, shipped_text
+    from sumo_ai2.cluster import dask_client
+    from sumo_ai2.sim.collision_check import network_collisions
+
+    families = _families(args.families)
+    split = args.split_frame if args.split_frame is not None else SPLIT_FRAMES["safety"]
+    kept, dropped, calib, valid = _split(args, pairs, data, split)
+    out = args.out or repo_root() / "routes" / "calibration"
+    out.mkdir(parents=True, exist_ok=True)
+    vtypes = repo_root() / "routes" / "vtypes.add.xml"
+    rmspe_calib, trajectory_params = _trajectory_rmspe(calib, net)
+    rmspe_valid, _ = _trajectory_rmspe(valid, net)
+    ref = reference(calib, rmspe_calib)
+    results = {}
+    with dask_client(args.workers, args.scheduler) as client:
+        with tqdm(total=args.trials * len(families), desc="calibrate safety (trials)", unit="trial") as bar:
+            for family in families:
+                bar.set_postfix_str(family)
+                study = search_family(client, family, calib, str(net), ref, trials=args.trials, seeds=args.seeds,
+                                      seed=args.seed, journal=out / "safety.journal", progress=bar.update)
+                best = min(completed(study), key=lambda t: t.value)
+                results[family] = {"trials": len(completed(study)), "best_trial": best.number,
+                                   "objective_calibration_search": best.value,
+                                   "hyperparameters": dict(best.params)}
+        checks = {family: client.submit(network_collisions, args.network_check, shipped_text(
+            vtypes, population_element(family, res["hyperparameters"], args.vtypes, args.seed, RECORD)),
+            args.network_check_s, args.seed, pure=False) for family, res in results.items()}
+        for family, res in tqdm(results.items(), desc="evaluate families (held-out pairs)", unit="family"):
+            population = Population(family, res["hyperparameters"])
+            for name, subset, rm in (("calibration", calib, rmspe_calib), ("validation", valid, rmspe_valid)):
+                res[name] = evaluate_population(population, subset, str(net), args.validation_seeds,
+                                                args.seed + 1, rm)
+                res[f"objective_{name}"] = res[name]["objective"]
+            res["network_check"] = checks[family].result()
+            res["network_check"]["sumocfg"] = _relative(args.network_check)
+    chosen = choose(results)
+    hyper = results[chosen]["hyperparameters"]
+    population = Population(chosen, hyper)
+    everything = evaluate_population(population, kept, str(net), args.validation_seeds, args.seed + 1,
+                                     (rmspe_calib * len(calib) + rmspe_valid * len(valid)) / len(kept))
+    record = {
+        "format": SAFETY_FORMAT,
+        "family": chosen,
+        "car_follow_model": FAMILIES[chosen].car_follow_model,
+        "hyperparameters": hyper,
+        "population": {"vtypes": args.vtypes, "seed": args.seed, "vtype_distribution": "car",
+                       "file": "car_population.add.xml"},
+        "choice": CHOICE.format(seeds=args.validation_seeds),
+        "objective": {"weights": WEIGHTS, "guard_ratio": GUARD_RATIO,
+                      "rmspe_reference": {"calibration": rmspe_calib, "validation": rmspe_valid},
+                      "trajectory_fit": trajectory_params,
+                      "definition": "see sumo_ai2/calibration/safety.py"},
+        "families": results,
+        "evaluation": {"calibration": results[chosen]["calibration"],
+                       "validation": results[chosen]["validation"], "all": everything},
+        "targets": target_checks(results[chosen]["validation"], RMSPE_TODAY),
+        "pairs": {"total": len(pairs), "dropped_overlapping": len(dropped), "calibration": len(calib),
+                  "validation": len(valid), "split_frame": split, "min_duration_s": 30.0,
+                  "follower_class": "car (NGSIM v_Class 2)", "platoons": "not replayed (pairs only)"},
+        "optimiser": {"method": "optuna TPESampler (multivariate)", "optuna": _optuna_version(),
+                      "trials_per_family": args.trials, "seeds_per_trial": args.seeds,
+                      "validation_seeds": args.validation_seeds, "seed": args.seed,
+                      "common_random_numbers": True, "journal": "safety.journal"},
+    }
+    record.update(provenance(data, started))
+    dist = population_element(chosen, hyper, args.vtypes, args.seed, RECORD)
+    note = (f"sumo-ai2 calibrate, target safety, on {data.name}: family {chosen}, {args.vtypes} drivers drawn "
+            f"with seed {args.seed}; record: safety.json")
+    atomic_write_bytes(out / "car_population.add.xml", population_file_text(dist, note))
+    write_json(out / "safety.json", record)
+    if args.ship:
+        ship(repo_root() / "routes" / "vtypes.add.xml", dist)
+    return 0
+
+
+def _optuna_version() -> str:
+    import importlib.metadata
+
+    return importlib.metadata.version("optuna")
+
+
+def run_evaluate(args: argparse.Namespace, data: Path, pairs, net: Path, started: float) -> int:
+    from sumo_ai2.data.pairs import drop_overlapping, split_pairs
+
+    if args.out is None:
+        raise UserError("--evaluate needs --out FILE.json")
+    population, record = load_population(args.evaluate)
+    kept, _ = drop_overlapping(pairs)
+    split = record.get("pairs", {}).get("split_frame")
+    if args.split != "all":
+        if split is None:
+            raise UserError(f"{args.evaluate}: no pairs.split_frame in the record; use --split all")
+        kept = split_pairs(kept, int(split))[0 if args.split == "calibration" else 1]
+        if not kept:
+            raise UserError(f"{data}: no {args.split} pair by the record's split frame {split}")
+    doc = evaluate_population(population, kept, str(net), args.validation_seeds, args.seed + 1)
+    doc["calibration"] = {"file": str(args.evaluate), "format": record["format"], "family": population.family}
+    write_json(args.out, doc)
+    return 0
