@@ -1,13 +1,14 @@
 """Conflict rates of run folders, as README's conflict-rate table gives them, with exact 95 % intervals.
 
-    python benchmarks/conflict_rates.py RUN [RUN ...] [--congested-mps 15]
+    python benchmarks/conflict_rates.py RUN [RUN ...] [--congested-share 0.5]
 
 Prints one JSON object: for each run folder (of ``sumo-ai2 run`` or ``sumo-ai2 analyze``), its vehicles and
 vehicle-hours, and for the HF-TTC set and the classic set (SUMO's device rule) the conflicts per vehicle-hour
 in total, by type and with severity <= 1 s (HF-TTC for the HF-TTC set, lane TTC for the classic set), each
 with its exact Poisson (Garwood) interval. A run with its fcd-output (``sumo-ai2 run --fcd``) also gets the
-**congested part**: the lanes whose mean speed over the fcd frames is under ``--congested-mps``, their
-vehicle-hours and classic rear-end conflicts per vehicle-hour there.
+**congested part**: the lanes whose mean speed over the fcd frames is under ``--congested-share`` (default
+0.5) of their speed limit (a breakdown, not a slow road), their vehicle-hours and classic rear-end conflicts
+per vehicle-hour there.
 """
 
 from __future__ import annotations
@@ -48,7 +49,15 @@ def lane_speeds(fcd: Path) -> dict[str, float]:
     return {lane: total[lane] / n[lane] for lane in total}
 
 
-def rates(run: Path, congested_mps: float) -> dict:
+def lane_limits(run: Path) -> dict[str, float]:
+    """Speed limit per lane [m/s] of the run's network (its .sumocfg's net-file)."""
+    summary = json.loads((run / "summary.json").read_text())
+    cfg = Path((summary.get("extra") or {})["sumocfg"])
+    net = cfg.parent / etree.parse(str(cfg)).getroot().find("input/net-file").get("value")
+    return {lane.get("id"): float(lane.get("speed")) for lane in etree.parse(str(net)).getroot().iter("lane")}
+
+
+def rates(run: Path, congested_share: float) -> dict:
     summary = json.loads((run / "summary.json").read_text())
     network = pd.read_parquet(run / "network.parquet")
     conflicts = pd.read_parquet(run / "conflicts.parquet")
@@ -64,12 +73,12 @@ def rates(run: Path, congested_mps: float) -> dict:
                      **{t: _rate((mask & (conflicts["ConflictType"] == t)).sum(), hours) for t in TYPES}}
     fcd = run / "fcd.xml.gz"
     if fcd.is_file():
-        speeds = lane_speeds(fcd)
-        slow = {lane for lane, v in speeds.items() if v < congested_mps}
+        speeds, limits = lane_speeds(fcd), lane_limits(run)
+        slow = {lane for lane, v in speeds.items() if v < congested_share * limits.get(lane, float("inf"))}
         part = network[network["lane"].isin(slow)]
         part_hours = float(part["vehicle_seconds"].sum()) / 3600.0
         classic, rear = sets["classic"][0], conflicts["ConflictType"] == "rear-end"
-        out["congested"] = {"below_mps": congested_mps, "lanes": sorted(slow), "vehicle_hours": part_hours,
+        out["congested"] = {"below_share_of_limit": congested_share, "lanes": sorted(slow), "vehicle_hours": part_hours,
                             "classic_rear_end": _rate((classic & rear & conflicts["lane"].isin(slow)).sum(),
                                                       part_hours)}
     return out
@@ -78,9 +87,9 @@ def rates(run: Path, congested_mps: float) -> dict:
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("runs", nargs="+", type=Path)
-    ap.add_argument("--congested-mps", type=float, default=15.0)
+    ap.add_argument("--congested-share", type=float, default=0.5)
     args = ap.parse_args()
-    json.dump(jsonable([rates(r, args.congested_mps) for r in args.runs]), sys.stdout, indent=2)
+    json.dump(jsonable([rates(r, args.congested_share) for r in args.runs]), sys.stdout, indent=2)
     print()
     return 0
 

@@ -170,7 +170,10 @@ class _Open:
             self.last_s, self.last = o.time_s, o
         if o.time_s < self.begin_s:
             self.begin_s, self.first = o.time_s, o
-        if o.score > self.worst.score:
+        # an exact tie of the two vehicles' views of one step makes the smaller id the ego, so that the order of
+        # the vehicles in a frame (SUMO's live list, a file's rows) does not choose it
+        w = self.worst
+        if o.score > w.score or (o.score == w.score and o.time_s == w.time_s and o.host < w.host):
             self.worst = o
         if o.ttc_s < thr.ttc_s and (self.min_ttc is None or o.ttc_s < self.min_ttc[0]):
             self.min_ttc = (o.ttc_s, o)
