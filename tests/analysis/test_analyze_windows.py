@@ -40,7 +40,11 @@ def test_four_windows_on_two_workers_give_the_same_conflicts(offline, windowed):
     for col in whole.columns:
         a, b = whole[col], parts[col]
         if pd.api.types.is_numeric_dtype(a):
-            np.testing.assert_allclose(b.to_numpy(float), a.to_numpy(float), rtol=1e-12, atol=1e-12, err_msg=col)
+            # P(conflict) and HF-TTC past a window's end come from scenes of only its open events' hosts: the
+            # same model on a smaller batch, equal to float32 rounding (measured: 4 of 39 conflicts within
+            # 1.7e-7 relative); every other measure exactly
+            tol = 1e-6 if col == "max_p_conflict" or col.startswith("min_hfttc_s_") else 1e-12
+            np.testing.assert_allclose(b.to_numpy(float), a.to_numpy(float), rtol=tol, atol=1e-12, err_msg=col)
         else:
             assert (a.astype(str) == b.astype(str)).all(), col
     summary = json.loads((windowed / "summary.json").read_text())

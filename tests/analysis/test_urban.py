@@ -28,6 +28,9 @@ def test_the_defaults_for_a_users_configuration_are_chosen_and_said(urban):
     assert domain["inside"] is False and domain["predictor"] == "physics"
     assert {"bus", "motorcycle", "passenger"} <= set(domain["vehicle_classes"])
     assert any("signalised" in r for r in domain["reasons"])
+    drivers = summary["extra"]["drivers"]  # the grid's own types were never calibrated: said plainly
+    assert drivers["verdict"] == "not calibrated" and drivers["calibrated_vehicles"] == 0 < drivers["vehicles"]
+    assert "conflict counts are relative" in (urban / "report.html").read_text()
 
 
 def test_conflict_records_cannot_contradict_themselves(urban):

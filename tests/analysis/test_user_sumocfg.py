@@ -75,9 +75,8 @@ def test_run_of_a_user_configuration(tmp_path):
     assert adapted["seed_source"] == "configuration" and adapted["outputs_redirected"] == ["tripinfo-output"]
     assert adapted["step_length_s_configured"] == 0.2  # replaced by 0.1 s, and said so
     assert adapted["gui_settings_dropped"] is True
-    drivers = summary["extra"]["drivers"]  # the user's own types were never calibrated: said plainly
-    assert drivers["verdict"] == "not calibrated" and drivers["calibrated_vehicles"] == 0 < drivers["vehicles"]
-    assert "conflict counts are relative" in (out / "report.html").read_text()
+    drivers = summary["extra"]["drivers"]  # this configuration takes the shipped vTypes: the calibrated cars
+    assert drivers["verdict"] == "partly calibrated" and 0 < drivers["calibrated_vehicles"] < drivers["vehicles"]
     chosen = summary["extra"]["warmup"]["chosen_s"]
     counts = vehicle_counts(cfg, 5, WARMUP_MAX_S)
     expected = next(t for t in sorted(counts) if t >= WARMUP_MAX_S or (
