@@ -195,7 +195,9 @@ class OutputChoice:
     """What the run writes beyond its fixed outputs.
 
     Attributes:
-        time_bin_s: time bin of network.parquet [s] (default 300).
+        time_bin_s: time bin of network.parquet [s]; 0 (the default) chooses it from the analysed window: the
+            largest of 1, 2, 5, 10, 15, 20, 30, 60, 120, 300 s giving at least 6 bins (10 s on a 60 s window), so
+            the report's "Over time" shows the window (:func:`sumo_ai2.run.outputs.time_bin_s`).
         severity_s: TTC severity bins of network.parquet, SSAM's [s] (default 0.5, 1.0, 1.5).
         critical_pairs: number of most critical pairs plotted in report.html (default 5).
         write_distributions: which pairs' per-mode rows go to hfttc.parquet: "breach" (any mode breaches
@@ -206,7 +208,7 @@ class OutputChoice:
             trajectory file with z (:mod:`sumo_ai2.report.trj`; default false; ``sumo-ai2 run --trj``).
     """
 
-    time_bin_s: float = _f(300.0, 1.0, 86400.0, "network.parquet time bin [s]")
+    time_bin_s: float = _f(0.0, 0.0, 86400.0, "network.parquet time bin [s] (0: chosen from the window)")
     severity_s: tuple[float, ...] = _f((0.5, 1.0, 1.5), doc="TTC severity bins [s]")
     critical_pairs: int = _f(5, 0, 50, "pairs plotted in report.html")
     write_distributions: Distributions = _f(Distributions.BREACH, doc='"breach" or "all"')

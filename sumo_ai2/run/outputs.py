@@ -29,9 +29,24 @@ from sumo_ai2.report.tables import write_conflicts, write_parquet
 from sumo_ai2.sim.lanes import lane_shapes
 
 
-def network_stats(cfg, keep_open: bool = False) -> NetworkStats:
-    """The run's network.parquet accumulator (``keep_open``: for a time window, to be merged)."""
-    return NetworkStats(NetworkStatsConfig(bin_s=cfg.outputs.time_bin_s, ttc_star_s=cfg.rule.ttc_threshold_s,
+NICE_BINS_S = (1.0, 2.0, 5.0, 10.0, 15.0, 20.0, 30.0, 60.0, 120.0, 300.0)
+"""Time bins an automatic ``time_bin_s`` picks from [s]."""
+MIN_BINS = 6
+"""An automatic ``time_bin_s`` gives the analysed window at least this many bins."""
+
+
+def time_bin_s(cfg, duration_s: float) -> float:
+    """The network.parquet bin [s]: ``time_bin_s`` as set, or (0, automatic) the largest of :data:`NICE_BINS_S`
+    that cuts the analysed window (``duration_s``) into at least :data:`MIN_BINS` bins (1 s for a short one)."""
+    if cfg.outputs.time_bin_s > 0:
+        return cfg.outputs.time_bin_s
+    return max([b for b in NICE_BINS_S if b * MIN_BINS <= duration_s] or [NICE_BINS_S[0]])
+
+
+def network_stats(cfg, duration_s: float, keep_open: bool = False) -> NetworkStats:
+    """The run's network.parquet accumulator (``keep_open``: for a time window, to be merged); ``duration_s``: the
+    whole analysed span (also for each time window, so that every window bins alike)."""
+    return NetworkStats(NetworkStatsConfig(bin_s=time_bin_s(cfg, duration_s), ttc_star_s=cfg.rule.ttc_threshold_s,
                                            severity_ttc_s=tuple(cfg.outputs.severity_s)), keep_open=keep_open)
 
 
@@ -45,7 +60,7 @@ class RunOutputs:
         self.cfg = cfg
         self.ssm = SsmXmlWriter(self.dir / ("ssm.xml.gz" if cfg.outputs.gzip_ssm else "ssm.xml"))
         self.hfttc = HfttcParquetWriter(self.dir / "hfttc.parquet")
-        self.network = network_stats(cfg)
+        self.network = network_stats(cfg, scenario.duration_s)
         self.trj: TrjWriter | None = None
         self.events: list = []
         self.extra: dict = {}

@@ -89,7 +89,7 @@ class WindowOutputs(RunOutputs):
 
     def __init__(self, out_dir: Path, scenario, cfg):
         super().__init__(out_dir, scenario, cfg)
-        self.network = network_stats(cfg, keep_open=True)
+        self.network = network_stats(cfg, scenario.duration_s, keep_open=True)
 
     def set_network(self, net_file: Path) -> None:
         """Nothing to read: the merge draws the lanes."""
@@ -169,7 +169,7 @@ def merge_windows(parts: list[dict], scenario: Scenario, rec: Recording, out_dir
     if rec.net_file is not None:
         outputs.set_network(rec.net_file)
     outputs.extra.update(parts[0]["extra"])
-    outputs.network = network_stats(cfg, keep_open=True)
+    outputs.network = network_stats(cfg, scenario.duration_s, keep_open=True)
     events, copies = own_events([part["events"] for part in parts])
     critical: dict = {}
     classes: set[str] = set()

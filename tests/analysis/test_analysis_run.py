@@ -166,3 +166,12 @@ def test_the_drivers_say_where_they_come_from(incident_run):
     assert "How real the simulated traffic is" in page and "Drivers: partly calibrated" in page
     record = json.loads((repo_root() / "routes" / "calibration" / "safety.json").read_text())
     assert f"KS distances: time gap {record['evaluation']['validation']['ks']['time_gap_s']:.2f}" in page
+
+
+def test_over_time_bins_are_chosen_from_the_analysed_window(incident_run):
+    """25 s analysed after 240 s: time_bin_s 0 (automatic) picks the largest of 1, 2, 5, ... s that gives at least
+    6 bins, 2 s here, so network.parquet (the report's "Over time") has 13 bins on the window, none before it."""
+    net = pd.read_parquet(incident_run / "network.parquet")
+    begins = np.sort(net["t_begin_s"].unique())
+    assert ((net["t_end_s"] - net["t_begin_s"]) == 2.0).all()
+    assert len(begins) >= 6 and begins[0] >= 240.0 - 2.0 and begins[-1] < 240.0 + 25.0
