@@ -50,7 +50,7 @@ def _families(spec: str) -> list[str]:
     return names
 
 
-def _split(args, pairs, data: Path, split: int):
+def _split(pairs, data: Path, split: int):
     from sumo_ai2.data.pairs import drop_overlapping, split_pairs
 
     kept, dropped = drop_overlapping(pairs)
@@ -61,13 +61,14 @@ def _split(args, pairs, data: Path, split: int):
     return kept, dropped, calib, valid
 
 
-def _trajectory_rmspe(pairs, net: Path) -> tuple[float, dict]:
-    """RMSPE of the shipped trajectory fit on ``pairs`` (the guard's reference) and its parameters."""
+def _trajectory_rmspe(subsets, net: Path) -> tuple[list[float], dict]:
+    """RMSPE of the shipped trajectory fit on each of ``subsets`` (the guard's references) and its parameters."""
     from sumo_ai2.calibration.trajectory import CarFollowingParams, evaluate
 
     record = repo_root() / "routes" / "calibration" / "calibrated.json"
     population, _ = load_population(record)
-    return evaluate(pairs, CarFollowingParams(**population.hyper), net).rmspe_spacing, population.hyper
+    params = CarFollowingParams(**population.hyper)
+    return [evaluate(pairs, params, net).rmspe_spacing for pairs in subsets], population.hyper
 
 
 def target_checks(evaluation: dict, rmspe_reference: float) -> dict:
@@ -101,12 +102,11 @@ def run_safety(args: argparse.Namespace, data: Path, pairs, net: Path, started: 
 
     families = _families(args.families)
     split = args.split_frame if args.split_frame is not None else SPLIT_FRAMES["safety"]
-    kept, dropped, calib, valid = _split(args, pairs, data, split)
+    kept, dropped, calib, valid = _split(pairs, data, split)
     out = args.out or repo_root() / "routes" / "calibration"
     out.mkdir(parents=True, exist_ok=True)
     vtypes = repo_root() / "routes" / "vtypes.add.xml"
-    rmspe_calib, trajectory_params = _trajectory_rmspe(calib, net)
-    rmspe_valid, _ = _trajectory_rmspe(valid, net)
+    (rmspe_calib, rmspe_valid), trajectory_params = _trajectory_rmspe((calib, valid), net)
     ref = reference(calib, rmspe_calib)
     results = {}
     with dask_client(args.workers, args.scheduler) as client:

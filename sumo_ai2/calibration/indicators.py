@@ -111,17 +111,21 @@ def _quantiles(x: np.ndarray, qs: Sequence[float]) -> dict[str, float | None]:
     return {f"q{round(q * 100)}": (quantile(x, q) if x.size else None) for q in qs}
 
 
+def _per_trace(tr: Trace) -> tuple[np.ndarray, np.ndarray]:
+    """(TTC per frame, defined time gaps) of one trace."""
+    g = time_gap_s(tr.gap_m, tr.v_follower_mps)
+    return ttc_s(tr.gap_m, tr.v_follower_mps, tr.v_leader_mps), g[~np.isnan(g)]
+
+
+def _pooled(per_trace: Sequence[tuple[np.ndarray, np.ndarray]]) -> Samples:
+    cat = (lambda xs: np.concatenate(xs) if xs else np.zeros(0))
+    return Samples(cat([g for _, g in per_trace]), cat([t[np.isfinite(t)] for t, _ in per_trace]),
+                   np.asarray([float(t.min()) if t.size else float("inf") for t, _ in per_trace], dtype=np.float64))
+
+
 def samples(traces: Sequence[Trace]) -> Samples:
     """Pool the frames of ``traces`` into :class:`Samples`."""
-    tg, ttc, mins = [], [], []
-    for tr in traces:
-        t = ttc_s(tr.gap_m, tr.v_follower_mps, tr.v_leader_mps)
-        g = time_gap_s(tr.gap_m, tr.v_follower_mps)
-        tg.append(g[~np.isnan(g)])
-        ttc.append(t[np.isfinite(t)])
-        mins.append(float(t.min()) if t.size else float("inf"))
-    cat = (lambda xs: np.concatenate(xs) if xs else np.zeros(0))
-    return Samples(cat(tg), cat(ttc), np.asarray(mins, dtype=np.float64))
+    return _pooled([_per_trace(tr) for tr in traces])
 
 
 def indicators(traces: Sequence[Trace]) -> dict:
@@ -131,14 +135,14 @@ def indicators(traces: Sequence[Trace]) -> dict:
     """
     frames = sum(tr.gap_m.size for tr in traces)
     veh_h = frames * DT_S / 3600.0
+    per_trace = [_per_trace(tr) for tr in traces]
     episodes = exposed = drac_frames = 0
-    for tr in traces:
-        t = ttc_s(tr.gap_m, tr.v_follower_mps, tr.v_leader_mps)
+    for tr, (t, _) in zip(traces, per_trace):
         low = t <= TTC_LEVEL_S
         episodes += count_episodes(low)
         exposed += int(np.count_nonzero(low))
         drac_frames += int(np.count_nonzero(drac_mps2(tr.gap_m, tr.v_follower_mps, tr.v_leader_mps) > DRAC_LEVEL_MPS2))
-    s = samples(traces)
+    s = _pooled(per_trace)
     rate = (lambda n: n / veh_h if veh_h > 0 else None)
     out = {
         "ttc3_episodes_per_veh_h": rate(episodes),
