@@ -23,6 +23,7 @@ from pathlib import Path
 import scipy
 from tqdm import tqdm
 
+from sumo_ai2.calibration.safety import GUARD_RATIO
 from sumo_ai2.data.resources import SHIPPED_NGSIM, ngsim_dev_path
 from sumo_ai2.errors import UserError
 from sumo_ai2.jsonio import write_json
@@ -77,6 +78,13 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="also write the population into routes/vtypes.add.xml (the shipped car)")
     safety.add_argument("--split", choices=("all", "calibration", "validation"), default="all",
                         help="--evaluate: the pairs evaluated, by the record's split frame (default: all)")
+    safety.add_argument("--guard-ratio", type=float, default=GUARD_RATIO, metavar="R",
+                        help="spacing RMSPE relative to the trajectory fit's from which the objective's guard "
+                             "costs; higher lets the drivers differ more, for a wider spread of time gaps "
+                             "(default: %(default)s; see the record's families.*.trade_off)")
+    safety.add_argument("--platoon-followers", type=int, default=2, metavar="K",
+                        help="also replay platoons of a recorded leader and K simulated followers, where the data "
+                             "chains pairs (evaluated, not fitted; 0: none; default: %(default)s)")
     safety.add_argument("--workers", type=int, default=2, help="local Dask workers (default: 2)")
     safety.add_argument("--scheduler", default=None, help="address of a running Dask scheduler instead")
 
@@ -86,6 +94,10 @@ def _check(args: argparse.Namespace) -> None:
         value = getattr(args, name)
         if value is not None and value < 1:
             raise UserError(f"--{name.replace('_', '-')} must be >= 1, got {value}")
+    if not args.guard_ratio >= 1.0:
+        raise UserError(f"--guard-ratio must be >= 1 (the trajectory fit's own error), got {args.guard_ratio}")
+    if args.platoon_followers < 0:
+        raise UserError(f"--platoon-followers must be >= 0, got {args.platoon_followers}")
 
 
 def data_path(spec: str) -> Path:

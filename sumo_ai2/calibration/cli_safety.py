@@ -9,7 +9,8 @@ from tqdm import tqdm
 
 from sumo_ai2.calibration.evaluation import SAFETY_FORMAT, Population, evaluate_population, load_population
 from sumo_ai2.calibration.population import FAMILIES
-from sumo_ai2.calibration.safety import GUARD_RATIO, WEIGHTS, reference
+from sumo_ai2.calibration.safety import WEIGHTS, reference
+from sumo_ai2.calibration.trade_off import front
 from sumo_ai2.errors import UserError
 from sumo_ai2.jsonio import write_json
 from sumo_ai2.paths import repo_root
@@ -71,6 +72,23 @@ def _trajectory_rmspe(subsets, net: Path) -> tuple[list[float], dict]:
     return [evaluate(pairs, params, net).rmspe_spacing for pairs in subsets], population.hyper
 
 
+def platoon_evaluations(population: Population, pairs, split: int | None, args: argparse.Namespace, net: Path,
+                        subsets: tuple[str, ...]) -> dict:
+    """:func:`~sumo_ai2.calibration.platoon_eval.evaluate_platoons` of each named subset (``all``,
+    ``calibration``, ``validation``: platoons split by their first frame, as pairs are) of ``pairs``'s chains."""
+    from sumo_ai2.calibration.platoon_eval import evaluate_platoons
+    from sumo_ai2.data.platoons import extract_platoons
+
+    k = args.platoon_followers
+    platoons = extract_platoons(pairs, k)
+    chosen = {"all": platoons}
+    if split is not None:
+        chosen.update(calibration=[p for p in platoons if p.first_frame < split],
+                      validation=[p for p in platoons if p.first_frame >= split])
+    return {name: evaluate_platoons(population, chosen[name], k, str(net), args.validation_seeds, args.seed + 1)
+            for name in subsets}
+
+
 def target_checks(evaluation: dict, rmspe_reference: float) -> dict:
     """Each target of :data:`TARGETS` on an evaluation record: the value and whether it is met."""
     real, sim, ks = evaluation["real"], evaluation["simulated"], evaluation["ks"]
@@ -107,7 +125,7 @@ def run_safety(args: argparse.Namespace, data: Path, pairs, net: Path, started: 
     out.mkdir(parents=True, exist_ok=True)
     vtypes = repo_root() / "routes" / "vtypes.add.xml"
     (rmspe_calib, rmspe_valid), trajectory_params = _trajectory_rmspe((calib, valid), net)
-    ref = reference(calib, rmspe_calib)
+    ref = reference(calib, rmspe_calib, args.guard_ratio)
     results = {}
     with dask_client(args.workers, args.scheduler) as client:
         with tqdm(total=args.trials * len(families), desc="calibrate safety (trials)", unit="trial") as bar:
@@ -118,7 +136,9 @@ def run_safety(args: argparse.Namespace, data: Path, pairs, net: Path, started: 
                 best = min(completed(study), key=lambda t: t.value)
                 results[family] = {"trials": len(completed(study)), "best_trial": best.number,
                                    "objective_calibration_search": best.value,
-                                   "hyperparameters": dict(best.params)}
+                                   "hyperparameters": dict(best.params),
+                                   "trade_off": front(completed(study), ref.indicators["ttc3_episodes_per_veh_h"],
+                                                      rmspe_calib)}
         checks = {family: client.submit(network_collisions, args.network_check, shipped_text(
             vtypes, population_element(family, res["hyperparameters"], args.vtypes, args.seed, RECORD)),
             args.network_check_s, args.seed, pure=False) for family, res in results.items()}
@@ -126,7 +146,7 @@ def run_safety(args: argparse.Namespace, data: Path, pairs, net: Path, started: 
             population = Population(family, res["hyperparameters"])
             for name, subset, rm in (("calibration", calib, rmspe_calib), ("validation", valid, rmspe_valid)):
                 res[name] = evaluate_population(population, subset, str(net), args.validation_seeds,
-                                                args.seed + 1, rm)
+                                                args.seed + 1, rm, args.guard_ratio)
                 res[f"objective_{name}"] = res[name]["objective"]
             res["network_check"] = checks[family].result()
             res["network_check"]["sumocfg"] = _relative(args.network_check)
@@ -134,7 +154,8 @@ def run_safety(args: argparse.Namespace, data: Path, pairs, net: Path, started: 
     hyper = results[chosen]["hyperparameters"]
     population = Population(chosen, hyper)
     everything = evaluate_population(population, kept, str(net), args.validation_seeds, args.seed + 1,
-                                     (rmspe_calib * len(calib) + rmspe_valid * len(valid)) / len(kept))
+                                     (rmspe_calib * len(calib) + rmspe_valid * len(valid)) / len(kept),
+                                     args.guard_ratio)
     record = {
         "format": SAFETY_FORMAT,
         "family": chosen,
@@ -143,17 +164,23 @@ def run_safety(args: argparse.Namespace, data: Path, pairs, net: Path, started: 
         "population": {"vtypes": args.vtypes, "seed": args.seed, "vtype_distribution": "car",
                        "file": "car_population.add.xml"},
         "choice": CHOICE.format(seeds=args.validation_seeds),
-        "objective": {"weights": WEIGHTS, "guard_ratio": GUARD_RATIO,
+        "objective": {"weights": WEIGHTS, "guard_ratio": args.guard_ratio,
                       "rmspe_reference": {"calibration": rmspe_calib, "validation": rmspe_valid},
                       "trajectory_fit": trajectory_params,
                       "definition": "see sumo_ai2/calibration/safety.py"},
         "families": results,
         "evaluation": {"calibration": results[chosen]["calibration"],
-                       "validation": results[chosen]["validation"], "all": everything},
+                       "validation": results[chosen]["validation"], "all": everything,
+                       **({"platoons": platoon_evaluations(population, kept, split, args, net,
+                                                           ("validation", "all"))}
+                          if args.platoon_followers else {})},
         "targets": target_checks(results[chosen]["validation"], RMSPE_TODAY),
         "pairs": {"total": len(pairs), "dropped_overlapping": len(dropped), "calibration": len(calib),
                   "validation": len(valid), "split_frame": split, "min_duration_s": 30.0,
-                  "follower_class": "car (NGSIM v_Class 2)", "platoons": "not replayed (pairs only)"},
+                  "follower_class": "car (NGSIM v_Class 2)",
+                  "platoons": (f"chains of a recorded leader and {args.platoon_followers} simulated followers, "
+                               "evaluated, not fitted (evaluation.platoons)" if args.platoon_followers
+                               else "not replayed (pairs only)")},
         "optimiser": {"method": "optuna TPESampler (multivariate)", "optuna": _optuna_version(),
                       "trials_per_family": args.trials, "seeds_per_trial": args.seeds,
                       "validation_seeds": args.validation_seeds, "seed": args.seed,
@@ -191,6 +218,10 @@ def run_evaluate(args: argparse.Namespace, data: Path, pairs, net: Path, started
         if not kept:
             raise UserError(f"{data}: no {args.split} pair by the record's split frame {split}")
     doc = evaluate_population(population, kept, str(net), args.validation_seeds, args.seed + 1)
+    if args.platoon_followers:
+        chains = drop_overlapping(pairs)[0]
+        doc["platoons"] = platoon_evaluations(population, chains, None if split is None else int(split), args,
+                                              net, (args.split,))[args.split]
     doc["calibration"] = {"file": str(args.evaluate), "format": record["format"], "family": population.family}
     write_json(args.out, doc)
     return 0

@@ -22,14 +22,14 @@ from pathlib import Path
 import numpy as np
 
 from sumo_ai2.calibration.indicators import Samples, indicators, ks_distances, quantile, samples
-from sumo_ai2.calibration.population import FAMILIES
-from sumo_ai2.calibration.safety import objective, objective_terms, reference, replay_population
+from sumo_ai2.calibration.population import FAMILIES, draw_drivers
+from sumo_ai2.calibration.safety import GUARD_RATIO, objective, objective_terms, reference, replay_population
 from sumo_ai2.calibration.traces import simulated_traces
 from sumo_ai2.calibration.trajectory import CarFollowingParams
 from sumo_ai2.clock import DT_S
 from sumo_ai2.data.pairs import Pair
 from sumo_ai2.errors import UserError
-from sumo_ai2.sim.replay import simulate
+from sumo_ai2.sim.replay import Driver, simulate
 
 TRAJECTORY_FORMAT = "sumo_ai2/calibration/1"
 """``format`` of a trajectory calibration record (``calibrated.json``)."""
@@ -50,6 +50,17 @@ class Population:
 
     family: str
     hyper: dict
+
+    @property
+    def replicates(self) -> bool:
+        """Whether replays differ by replicate (a drawn population); the trajectory fit is one driver."""
+        return self.family != "trajectory"
+
+    def drivers(self, n: int, rng: np.random.Generator) -> list[Driver]:
+        """``n`` drivers of the population (the trajectory fit's one driver ``n`` times)."""
+        if not self.replicates:
+            return [CarFollowingParams(**self.hyper).driver()] * n
+        return draw_drivers(FAMILIES[self.family], self.hyper, n, rng)
 
     def replay(self, pairs: Sequence[Pair], net: str, seeds: int, seed: int) -> tuple[dict, Samples]:
         """Pooled simulated indicators and samples of ``pairs`` (one replicate for the deterministic fit)."""
@@ -93,13 +104,13 @@ def _cdf(values: np.ndarray) -> list[float] | None:
 
 
 def evaluate_population(population: Population, pairs: Sequence[Pair], net: str, seeds: int, seed: int,
-                        rmspe_reference: float | None = None) -> dict:
+                        rmspe_reference: float | None = None, guard_ratio: float = GUARD_RATIO) -> dict:
     """The evaluation record (module docstring) of ``population`` on ``pairs``.
 
     With ``rmspe_reference`` (the trajectory fit's spacing RMSPE on the same pairs) the record also holds the
     safety objective of the replay (``objective``, ``terms``: :func:`~sumo_ai2.calibration.safety.objective`).
     """
-    ref = reference(pairs, rmspe_reference or 1.0)
+    ref = reference(pairs, rmspe_reference or 1.0, guard_ratio)
     sim, sim_samples = population.replay(pairs, net, seeds, seed)
     doc = {
         "pairs": len(pairs),

@@ -50,7 +50,9 @@ WEIGHTS: dict[str, float] = {
 }
 """Weights of the objective's terms (see the module docstring)."""
 GUARD_RATIO = 1.2
-"""Spacing RMSPE relative to the trajectory fit's from which the guard term costs."""
+"""Spacing RMSPE relative to the trajectory fit's from which the guard term costs (``--guard-ratio``). The
+search's trials show what it trades (:mod:`~sumo_ai2.calibration.trade_off`): on the dev data the KS distance of
+time gaps falls to 0.07 only at 1.54x the trajectory fit's RMSPE (idm+driverstate), and is 0.24-0.27 at 1.2x."""
 
 
 @dataclass(frozen=True)
@@ -61,19 +63,21 @@ class Reference:
         indicators: the real followers' indicator record.
         samples: their pooled samples (for the KS distances).
         rmspe_reference: spacing RMSPE of the trajectory fit on these pairs [-].
+        guard_ratio: RMSPE relative to ``rmspe_reference`` from which the guard term costs [-].
     """
 
     indicators: dict
     samples: Samples
     rmspe_reference: float
+    guard_ratio: float = GUARD_RATIO
 
 
-def reference(pairs: Sequence[Pair], rmspe_reference: float) -> Reference:
+def reference(pairs: Sequence[Pair], rmspe_reference: float, guard_ratio: float = GUARD_RATIO) -> Reference:
     """The real side of ``pairs``; recorded collisions are 0 by definition (NGSIM records none)."""
     traces = [recorded_trace(p) for p in pairs]
     ind = indicators(traces)
     ind["collisions"] = 0
-    return Reference(ind, samples(traces), rmspe_reference)
+    return Reference(ind, samples(traces), rmspe_reference, guard_ratio)
 
 
 def replay_population(family: str, hyper: Mapping[str, float], pairs: Sequence[Pair], net: str, seeds: int,
@@ -106,7 +110,7 @@ def objective_terms(ref: Reference, sim: dict, sim_samples: Samples, seeds: int)
         "episodes": _log_ratio(sim["ttc3_episodes_per_veh_h"], ref.indicators["ttc3_episodes_per_veh_h"]),
         "tet": _log_ratio(sim["tet3_s_per_veh_h"], ref.indicators["tet3_s_per_veh_h"]),
         "drac": _log_ratio(sim["drac_gt_3_frames_per_veh_h"], ref.indicators["drac_gt_3_frames_per_veh_h"], 10.0),
-        "spacing_guard": max(0.0, sim["rmspe_spacing"] / ref.rmspe_reference - GUARD_RATIO),
+        "spacing_guard": max(0.0, sim["rmspe_spacing"] / ref.rmspe_reference - ref.guard_ratio),
         "collisions": sim["collisions"] / seeds,
     }
 

@@ -1,11 +1,13 @@
-"""Stimulus-matched replay of car-following pairs in SUMO (libsumo) on a calibration test track.
+"""Stimulus-matched replay of car-following pairs and platoons in SUMO (libsumo) on a calibration test track.
 
 One pair (:class:`~sumo_ai2.data.pairs.Pair`) is replayed on a straight, flat, single-lane track
 (``networks/calibration``: several identical unconnected tracks, so that many pairs run in one libsumo
 simulation): the leader is driven by its record (speed mode 0, ``setSpeed((x[k] - x[k-1]) / dt)``, which SUMO's
 Euler update turns back into exactly the recorded position), the follower is inserted at its recorded position
 and speed in the first frame and then driven by SUMO with the job's :class:`Driver` (any car-following model,
-its attributes and ``<param>`` children, e.g. the driver-state device).
+its attributes and ``<param>`` children, e.g. the driver-state device). A platoon
+(:class:`~sumo_ai2.data.platoons.Platoon`) is replayed the same way with all its followers inserted at their
+recorded positions and speeds and then simulated, each behind the simulated car ahead of it.
 
 The leader gets the follower's attributes (with its own length, and no device): a driver of a type drives among
 drivers of its type, so a Krauss follower's assumed leader deceleration (``apparentDecel``) is its own.
@@ -28,6 +30,7 @@ from lxml import etree
 from sumo_ai2.atomic import atomic_path
 from sumo_ai2.clock import DT_S
 from sumo_ai2.data.pairs import Pair
+from sumo_ai2.data.platoons import Platoon
 from sumo_ai2.errors import UserError
 from sumo_ai2.sim._libsumo import libsumo, sumo_binary
 
@@ -146,34 +149,61 @@ def track_network(directory: str | os.PathLike, n_tracks: int = N_TRACKS) -> Pat
 # ----------------------------------------------------------------------------------------------- simulation
 
 
-def _offset_m(pair: Pair) -> float:
-    """Track position minus record position of the follower's front (its rear starts at the margin)."""
-    return pair.follower_length_m + START_MARGIN_M - pair.follower_front_m[0]
+@dataclass(frozen=True)
+class PlatoonReplay:
+    """One simulated platoon; column k of the arrays matches frame k of the record.
+
+    Attributes:
+        front_m: front positions, shape ``(k + 1, T)`` [m] (record frame, track offset removed); row 0 the
+            replayed leader, row i simulated follower i.
+        speed_mps: speeds as SUMO reports them, shape ``(k + 1, T)`` [m/s].
+        collided: SUMO reported a collision of follower i in some step, shape ``(k,)`` bool.
+    """
+
+    front_m: np.ndarray
+    speed_mps: np.ndarray
+    collided: np.ndarray
+
+    def link(self, i: int) -> Replay:
+        """Follower ``i`` (1-based) behind the vehicle ahead of it (replayed leader or simulated follower)."""
+        return Replay(self.front_m[i - 1], self.front_m[i], self.speed_mps[i], bool(self.collided[i - 1]))
 
 
-def _batch_routes(jobs: Sequence[tuple[Pair, Driver]]) -> etree._Element:
+def _vehicle_id(j: int, i: int) -> str:
+    """SUMO id of vehicle ``i`` (0 the leader) of job ``j``; a pair's follower is ``F<j>`` as ever."""
+    return f"L{j}" if i == 0 else f"F{j}" if i == 1 else f"F{j}_{i}"
+
+
+def _offset_m(platoon: Platoon) -> float:
+    """Track position minus record position (the last follower's rear starts at the margin)."""
+    return float(platoon.length_m[-1] + START_MARGIN_M - platoon.front_m[-1, 0])
+
+
+def _batch_routes(jobs: Sequence[tuple[Platoon, Sequence[Driver]]]) -> etree._Element:
     root = etree.Element("routes")
-    for j, (pair, driver) in enumerate(jobs):
-        root.append(driver.vtype(f"L{j}", pair.leader_length_m, devices=False))
-        root.append(driver.vtype(f"F{j}", pair.follower_length_m))
+    for j, (platoon, drivers) in enumerate(jobs):
+        root.append(drivers[0].vtype(_vehicle_id(j, 0), platoon.length_m[0], devices=False))
+        for i, driver in enumerate(drivers, start=1):
+            root.append(driver.vtype(_vehicle_id(j, i), platoon.length_m[i]))
         etree.SubElement(root, "route", id=f"r{j}", edges=f"track{j}")
-    for j, (pair, _) in enumerate(jobs):
-        offset = _offset_m(pair)
-        for who, front, speed in (("L", pair.leader_front_m, pair.leader_speed_mps),
-                                  ("F", pair.follower_front_m, pair.follower_speed_mps)):
-            etree.SubElement(root, "vehicle", id=f"{who}{j}", type=f"{who}{j}", route=f"r{j}", depart="0",
-                             departPos=f"{front[0] + offset:.4f}", departSpeed=f"{speed[0]:.4f}",
-                             departLane="0", insertionChecks="none")
+    for j, (platoon, _) in enumerate(jobs):
+        offset = _offset_m(platoon)
+        for i in range(platoon.n_followers + 1):
+            vid = _vehicle_id(j, i)
+            etree.SubElement(root, "vehicle", id=vid, type=vid, route=f"r{j}", depart="0",
+                             departPos=f"{platoon.front_m[i, 0] + offset:.4f}",
+                             departSpeed=f"{platoon.speed_mps[i, 0]:.4f}", departLane="0", insertionChecks="none")
     return root
 
 
-def _run_batch(jobs: Sequence[tuple[Pair, Driver]], net: Path, seed: int) -> list[Replay]:
+def _run_batch(jobs: Sequence[tuple[Platoon, Sequence[Driver]]], net: Path, seed: int) -> list[PlatoonReplay]:
     """All ``jobs`` at once, job j on ``track<j>``; one libsumo start/close."""
     ls = libsumo()
     n_steps = max(p.n_frames for p, _ in jobs)
-    leader_x = np.full((len(jobs), n_steps), np.nan)
-    follower_x, follower_v = leader_x.copy(), leader_x.copy()
-    collided = np.zeros(len(jobs), dtype=bool)
+    ids = [[_vehicle_id(j, i) for i in range(p.n_followers + 1)] for j, (p, _) in enumerate(jobs)]
+    front = [np.full((p.n_followers + 1, p.n_frames), np.nan) for p, _ in jobs]
+    speed = [x.copy() for x in front]
+    collided = [np.zeros(p.n_followers, dtype=bool) for p, _ in jobs]
     with tempfile.TemporaryDirectory(prefix="sumo_ai2_replay_") as tmp:
         routes = Path(tmp) / "pairs.rou.xml"
         etree.ElementTree(_batch_routes(jobs)).write(str(routes), encoding="UTF-8")
@@ -183,37 +213,33 @@ def _run_batch(jobs: Sequence[tuple[Pair, Driver]], net: Path, seed: int) -> lis
         try:
             ls.simulationStep()  # inserts every vehicle at its departPos / departSpeed (frame 0)
             for j in range(len(jobs)):
-                ls.vehicle.setSpeedMode(f"L{j}", 0)
+                ls.vehicle.setSpeedMode(ids[j][0], 0)
             for k in range(n_steps):
                 live = [j for j, (p, _) in enumerate(jobs) if k < p.n_frames]
                 if k > 0:
                     for j in live:
-                        x = jobs[j][0].leader_front_m
-                        ls.vehicle.setSpeed(f"L{j}", (x[k] - x[k - 1]) / DT_S)
+                        x = jobs[j][0].front_m[0]
+                        ls.vehicle.setSpeed(ids[j][0], (x[k] - x[k - 1]) / DT_S)
                     ls.simulationStep()
                     hit = set(ls.simulation.getCollidingVehiclesIDList())
-                    collided[[j for j in live if f"F{j}" in hit]] = True
+                    for j in live:
+                        collided[j] |= [vid in hit for vid in ids[j][1:]]
                 for j in live:
-                    leader_x[j, k] = ls.vehicle.getLanePosition(f"L{j}")
-                    follower_x[j, k] = ls.vehicle.getLanePosition(f"F{j}")
-                    follower_v[j, k] = ls.vehicle.getSpeed(f"F{j}")
+                    for i, vid in enumerate(ids[j]):
+                        front[j][i, k] = ls.vehicle.getLanePosition(vid)
+                        speed[j][i, k] = ls.vehicle.getSpeed(vid)
                 for j, (p, _) in enumerate(jobs):
                     if p.n_frames == k + 1:
-                        ls.vehicle.remove(f"L{j}")
-                        ls.vehicle.remove(f"F{j}")
+                        for vid in ids[j]:
+                            ls.vehicle.remove(vid)
         finally:
             ls.close()
-    out = []
-    for j, (pair, _) in enumerate(jobs):
-        offset, t = _offset_m(pair), pair.n_frames
-        out.append(Replay(leader_x[j, :t] - offset, follower_x[j, :t] - offset, follower_v[j, :t].copy(),
-                          bool(collided[j])))
-    return out
+    return [PlatoonReplay(front[j] - _offset_m(p), speed[j], collided[j]) for j, (p, _) in enumerate(jobs)]
 
 
-def simulate(jobs: Sequence[tuple[Pair, Driver]], net: str | os.PathLike, seed: int = 0,
-             progress: Callable[[int], None] | None = None) -> list[Replay]:
-    """Replay every (pair, driver) job; as many jobs per libsumo run as the net has tracks.
+def simulate_platoons(jobs: Sequence[tuple[Platoon, Sequence[Driver]]], net: str | os.PathLike, seed: int = 0,
+                      progress: Callable[[int], None] | None = None) -> list[PlatoonReplay]:
+    """Replay every (platoon, one driver per follower) job; as many jobs per libsumo run as the net has tracks.
 
     libsumo holds one simulation per process: this starts and closes its own, so never call it while another
     libsumo simulation of the same process is running.
@@ -224,13 +250,15 @@ def simulate(jobs: Sequence[tuple[Pair, Driver]], net: str | os.PathLike, seed: 
     net = Path(net)
     speeds = _track_speeds_mps(net)
     per_run, limit_mps = len(speeds), min(speeds)
-    for pair, _ in jobs:  # SUMO refuses (fatally) a departure faster than the lane allows
-        fastest = max(pair.leader_speed_mps[0], pair.follower_speed_mps[0])
+    for platoon, drivers in jobs:
+        if len(drivers) != platoon.n_followers:
+            raise ValueError(f"platoon of {platoon.n_followers} followers given {len(drivers)} drivers")
+        fastest = float(platoon.speed_mps[:, 0].max())  # SUMO refuses (fatally) a departure faster than allowed
         if fastest > limit_mps:
-            raise UserError(f"pair follower {pair.follower_id} at frame {pair.first_frame}: speed {fastest:.2f} m/s "
-                            f"exceeds the calibration track's limit {limit_mps:.2f} m/s")
+            raise UserError(f"pair follower {platoon.vehicle_ids[1]} at frame {platoon.first_frame}: speed "
+                            f"{fastest:.2f} m/s exceeds the calibration track's limit {limit_mps:.2f} m/s")
     order = sorted(range(len(jobs)), key=lambda i: -jobs[i][0].n_frames)
-    out: list[Replay | None] = [None] * len(jobs)
+    out: list[PlatoonReplay | None] = [None] * len(jobs)
     for run, start in enumerate(range(0, len(order), per_run)):
         chunk = order[start:start + per_run]
         for i, replay in zip(chunk, _run_batch([jobs[i] for i in chunk], net, seed + run)):
@@ -238,3 +266,10 @@ def simulate(jobs: Sequence[tuple[Pair, Driver]], net: str | os.PathLike, seed: 
         if progress is not None:
             progress(len(chunk))
     return out  # type: ignore[return-value]
+
+
+def simulate(jobs: Sequence[tuple[Pair, Driver]], net: str | os.PathLike, seed: int = 0,
+             progress: Callable[[int], None] | None = None) -> list[Replay]:
+    """Replay every (pair, driver) job: :func:`simulate_platoons` with platoons of one follower."""
+    replays = simulate_platoons([(Platoon.of_pair(p), (d,)) for p, d in jobs], net, seed, progress)
+    return [r.link(1) for r in replays]

@@ -49,6 +49,8 @@ def test_record_holds_every_family_the_split_and_the_targets(two_runs):
     val = rec["evaluation"]["validation"]
     assert set(val) >= {"pairs", "vehicle_hours", "seeds", "real", "simulated", "ks"}
     assert val["seeds"] == 2 and val["pairs"] == 1
+    chains = rec["evaluation"]["platoons"]  # the fixture's chain 92 -> 101 -> 113 -> 120: two of 2 followers
+    assert (chains["all"]["platoons"], chains["validation"]["platoons"], chains["all"]["followers"]) == (2, 1, 2)
     assert set(rec["targets"]) == {"episodes_ratio", "tet_ratio", "ks_time_gap", "ks_min_ttc",
                                    "rmspe_vs_trajectory", "collisions"}
 
@@ -62,6 +64,7 @@ def test_evaluating_the_record_reproduces_its_own_numbers(two_runs, tmp_path):
         doc = json.loads(target.read_text())
         for key in ("pairs", "vehicle_hours", "seeds", "real", "simulated", "ks", "cdf"):
             assert doc[key] == rec["evaluation"][split][key], (split, key)
+        assert doc["platoons"] == rec["evaluation"]["platoons"][split], split
 
 
 def test_the_trajectory_record_evaluates_as_one_deterministic_driver(tmp_path):
@@ -174,3 +177,11 @@ def test_bad_records_and_data_are_one_line_exit_2(tmp_path, capsys):
     assert main(["calibrate", *ARGS, "--families", "krauss,vissim", "--out", str(tmp_path / "o")]) == 2
     assert "vissim" in capsys.readouterr().err
     assert not (tmp_path / "e.json").exists()
+
+
+@pytest.mark.parametrize("option, value", [("--guard-ratio", "0.9"), ("--platoon-followers", "-1")])
+def test_out_of_range_options_are_one_line_naming_the_option(option, value, tmp_path, capsys):
+    assert main(["calibrate", *ARGS, option, value, "--out", str(tmp_path / "o")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and option in err[0] and value in err[0]
+    assert not (tmp_path / "o").exists()
