@@ -100,21 +100,47 @@ def _check(args: argparse.Namespace) -> None:
         raise UserError(f"--platoon-followers must be >= 0, got {args.platoon_followers}")
 
 
-def data_path(spec: str) -> Path:
-    """``PATH``, ``ngsim:PATH`` or ``shipped:ngsim-dev`` (the packaged NGSIM I-80 dev data) -> the file (pairs
-    need NGSIM's ``Preceding``; other kinds are refused)."""
+DATA_KINDS = ("ngsim", "highd")
+"""Recordings whose car-following pairs are read (``KIND:PATH``)."""
+
+
+def data_source(spec: str) -> tuple[str, Path]:
+    """``PATH`` (NGSIM), ``ngsim:PATH``, ``highd:PATH/NN_tracks.csv`` or ``shipped:ngsim-dev`` (the packaged
+    NGSIM I-80 dev data) -> (kind, file). Pairs need a leader column: NGSIM's ``Preceding``, HighD's
+    ``precedingId``."""
     if spec.removeprefix("ngsim:") == SHIPPED_NGSIM:
-        return ngsim_dev_path()
+        return "ngsim", ngsim_dev_path()
     kind, sep, rest = spec.partition(":")
     if sep and kind and "/" not in kind and len(kind) > 1:
-        if kind.lower() != "ngsim":
-            raise UserError(f"--data {spec}: car-following pairs are read from NGSIM files only (ngsim:PATH); "
-                            f"{kind!r} has no leader column read here yet")
-        spec = rest
+        if kind.lower() not in DATA_KINDS:
+            raise UserError(f"--data {spec}: car-following pairs are read from NGSIM (ngsim:PATH) or HighD "
+                            f"(highd:PATH/NN_tracks.csv) files; {kind!r} is not one of them")
+        kind, spec = kind.lower(), rest
+    else:
+        kind = "ngsim"
     path = Path(spec)
     if not path.is_file():
         raise UserError(f"{path}: file not found")
-    return path
+    return kind, path
+
+
+def data_path(spec: str) -> Path:
+    """The file of :func:`data_source`."""
+    return data_source(spec)[1]
+
+
+def read_data_pairs(kind: str, path: Path):
+    """(pairs, track speed limit [m/s]) of a recording of ``kind`` (:data:`DATA_KINDS`)."""
+    from sumo_ai2.sim.replay import TRACK_SPEED_MPS
+
+    if kind == "highd":
+        from sumo_ai2.data.highd_pairs import read_highd_pairs, track_speed_mps
+
+        pairs = read_highd_pairs(path)
+        return pairs, track_speed_mps(path, pairs)
+    from sumo_ai2.data.pairs import read_pairs
+
+    return read_pairs(path), TRACK_SPEED_MPS
 
 
 def sha256(path: Path) -> str:
@@ -134,16 +160,26 @@ def provenance(path: Path, started: float) -> dict:
 
 
 def run(args: argparse.Namespace) -> int:
-    from sumo_ai2.data.pairs import read_pairs
-    from sumo_ai2.sim.replay import track_network
+    import tempfile
+
+    from sumo_ai2.sim.replay import TRACK_SPEED_MPS, track_network
 
     _check(args)
     started = time.monotonic()
-    data = data_path(args.data)
-    pairs = read_pairs(data)
+    kind, data = data_source(args.data)
+    pairs, speed_mps = read_data_pairs(kind, data)
     if not pairs:
-        raise UserError(f"{data}: no car-following pair (a car with the same recorded Preceding for >= 30 s)")
-    net = track_network(args.network or repo_root() / "networks" / "calibration")
+        raise UserError(f"{data}: no car-following pair (a car with the same recorded leader for >= 30 s)")
+    if kind != "ngsim" and args.evaluate is not None and args.split != "all":
+        raise UserError(f"--split {args.split}: the record's split frame is of its own data; use --split all on "
+                        f"{kind} data")
+    with tempfile.TemporaryDirectory(prefix="sumo_ai2_tracks_") as tracks:
+        default_dir = repo_root() / "networks" / "calibration" if speed_mps == TRACK_SPEED_MPS else tracks
+        net = track_network(args.network or default_dir, speed_mps=speed_mps)
+        return _dispatch(args, data, pairs, net, started)
+
+
+def _dispatch(args: argparse.Namespace, data: Path, pairs, net: Path, started: float) -> int:
     if args.evaluate is not None:
         from sumo_ai2.calibration.cli_safety import run_evaluate
 

@@ -118,11 +118,14 @@ def _track_speeds_mps(net: str | os.PathLike) -> list[float]:
     return [float(e.find("lane").get("speed")) for e in root.iter("edge") if e.get("id", "").startswith("track")]
 
 
-def track_network(directory: str | os.PathLike, n_tracks: int = N_TRACKS) -> Path:
-    """``<directory>/calibration.net.xml``, built with netconvert when missing: ``n_tracks`` parallel,
-    unconnected, straight, flat one-lane edges ``track<i>`` of :data:`TRACK_LENGTH_M` (plain XML beside it)."""
+def track_network(directory: str | os.PathLike, n_tracks: int = N_TRACKS, speed_mps: float = TRACK_SPEED_MPS) -> Path:
+    """The calibration net in ``directory``, built with netconvert when missing: ``n_tracks`` parallel,
+    unconnected, straight, flat one-lane edges ``track<i>`` of :data:`TRACK_LENGTH_M` with speed limit
+    ``speed_mps`` (plain XML beside it). ``calibration.net.xml`` at the I-80 limit, else
+    ``calibration_<speed>mps.net.xml``."""
     directory = Path(directory)
-    net = directory / "calibration.net.xml"
+    stem = "calibration" if speed_mps == TRACK_SPEED_MPS else f"calibration_{speed_mps:g}mps"
+    net = directory / f"{stem}.net.xml"
     if net.is_file():
         return net
     directory.mkdir(parents=True, exist_ok=True)
@@ -132,12 +135,12 @@ def track_network(directory: str | os.PathLike, n_tracks: int = N_TRACKS) -> Pat
         etree.SubElement(nodes, "node", id=f"t{i}a", x="0", y=y, z="0")
         etree.SubElement(nodes, "node", id=f"t{i}b", x=f"{TRACK_LENGTH_M:g}", y=y, z="0")
         etree.SubElement(edges, "edge", id=f"track{i}", attrib={"from": f"t{i}a", "to": f"t{i}b"},
-                         numLanes="1", speed=f"{TRACK_SPEED_MPS:g}")
-    for tree, name in ((nodes, "calibration.nod.xml"), (edges, "calibration.edg.xml")):
+                         numLanes="1", speed=f"{speed_mps:g}")
+    for tree, name in ((nodes, f"{stem}.nod.xml"), (edges, f"{stem}.edg.xml")):
         etree.ElementTree(tree).write(str(directory / name), pretty_print=True, xml_declaration=True,
                                       encoding="UTF-8")
     done = subprocess.run(
-        [str(sumo_binary("netconvert")), "-n", "calibration.nod.xml", "-e", "calibration.edg.xml", "-o", "stdout",
+        [str(sumo_binary("netconvert")), "-n", f"{stem}.nod.xml", "-e", f"{stem}.edg.xml", "-o", "stdout",
          "--offset.disable-normalization", "--no-turnarounds"], cwd=directory, capture_output=True, text=True)
     if done.returncode != 0:
         raise RuntimeError(f"netconvert failed: {done.stderr.strip()}")

@@ -166,9 +166,12 @@ def test_bad_records_and_data_are_one_line_exit_2(tmp_path, capsys):
     other.write_text(json.dumps({"format": "something/else"}))
     assert main(["calibrate", "--evaluate", str(other), "--data", str(FIXTURE), "--out", str(tmp_path / "e.json")]) == 2
     assert "other.json" in capsys.readouterr().err
-    assert main(["calibrate", "--evaluate", str(other), "--data", f"highd:{FIXTURE}",
+    assert main(["calibrate", "--evaluate", str(other), "--data", f"vissim:{FIXTURE}",
                  "--out", str(tmp_path / "e.json")]) == 2
-    assert "NGSIM" in capsys.readouterr().err
+    assert "'vissim' is not one of them" in capsys.readouterr().err
+    assert main(["calibrate", "--evaluate", str(other), "--data", f"highd:{FIXTURE}",
+                 "--out", str(tmp_path / "e.json")]) == 2  # an NGSIM file named as HighD
+    assert "tracksMeta" in capsys.readouterr().err
     garbage = tmp_path / "garbage.csv"
     garbage.write_text("not,a\nngsim,file\n")
     assert main(["calibrate", *ARGS, "--data", str(garbage), "--out", str(tmp_path / "o")]) == 2
