@@ -35,13 +35,43 @@ def sumo_binary(name: str) -> Path:
     return Path(sumo.SUMO_HOME) / "bin" / name
 
 
+_GUI = {"on": False}
+"""Whether the running session is sumo-gui driven over TraCI (:func:`use_gui`)."""
+
+
+def use_gui(on: bool) -> None:
+    """Make :func:`libsumo` the TraCI client (``on``) or libsumo again: set by a GUI session's start and close.
+
+    libsumo's own GUI support (``libsumo.start(["sumo-gui", ...])``) is documented as experimental; TraCI drives
+    sumo-gui as a separate process with the same API, so every reader of this package works unchanged."""
+    _GUI["on"] = bool(on)
+
+
+def gui_active() -> bool:
+    """Whether the simulation API is sumo-gui's TraCI connection."""
+    return _GUI["on"]
+
+
 @functools.cache
-def libsumo() -> ModuleType:
-    """The ``libsumo`` module, imported without writing to stdout."""
+def _libsumo_module() -> ModuleType:
     sumo_home()
     with contextlib.redirect_stdout(sys.stderr):
         import libsumo as module
     return module
+
+
+@functools.cache
+def _traci_module() -> ModuleType:
+    sumo_home()
+    import traci as module
+
+    return module
+
+
+def libsumo() -> ModuleType:
+    """The simulation API: the ``libsumo`` module (imported without writing to stdout), or during a GUI session
+    the ``traci`` client module, whose API is the same."""
+    return _traci_module() if _GUI["on"] else _libsumo_module()
 
 
 def vehicle_getter(name: str):
@@ -52,5 +82,7 @@ def vehicle_getter(name: str):
     Falls back to the public wrapper when a libsumo build lacks that layout.
     """
     module = libsumo()
+    if _GUI["on"]:
+        return getattr(module.vehicle, name)
     raw = getattr(sys.modules.get("libsumo._libsumo"), f"vehicle_{name}", None)
     return raw if callable(raw) else getattr(module.vehicle, name)

@@ -32,7 +32,8 @@ class LeaderReader:
         leader = np.full(n, -1, dtype=np.int64)
         gap = np.full(n, np.inf)
         for k, vid in enumerate(ids):
-            lead, dist = self._get_leader(vid, self.range_m)
+            found = self._get_leader(vid, self.range_m)  # libsumo: ("", -1) without a leader; TraCI: None
+            lead, dist = found if found else ("", -1.0)
             if not lead or lead not in index:
                 continue
             mg = self._min_gap.get(vid)

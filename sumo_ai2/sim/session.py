@@ -11,6 +11,7 @@ and carrying SUMO's message.
 from __future__ import annotations
 
 import os
+import sys
 import tempfile
 from collections.abc import Sequence
 from pathlib import Path
@@ -19,8 +20,12 @@ from lxml import etree
 
 from sumo_ai2.errors import UserError
 from sumo_ai2.xmlsafe import refuse_entities
-from sumo_ai2.sim._libsumo import libsumo, sumo_binary
+from sumo_ai2.sim._libsumo import libsumo, sumo_binary, use_gui
+from sumo_ai2.sim.gui import ViewClosed, settings_xml
 from sumo_ai2.sim.state import state_time_s
+
+GUI_WINDOW = "1400,900"
+"""sumo-gui's window size of a ``gui`` session [px]."""
 
 #: The session that currently owns libsumo in this process (None when libsumo is free).
 _RUNNING: SumoSession | None = None
@@ -72,6 +77,8 @@ class SumoSession:
         seed: SUMO's random seed (equal seeds give identical runs); replaces the configuration's.
         step_length_s: simulation step [s]; replaces the configuration's.
         extra_args: further SUMO options, e.g. ``["--fcd-output", "f.xml", "--device.ssm.probability", "1"]``.
+        gui: run sumo-gui over TraCI instead of libsumo (:mod:`~sumo_ai2.sim.gui`): started at once, closed at
+            the end; closing its window raises :class:`~sumo_ai2.sim.gui.ViewClosed` from :meth:`step`.
     """
 
     def __init__(
@@ -83,6 +90,7 @@ class SumoSession:
         seed: int = 42,
         step_length_s: float = 0.1,
         extra_args: Sequence[str] = (),
+        gui: bool = False,
     ) -> None:
         if sumocfg is None and net is None:
             raise UserError("a SUMO scenario needs a .sumocfg file or a network file")
@@ -95,8 +103,10 @@ class SumoSession:
         self.seed = int(seed)
         self.step_length_s = float(step_length_s)
         self.extra_args = tuple(str(a) for a in extra_args)
+        self.gui = bool(gui)
         self._started = False
         self._error_log: Path | None = None
+        self._gui_settings: Path | None = None
 
     # ----------------------------------------------------------------------------------------- inputs
     def input_files(self) -> list[tuple[Path, str]]:
@@ -124,7 +134,7 @@ class SumoSession:
 
     def command(self) -> list[str]:
         """The SUMO command line this session starts (without the error log)."""
-        cmd = [str(sumo_binary("sumo"))]
+        cmd = [str(sumo_binary("sumo-gui" if self.gui else "sumo"))]
         if self.sumocfg is not None:
             cmd += ["-c", str(self.sumocfg)]
         if self.net is not None:
@@ -135,6 +145,8 @@ class SumoSession:
             cmd += ["-a", ",".join(str(p) for p in self.additional)]
         cmd += ["--seed", str(self.seed), "--step-length", repr(self.step_length_s)]
         cmd += ["--no-step-log", "true", "--verbose", "false", "--duration-log.disable", "true"]
+        if self.gui:
+            cmd += ["--start", "true", "--quit-on-end", "true", "--window-size", GUI_WINDOW]
         return cmd + list(self.extra_args)
 
     def _describe(self) -> str:
@@ -155,6 +167,8 @@ class SumoSession:
     def start(self) -> SumoSession:
         """Check the inputs and start SUMO. Raises RuntimeError when libsumo already runs a simulation."""
         global _RUNNING
+        if _RUNNING is None:
+            use_gui(self.gui)
         ls = libsumo()
         if _RUNNING is not None or ls.isLoaded():
             owner = f" (started from {_RUNNING._describe()})" if _RUNNING is not None else ""
@@ -167,12 +181,21 @@ class SumoSession:
         handle, name = tempfile.mkstemp(prefix="sumo_ai2_errors_", suffix=".log")
         os.close(handle)
         self._error_log = Path(name)
+        command = self.command() + ["--error-log", name]
         try:
-            ls.start(self.command() + ["--error-log", name])
+            if self.gui:
+                handle, settings = tempfile.mkstemp(prefix="sumo_ai2_gui_", suffix=".xml")
+                os.close(handle)
+                self._gui_settings = Path(settings)
+                self._gui_settings.write_text(settings_xml())
+                ls.start(command + ["--gui-settings-file", settings], stdout=sys.stderr)
+            else:
+                ls.start(command)
         except (ls.TraCIException, ls.FatalTraCIError) as exc:
             error = self._sumo_error(exc, "to start")
             self._discard_log()
             self._close_libsumo()  # a failed start leaves libsumo "loaded"
+            use_gui(False)
             raise error from None
         _RUNNING = self
         self._started = True
@@ -186,6 +209,9 @@ class SumoSession:
         try:
             ls.simulationStep()
         except (ls.TraCIException, ls.FatalTraCIError) as exc:
+            if self.gui and isinstance(exc, ls.FatalTraCIError):
+                self.close()
+                raise ViewClosed("the sumo-gui window was closed") from None
             error = self._sumo_error(exc, f"at t = {self.time_s:.2f} s")
             self.close()
             raise error from None
@@ -202,6 +228,7 @@ class SumoSession:
             self._started = False
             _RUNNING = None
             self._discard_log()
+            use_gui(False)
 
     @staticmethod
     def _close_libsumo() -> None:
@@ -212,9 +239,10 @@ class SumoSession:
             pass
 
     def _discard_log(self) -> None:
-        if self._error_log is not None:
-            self._error_log.unlink(missing_ok=True)
-            self._error_log = None
+        for path in (self._error_log, self._gui_settings):
+            if path is not None:
+                path.unlink(missing_ok=True)
+        self._error_log = self._gui_settings = None
 
     @property
     def running(self) -> bool:

@@ -1,0 +1,214 @@
+"""The live view of a run in sumo-gui: vehicles coloured by P(conflict), each conflict marked where it is.
+
+A ``--gui`` run drives sumo-gui over TraCI (:func:`~sumo_ai2.sim._libsumo.use_gui`; libsumo's own GUI support is
+documented as experimental), so the analysis reads the same states through the same API. After every analysis
+step :meth:`LiveView.update` draws, in sumo-gui's view:
+
+- every analysed vehicle in the colour of its current P(conflict) (the largest over its pairs, host or ambient),
+  on the fixed scale :data:`RISK_LEVELS` / :data:`RISK_COLOURS`, with a legend in the view's upper-left corner;
+- a ring around both vehicles of each open conflict (``vehicle.highlight``, removed when it closes);
+- a marker (POI) at each conflict's place, labelled with the pair, its type and its minimum HF-TTC / TTC so far,
+  kept :data:`KEEP_S` after the conflict closes;
+- the view centred on the most critical open conflict (the smallest minimum HF-TTC, else TTC) unless the user
+  has moved the view: once its centre is not where this class put it, following stops for the run.
+
+sumo-gui's own controls keep working: while it is stopped (its pause button) it does not answer the next step,
+so the analysis waits; closing its window ends the TraCI connection, which the session turns into
+:class:`ViewClosed`, a stop like Ctrl-C (files closed, ``complete: false``).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from sumo_ai2.sim._libsumo import libsumo
+
+RISK_LEVELS = (0.1, 0.3, 0.5, 0.7, 0.9)
+"""Lower edges of the P(conflict) colour classes 1..5; below 0.1 is class 0."""
+RISK_COLOURS = (
+    (160, 160, 160, 255),  # P < 0.1: analysed, no risk to speak of
+    (46, 160, 67, 255),    # 0.1 - 0.3
+    (240, 200, 0, 255),    # 0.3 - 0.5
+    (255, 128, 0, 255),    # 0.5 - 0.7
+    (220, 30, 30, 255),    # 0.7 - 0.9
+    (140, 0, 110, 255),    # >= 0.9
+)
+"""RGBA of the classes (grey, green, yellow, orange, red, purple)."""
+MARK_COLOUR = (0, 90, 255, 255)
+"""Colour of the conflict markers and of the rings around the vehicles of open conflicts."""
+KEEP_S = 3.0
+"""How long a conflict's marker stays after the conflict closed [s]."""
+FOLLOW_ZOOM = 2200.0
+"""sumo-gui zoom (percent) set when the view first follows a conflict: about 230 m across a 1400 px view."""
+LEGEND_LAYER = 200.0
+"""Drawing layer of the legend (above roads and vehicles)."""
+VIEW = "View #0"
+"""sumo-gui's main view."""
+
+
+class ViewClosed(KeyboardInterrupt):
+    """The sumo-gui window was closed: the run stops as after Ctrl-C (a KeyboardInterrupt, handled the same)."""
+
+
+def risk_class(p: np.ndarray) -> np.ndarray:
+    """Colour class of each P(conflict), shape ``(N,)`` [-] -> ``(N,)`` int in 0..5 (:data:`RISK_LEVELS`)."""
+    return np.searchsorted(np.asarray(RISK_LEVELS), np.asarray(p, dtype=np.float64), side="right")
+
+
+@dataclass(frozen=True)
+class ConflictMark:
+    """One conflict as the view marks it.
+
+    Attributes:
+        ego: host vehicle id.
+        foe: the other vehicle's id.
+        kind: conflict type (``rear-end``, ``lane-change``, ``crossing``, ...).
+        x_m: marker position, network x [m] (where the conflict is most severe so far).
+        y_m: network y [m].
+        min_hfttc_s: minimum HF-TTC so far [s], None when only classic measures flagged it.
+        min_ttc_s: minimum lane TTC so far [s], None when not measured.
+        closed_s: simulated time the conflict closed [s], None while open.
+    """
+
+    ego: str
+    foe: str
+    kind: str
+    x_m: float
+    y_m: float
+    min_hfttc_s: float | None = None
+    min_ttc_s: float | None = None
+    closed_s: float | None = None
+
+    @property
+    def key(self) -> str:
+        return f"{self.ego} / {self.foe}"
+
+    @property
+    def severity_s(self) -> float:
+        """What "most critical" sorts by: the minimum HF-TTC, else TTC, else infinity [s]."""
+        for value in (self.min_hfttc_s, self.min_ttc_s):
+            if value is not None and math.isfinite(value):
+                return float(value)
+        return math.inf
+
+    def label(self) -> str:
+        """The marker's text, e.g. ``a.1 / b.2 rear-end, HF-TTC 1.2 s, TTC 2.0 s``."""
+        parts = [f"{self.key} {self.kind}"]
+        for name, value in (("HF-TTC", self.min_hfttc_s), ("TTC", self.min_ttc_s)):
+            if value is not None and math.isfinite(value):
+                parts.append(f"{name} {value:.1f} s")
+        return ", ".join(parts)
+
+
+def settings_xml() -> str:
+    """sumo-gui view settings of a live run: no delay, vehicles in their assigned colour, POI types shown as
+    text (the conflict labels)."""
+    return (
+        '<viewsettings>\n  <scheme name="sumo_ai2 live">\n'
+        '    <vehicles vehicleMode="0" vehicleQuality="2" minVehicleSize="1.00" vehicleExaggeration="1.00"/>\n'
+        '    <pois poi_minSize="0.00" poi_exaggeration="1.00" poiType_show="1" poiType_size="70.00"'
+        ' poiType_color="black" poiType_bgColor="255,255,255,220" poiType_constantSize="1"/>\n'
+        '  </scheme>\n  <delay value="0"/>\n</viewsettings>\n')
+
+
+class LiveView:
+    """Draws a run's risk in sumo-gui's view (module docstring). One per run, after the session started."""
+
+    def __init__(self, follow: bool = True, keep_s: float = KEEP_S):
+        self.follow = follow
+        self.keep_s = keep_s
+        self._coloured: set[str] = set()
+        self._marks: dict[str, ConflictMark] = {}
+        self._rings: dict[str, str] = {}  # vehicle -> id of its highlight polygon
+        self._centre: tuple[float, float] | None = None
+        self._legend_box: tuple | None = None
+
+    def update(self, t_s: float, risk: Mapping[str, float], marks: Sequence[ConflictMark]) -> None:
+        """Draw the state after the analysis step at ``t_s``: ``risk`` the P(conflict) of each analysed vehicle,
+        ``marks`` the open conflicts and those closed in the last :attr:`keep_s` (others are dropped)."""
+        api = libsumo()
+        present = set(api.vehicle.getIDList())
+        self._colour(api, {v: p for v, p in risk.items() if v in present})
+        live = {m.key: m for m in marks if m.closed_s is None or t_s - m.closed_s <= self.keep_s}
+        self._draw_marks(api, live, present)
+        self._follow(api, [m for m in live.values() if m.closed_s is None])
+        self._draw_legend(api)
+
+    def _colour(self, api, risk: Mapping[str, float]) -> None:
+        ids = list(risk)
+        for vid, cls in zip(ids, risk_class(np.array([risk[v] for v in ids])).tolist()):
+            api.vehicle.setColor(vid, RISK_COLOURS[cls])
+        self._coloured = set(ids)
+
+    def _draw_marks(self, api, live: dict[str, ConflictMark], present: set[str]) -> None:
+        for key in set(self._marks) - set(live):
+            api.poi.remove(f"conflict {key}")
+        for key, mark in live.items():
+            poi = f"conflict {key}"
+            if key not in self._marks:
+                api.poi.add(poi, mark.x_m, mark.y_m, MARK_COLOUR, poiType=mark.label(), layer=LEGEND_LAYER - 1,
+                            width=4.0, height=4.0)
+            else:
+                api.poi.setPosition(poi, mark.x_m, mark.y_m)
+                api.poi.setType(poi, mark.label())
+        self._marks = live
+        self._ring(api, {v for m in live.values() if m.closed_s is None for v in (m.ego, m.foe) if v in present})
+
+    def _ring(self, api, vehicles: set[str]) -> None:
+        """Rings around ``vehicles`` (SUMO's highlight: a polygon that follows the vehicle), others removed."""
+        for vid in set(self._rings) - vehicles:
+            polygon = self._rings.pop(vid)
+            if polygon in api.polygon.getIDList():  # SUMO drops it with a vehicle that left
+                api.polygon.remove(polygon)
+        for vid in vehicles - set(self._rings):
+            before = set(api.polygon.getIDList())
+            api.vehicle.highlight(vid, MARK_COLOUR, -1, -1, -1, 0)
+            self._rings[vid] = next(iter(set(api.polygon.getIDList()) - before), f"{vid}_hl0")
+
+    def _follow(self, api, open_marks: list[ConflictMark]) -> None:
+        if not self.follow or not open_marks:
+            return
+        if self._centre is not None:
+            x, y = api.gui.getOffset(VIEW)
+            if math.hypot(x - self._centre[0], y - self._centre[1]) > 1.0:
+                self.follow = False  # the user moved the view: leave it to them
+                return
+        else:
+            api.gui.setZoom(VIEW, FOLLOW_ZOOM)
+        worst = min(open_marks, key=lambda m: (m.severity_s, m.key))
+        api.gui.setOffset(VIEW, worst.x_m, worst.y_m)
+        self._centre = (worst.x_m, worst.y_m)
+
+    def _draw_legend(self, api) -> None:
+        (x0, y0), (x1, y1) = api.gui.getBoundary(VIEW)
+        box = (round(x0, 1), round(y0, 1), round(x1, 1), round(y1, 1))
+        if box == self._legend_box:
+            return
+        side = 0.02 * (x1 - x0)
+        labels = ["P < 0.1"] + [f"P >= {lvl:g}" for lvl in RISK_LEVELS]
+        panel = [(x0 + 0.5 * side, y1 - 0.5 * side), (x0 + 6.5 * side, y1 - 0.5 * side),
+                 (x0 + 6.5 * side, y1 - 12.5 * side), (x0 + 0.5 * side, y1 - 12.5 * side)]
+        if self._legend_box is None:
+            api.polygon.add("legend panel", panel, (255, 255, 255, 230), fill=True, layer=LEGEND_LAYER - 0.5)
+        else:
+            api.polygon.setShape("legend panel", panel)
+        for i, (colour, text) in enumerate(zip(RISK_COLOURS, labels)):
+            left, top = x0 + side, y1 - side * (1.0 + 2.0 * i)
+            shape = [(left, top), (left + side, top), (left + side, top - side), (left, top - side)]
+            poly, poi = f"legend {i}", f"legend {i} text"
+            text_at = (left + 4.0 * side, top - 0.3 * side)
+            if self._legend_box is None:
+                api.polygon.add(poly, shape, colour, fill=True, layer=LEGEND_LAYER)
+                api.poi.add(poi, *text_at, (0, 0, 0, 0), poiType=text, layer=LEGEND_LAYER, width=0.1, height=0.1)
+            else:
+                api.polygon.setShape(poly, shape)
+                api.poi.setPosition(poi, *text_at)
+        self._legend_box = box
+
+    def screenshot(self, path: str) -> None:
+        """Ask sumo-gui to write the view to ``path`` (PNG); SUMO writes it when it draws the next step."""
+        libsumo().gui.screenshot(VIEW, str(path))
