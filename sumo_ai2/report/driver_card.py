@@ -39,7 +39,8 @@ def trust_line(drivers: dict | None) -> str:
     if not drivers or "verdict" not in drivers:
         return ""
     css = "note" if drivers["verdict"] == "calibrated" else "warn"
-    return f'<p class="{css}">Drivers: {html.escape(drivers["verdict"])}. {html.escape(drivers["note"])}</p>'
+    return (f'<p class="{css} line"><b>Traffic:</b> Drivers: {html.escape(drivers["verdict"])}. '
+            f'{html.escape(drivers["note"])}</p>')
 
 
 def _fmt(v) -> str:

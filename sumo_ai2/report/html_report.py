@@ -1,10 +1,12 @@
 """``report.html``: one self-contained page (inline CSS, PNG images as base64 data URIs, no scripts, no URLs).
 
-Findings first: the headline (conflicts per vehicle-hour of the HF-TTC and the classic set, by type and
-severity) and the network map of hot spots, then the worst edges, the time series, the most critical
-conflicts, how far to trust P(conflict) (the checkpoint's validation card), the SSAM-style summary, per
+Findings first, on the first screen (:mod:`~sumo_ai2.report.first_screen`): how safe (conflicts per
+vehicle-hour of the HF-TTC and the classic set, by type and severity, with 95 % intervals), how sure (the
+checkpoint's validation, the domain, the drivers) and where (:mod:`~sumo_ai2.report.map_plot`); then the worst
+edges, the time series, the most critical conflicts, how far to trust P(conflict) (the checkpoint's validation card), the SSAM-style summary, per
 critical pair the paper's plots (trajectories with modes, incidence matrix, HF-TTC and HF-ITTC PMF/CDF), and
-an appendix with the run summary, parameters, versions and the comparison with SUMO's device.
+an appendix (:mod:`~sumo_ai2.report.appendix`). Tables come through :mod:`~sumo_ai2.report.html_tables`
+(human headers, empty rows and columns left out, a card per row at phone width).
 """
 
 from __future__ import annotations
@@ -19,58 +21,47 @@ import pandas as pd
 from sumo_ai2.report import plots
 from sumo_ai2.atomic import atomic_write_text
 from sumo_ai2.records.schema import CriticalPairSnapshot, RunSummary
-from sumo_ai2.report.driver_card import driver_section, trust_line
+from sumo_ai2.report.appendix import appendix_section
+from sumo_ai2.report.driver_card import driver_section
+from sumo_ai2.report.first_screen import ece_above, first_screen
 from sumo_ai2.report.html_bits import img_tag
-from sumo_ai2.report.summary import summary_dict, utc_now_iso
-from sumo_ai2.report.tables import findings_table, ssam_summary
+from sumo_ai2.report.html_tables import drop_na_columns, drop_zero_rows, fmt, header, html_table
+from sumo_ai2.report.map_plot import plot_network_map
+from sumo_ai2.report.summary import utc_now_iso
+from sumo_ai2.report.tables import MIN_HFTTC_PREFIX, ssam_summary
 
 _CSS = """
-body { font-family: sans-serif; margin: 2em auto; max-width: 1150px; color: #222; }
-h1 { border-bottom: 2px solid #444; } h2 { border-bottom: 1px solid #aaa; margin-top: 2em; }
-table { border-collapse: collapse; margin: 0.5em 0 1em; font-size: 0.85em; display: block; overflow-x: auto;
-        max-width: 100%; }
-th, td { border: 1px solid #bbb; padding: 2px 6px; text-align: right; } th { background: #eee; }
-td:first-child, th:first-child { text-align: left; }
-img { max-width: 100%; display: block; margin: 0.5em 0; }
-.warn { background: #fee; border: 1px solid #c00; padding: 0.5em; }
-.note { background: #eef4ff; border: 1px solid #36c; padding: 0.5em; }
+body { font-family: sans-serif; margin: 0.8em auto; max-width: 1150px; padding: 0 10px; color: #222; }
+h1 { border-bottom: 2px solid #444; font-size: 1.5em; margin: 0 0 0.2em; } h1 small { font-size: 0.5em; color: #555; }
+h2 { border-bottom: 1px solid #aaa; margin: 1.6em 0 0.4em; } h1 + h2 { margin-top: 0.3em; }
+h3 { margin: 0.6em 0 0.2em; }
+p { margin: 0.4em 0; } .small { font-size: 0.8em; color: #444; } small { color: #555; }
+table { border-collapse: collapse; margin: 0.4em 0 0.8em; font-size: 0.85em; max-width: 100%; }
+th, td { border: 1px solid #bbb; padding: 2px 6px; text-align: right; }
+th { background: #eee; vertical-align: bottom; } table.kv td { overflow-wrap: anywhere; }
+td:first-child, th:first-child, table.kv td, table.kv th { text-align: left; }
+table.rates { width: 100%; } table.rates td { line-height: 1.15; }
+img { max-width: 100%; display: block; margin: 0.3em 0; }
+.warn { background: #fee; border: 1px solid #c00; padding: 0.4em; }
+.note { background: #eef4ff; border: 1px solid #36c; padding: 0.4em; }
+.line { padding: 0.15em 0.5em; margin: 0.2em 0; font-size: 0.9em; }
 .pair { border-top: 1px dashed #999; margin-top: 1.5em; }
 .grid { display: flex; flex-wrap: wrap; gap: 1em; align-items: flex-start; }
+@media (max-width: 700px) {  /* a phone: each table row becomes a card of "header: value" lines */
+  table, thead, tbody, tr, td { display: block; width: auto; }
+  thead { position: absolute; left: -9999px; }
+  tr { border: 1px solid #bbb; margin-bottom: 0.4em; }
+  td { border: none; border-bottom: 1px solid #eee; text-align: right; padding-left: 48%; position: relative; }
+  td::before { content: attr(data-label); position: absolute; left: 6px; width: 44%; text-align: left;
+               font-weight: bold; }
+  table.kv td:first-child { font-weight: bold; padding-left: 6px; }
+  table.kv td:first-child::before { content: none; }
+}
 """
 #: How many conflicts the listing shows (highest P(conflict) first, then smallest TTC).
 TOP_CONFLICTS = 25
 #: How many edges the edge ranking shows.
 TOP_EDGES = 20
-
-
-def _table(frame: pd.DataFrame, index: bool = False) -> str:
-    return frame.to_html(index=index, float_format=lambda x: f"{x:.3g}", na_rep="NA", border=0)
-
-
-def _findings_section(summary: RunSummary, conflicts: pd.DataFrame, network: pd.DataFrame | None) -> str:
-    """The first screen: conflicts per vehicle-hour of both sets by type and severity."""
-    hours = float(network["vehicle_seconds"].sum()) / 3600.0 if network is not None and len(network) else 0.0
-    warn = "" if summary.complete else '<p class="warn">This run did not complete: its outputs are partial.</p>'
-    domain = (summary.extra or {}).get("domain") or {}
-    if domain and not domain.get("inside", True):
-        used = ("the HF-TTC predictions are physics-only constant-acceleration modes" if
-                domain.get("predictor") == "physics" else "the learnt model was used anyway")
-        warn += ('<p class="warn">Outside the predictor\'s training domain: '
-                 f"{html.escape('; '.join(domain.get('reasons', [])))}. Here {used}.</p>")
-    source = (summary.extra or {}).get("source")
-    if source:  # an offline analysis of a recording (sumo-ai2 analyze): say once what the file could not give
-        warn += (f'<p class="note">Analysed offline from the {html.escape(source.get("kind", ""))} file '
-                 f'{html.escape(str(source.get("file", "")))}. Not in the file: '
-                 f"{html.escape('; '.join(source.get('missing', [])))}.</p>")
-    warn += trust_line((summary.extra or {}).get("drivers"))
-    persons = (summary.extra or {}).get("persons")
-    if persons:  # pedestrians and passengers are in SUMO's run but not in the analysis
-        warn += f'<p class="note">{html.escape(persons.get("note", ""))}</p>'
-    head = (f"<p>{summary.vehicles} vehicles, {hours:.1f} vehicle-hours analysed over {summary.simulated_s:.0f} s "
-            f"of simulated time; {summary.conflicts} conflicts (details, parameters and versions in the appendix "
-            "at the end).</p>")
-    return (f"<h2>Findings</h2>{warn}{head}"
-            f"{_table(findings_table(conflicts, hours).reset_index())}")
 
 
 BASE_ROWS = {"conflicts": "conflicts", "conflicts_rear_end": "rear-end", "conflicts_lane_change": "lane change",
@@ -94,29 +85,16 @@ def _base_section(against: tuple[str, pd.DataFrame] | None) -> str:
     return (f"<h3>Against the base run {html.escape(name)}</h3>"
             "<p>Rates per vehicle-hour, this run over the base; counts by the exact test of two Poisson rates "
             "(one run a side: a run's conflicts are not independent events, so read it with replications, "
-            "<code>sumo-ai2 compare</code>).</p>" + _table(pd.DataFrame(rows)))
+            "<code>sumo-ai2 compare</code>).</p>" + html_table(pd.DataFrame(rows), digits=4))
 
 
-def _summary_section(summary: RunSummary) -> str:
-    data = summary_dict(summary)
-    versions = data.pop("versions")
-    extra = dict(data.pop("extra"))
-    params = extra.pop("analysis", None)
-    comparison = extra.pop("sumo_ssm_comparison", None)
-    rows = {**data, **{f"option: {k}": v for k, v in extra.items()}}
-    frame = pd.DataFrame({"field": list(rows), "value": [str(v) for v in rows.values()]})
-    vframe = pd.DataFrame({"package": list(versions), "version": list(versions.values())})
-    out = f"<h2>Appendix: run</h2><div class='grid'>{_table(frame)}{_table(vframe)}</div>"
-    if params:
-        flat = {k: v for k, v in params.items() if not isinstance(v, dict)}
-        flat.update({f"hosts.{k}": v for k, v in params.get("hosts", {}).items()})
-        pframe = pd.DataFrame({"parameter": list(flat), "value": [str(v) for v in flat.values()]})
-        out += f"<h3>Analysis parameters</h3>{_table(pframe)}"
-    if comparison:
-        cframe = pd.DataFrame({"measure": list(comparison), "value": [str(v) for v in comparison.values()]})
-        out += ("<h3>Agreement with SUMO's SSM device (following conflicts, TTC at the same time)</h3>"
-                f"{_table(cframe)}")
-    return out
+#: Rows of the validation card's table (transposed: one column per held-out recording).
+TRUST_ROWS = (("pairs", None, "pairs [count]"), ("positives", None, "realized near-misses [count]"),
+              ("auc", "rule", "AUC, rule"), ("auc", "classic_ttc_2d", "AUC, classic 2-D TTC"),
+              ("auc", "lane_ttc", "AUC, lane TTC"),
+              ("precision_at_recall_0.5", "rule", "precision at recall 0.5, rule"),
+              ("precision_at_recall_0.5", "classic_ttc_2d", "precision at recall 0.5, 2-D TTC"),
+              ("ece", "rule", "ECE, rule (all pairs)"), ("ece_p_ge_0.1", "rule", "ECE, rule (pairs with P ≥ 0.1)"))
 
 
 def _trust_section(card: dict | None) -> str:
@@ -125,51 +103,82 @@ def _trust_section(card: dict | None) -> str:
     if not card or not card.get("validations"):
         return ("<h2>How far to trust P(conflict)</h2><p>This checkpoint has no validation card: nothing says how "
                 "its P(conflict) compares with what really happened (see <code>sumo-ai2 validate</code>).</p>")
-    rows = []
-    for v in card["validations"]:
-        sc = v["scores"]
-
-        def get(name, key):
-            return sc.get(name, {}).get(key)
-        rows.append({"held-out data": v["label"], "pairs": v["pairs"], "near-misses": v["positives"],
-                     "AUC rule": get("rule", "auc"), "AUC 2-D TTC": get("classic_ttc_2d", "auc"),
-                     "AUC lane TTC": get("lane_ttc", "auc"),
-                     "precision at recall 0.5, rule": get("rule", "precision_at_recall_0.5"),
-                     "... 2-D TTC": get("classic_ttc_2d", "precision_at_recall_0.5"),
-                     "ECE rule": get("rule", "ece")})
-    rel = {f"{k + 1}: {v['label'][:40]}": v["reliability"]["rule"] for k, v in enumerate(card["validations"])}
-    env = card["validations"][0]["near_miss"]
+    vals = card["validations"]
+    table = {"measure": [label for _, _, label in TRUST_ROWS]}
+    for k, v in enumerate(vals):
+        col = []
+        for key, score, _ in TRUST_ROWS:
+            if score is None:
+                col.append(v[key])
+            elif key == "ece_p_ge_0.1" and key not in v["scores"].get(score, {}):
+                col.append(ece_above(v["reliability"][score]))
+            else:
+                col.append(v["scores"].get(score, {}).get(key))
+        table[f"held-out set {k + 1}"] = col
+    names = "".join(f"<li>{html.escape(v['label'])}</li>" for v in vals)
+    rel = {f"set {k + 1}": v["reliability"]["rule"] for k, v in enumerate(vals)}
+    env = vals[0]["near_miss"]
     return (f"<h2>How far to trust P(conflict) (checkpoint {html.escape(str(card.get('checkpoint')))})</h2>"
             "<p>Each held-out pair's score against what its recorded future did: a realized near-miss is a breach "
             f"of the envelope (bumper gap under {env['margin_long_m']:g} m, boxes overlapping sideways) within "
             f"{env['horizon_s']:g} s on the recorded paths (<code>sumo-ai2 validate</code>). AUC 0.5 is chance; "
-            "ECE is the expected calibration error of P(conflict) over 10 bins.</p>"
-            f"{_table(pd.DataFrame(rows))}" + img_tag(plots.plot_reliability(rel), "reliability diagram"))
+            "ECE is the expected calibration error of P(conflict) over 10 bins: over all pairs it is small because "
+            "almost every pair sits at P = 0, so the pairs with P ≥ 0.1 say how far P can be read as a frequency."
+            f"</p><ol class='small'>{names}</ol><div class='grid'><div>"
+            f"{html_table(pd.DataFrame(table), headers={'measure': 'measure'})}</div>"
+            + img_tag(plots.plot_reliability(rel), "reliability diagram") + "</div>")
 
 
 def _ssam_section(conflicts: pd.DataFrame) -> str:
     measures, counts = ssam_summary(conflicts)
-    return ("<h2>Conflict summary (SSAM style)</h2><div class='grid'>"
-            f"{_table(measures.reset_index())}{_table(counts.reset_index())}</div>")
+    measures = measures[measures["count"] > 0].rename(index=header).reset_index()
+    counts = counts.rename(index=lambda c: c.replace("<=", "≤")).reset_index()
+    return ("<h2>Conflict summary (SSAM style)</h2><p class='small'>Per measure over the conflicts where it is "
+            "defined (variance in the measure's unit squared).</p><div class='grid'>"
+            f"<div>{html_table(measures)}</div><div>{html_table(counts)}</div></div>")
 
 
-def _edges_section(network: pd.DataFrame) -> str:
+def _edges_section(network: pd.DataFrame | None) -> str:
+    """The edges ranked by conflicts, then TET; edges with neither are left out."""
     if network is None or not len(network):
         return ""
     cols = [c for c in network.columns if c.startswith("conflicts") or c in ("tet_s", "tit_s2", "expected_tet_s")]
-    by_edge = network.groupby("edge")[cols + ["vehicle_seconds"]].sum()
+    by_edge = network.assign(edge=network["edge"].fillna("").replace("", "(no edge)")).groupby("edge")[
+        cols + ["vehicle_seconds"]].sum()
+    by_edge = drop_zero_rows(by_edge, ["conflicts", "tet_s"])
     by_edge = by_edge.sort_values(["conflicts", "tet_s"], ascending=False).head(TOP_EDGES)
-    return f"<h3>Edges ranked by conflicts (top {TOP_EDGES})</h3>{_table(by_edge.reset_index())}"
+    by_edge["vehicle_hours"] = by_edge.pop("vehicle_seconds") / 3600.0
+    if not len(by_edge):
+        return "<h3>Edges ranked by conflicts</h3><p>No edge had a conflict or a time exposed to TTC*.</p>"
+    return (f"<h2>Edges ranked by conflicts (at most {TOP_EDGES}; edges without conflicts or TET left out)</h2>"
+            + html_table(by_edge.reset_index()))
+
+
+def listing_frame(conflicts: pd.DataFrame, top: int = TOP_CONFLICTS) -> pd.DataFrame:
+    """The most critical conflicts (highest P(conflict), then smallest TTC) as the report lists them: the time
+    of the minimum TTC (else the start), the behaviours' minimum HF-TTCs in one column, NA columns dropped."""
+    ranked = conflicts.sort_values(["max_p_conflict", "TTC"], ascending=[False, True]).head(top)
+    hf = [c for c in conflicts.columns if c.startswith(MIN_HFTTC_PREFIX)]
+    out = pd.DataFrame({"ego": ranked["ego"], "foe": ranked["foe"],
+                        "time [s]": ranked["tMinTTC"].fillna(ranked["begin_s"]),
+                        "type": ranked["ConflictType"], "lane": ranked["lane"], "flagged by": ranked["criterion"],
+                        "max. P(conflict)": ranked["max_p_conflict"], "TTC [s]": ranked["TTC"],
+                        "2-D TTC [s]": ranked["TTC2D"], "PET [s]": ranked["PET"],
+                        "max. DRAC [m/s²]": ranked["MaxDRAC"]})
+    if hf:
+        names = " / ".join(c[len(MIN_HFTTC_PREFIX):].replace("_", " ") for c in hf)
+        out[f"min. HF-TTC [s]: {names}"] = [" / ".join(fmt(v, 2) for v in row)
+                                             for row in ranked[hf].itertuples(index=False, name=None)]
+    out.insert(0, "#", range(1, len(out) + 1))
+    return drop_na_columns(out)
 
 
 def _listing_section(conflicts: pd.DataFrame) -> str:
     if not len(conflicts):
         return "<h2>Most critical conflicts</h2><p>No conflicts.</p>"
-    cols = ["ego", "foe", "tMinTTC", "TTC", "PET", "MaxDRAC", "ConflictType", "edge", "lane", "max_p_conflict"]
-    cols += [c for c in conflicts.columns if c.startswith("min_hfttc_s_")]
-    top = conflicts.sort_values(["max_p_conflict", "TTC"], ascending=[False, True]).head(TOP_CONFLICTS)
     return (f"<h2>Most critical conflicts (top {TOP_CONFLICTS} by P(conflict), then TTC)</h2>"
-            f"{_table(top[cols])}")
+            "<p class='small'>A conflict flagged by the HF-TTC alone has no classic TTC; columns undefined for "
+            "every conflict listed are left out.</p>" + html_table(listing_frame(conflicts), headers={}))
 
 
 def _pair_section(k: int, snap: CriticalPairSnapshot) -> str:
@@ -181,7 +190,7 @@ def _pair_section(k: int, snap: CriticalPairSnapshot) -> str:
         "most probable mode": snap.probability.argmax(axis=1),
     })
     title = html.escape(f"{k}. t = {snap.time_s:.1f} s: host {snap.host_id}, ambient {snap.ambient_id}")
-    parts = [f"<div class='pair'><h3>{title}</h3>{_table(rows)}",
+    parts = [f"<div class='pair'><h3>{title}</h3>{html_table(rows, headers={})}",
              img_tag(plots.plot_pair_trajectories(snap), f"trajectories {k}"),
              "<div class='grid'>"]
     if snap.incidence.size:
@@ -219,10 +228,9 @@ def render_report(
             (:func:`~sumo_ai2.report.driver_card.load_record`), or None.
     """
     title = title or f"sumo-ai2 report: {summary.scenario}"
-    body = [f"<h1>{html.escape(title)}</h1><p>Generated {utc_now_iso()}.</p>",
-            _findings_section(summary, conflicts, network) + _base_section(against_base)]
-    if lanes:
-        body.append(img_tag(plots.plot_network_map(lanes, conflicts), "network map of conflicts"))
+    map_img = img_tag(plot_network_map(lanes, conflicts), "network map of conflicts") if lanes else ""
+    body = [f"<h1>{html.escape(title)} <small>generated {utc_now_iso()}</small></h1>",
+            first_screen(summary, conflicts, network, validation_card, map_img) + _base_section(against_base)]
     body.append(_edges_section(network))
     if timeline is not None and len(timeline):
         body.append("<h2>Over time</h2>" + img_tag(plots.plot_timeline(timeline), "time series"))
@@ -233,8 +241,9 @@ def render_report(
     if snapshots:
         body.append("<h2>Critical pairs</h2>")
         body.extend(_pair_section(k + 1, s) for k, s in enumerate(snapshots))
-    body.append(_summary_section(summary))
+    body.append(appendix_section(summary))
     return ("<!DOCTYPE html>\n<html lang='en'><head><meta charset='utf-8'>"
+            "<meta name='viewport' content='width=device-width, initial-scale=1'>"
             f"<title>{html.escape(title)}</title><style>{_CSS}</style></head>\n<body>\n"
             + "\n".join(body) + "\n</body></html>\n")
 

@@ -1,6 +1,6 @@
 """The report's figures, one function per plot, each returning PNG bytes (matplotlib, Agg backend).
 
-Network plots take the tables written by the run; pair plots take a
+Network plots take the tables written by the run (the map: :mod:`~sumo_ai2.report.map_plot`); pair plots take a
 :class:`~sumo_ai2.records.schema.CriticalPairSnapshot` and draw the paper's figures: trajectories with predicted
 modes, the hypergraph incidence matrix, and the HF-TTC / HF-ITTC PMF and CDF per host behaviour::
 
@@ -19,7 +19,6 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
-from matplotlib.collections import LineCollection  # noqa: E402
 
 from sumo_ai2.records.schema import ConflictType, CriticalPairSnapshot  # noqa: E402
 from sumo_ai2.safety import distributions  # noqa: E402
@@ -28,7 +27,8 @@ from sumo_ai2.safety import distributions  # noqa: E402
 Lane = tuple[str, str, np.ndarray]
 
 DPI = 100
-_TYPE_STYLE = {ConflictType.REAR_END.value: ("o", "tab:red"), ConflictType.LANE_CHANGE.value: ("^", "tab:orange"),
+#: Marker and colour per SSAM conflict type.
+TYPE_STYLE = {ConflictType.REAR_END.value: ("o", "tab:red"), ConflictType.LANE_CHANGE.value: ("^", "tab:orange"),
                ConflictType.CROSSING.value: ("s", "tab:purple")}
 
 
@@ -38,36 +38,6 @@ def png_bytes(fig: plt.Figure) -> bytes:
     fig.savefig(buf, format="png", dpi=DPI, bbox_inches="tight")
     plt.close(fig)
     return buf.getvalue()
-
-
-def plot_network_map(lanes: Sequence[Lane], conflicts: pd.DataFrame | None = None) -> bytes:
-    """Lane shapes coloured by conflicts per edge (heat), with conflict locations marked by SSAM type."""
-    fig, ax = plt.subplots(figsize=(10, 5))
-    per_edge = conflicts["edge"].value_counts() if conflicts is not None and len(conflicts) else pd.Series(dtype=int)
-    heat = np.array([per_edge.get(edge, 0) for edge, _, _ in lanes], dtype=float)
-    segments = [np.asarray(xy, float)[:, :2] for _, _, xy in lanes]
-    if segments:
-        lc = LineCollection(segments, cmap="YlOrRd", linewidths=2.0)
-        lc.set_array(heat)
-        lc.set_clim(0, max(1.0, heat.max(initial=0.0)))
-        ax.add_collection(lc)
-        fig.colorbar(lc, ax=ax, label="conflicts on edge [count]", shrink=0.8)
-        ax.autoscale()
-    if conflicts is not None and len(conflicts):
-        for kind, (marker, colour) in _TYPE_STYLE.items():
-            rows = conflicts[conflicts["ConflictType"] == kind]
-            if len(rows):
-                x = rows["xMinTTC"].fillna(rows["FirstX"])  # no finite TTC: where the conflict began
-                y = rows["yMinTTC"].fillna(rows["FirstY"])
-                ax.scatter(x, y, marker=marker, c=colour, s=30, edgecolor="k",
-                           linewidth=0.5, label=f"{kind} ({len(rows)})", zorder=3)
-        if ax.get_legend_handles_labels()[0]:
-            ax.legend(loc="best", fontsize=8)
-    ax.set_aspect("equal", adjustable="datalim")
-    ax.set_xlabel("x [m]")
-    ax.set_ylabel("y [m]")
-    ax.set_title("Network: conflicts at minimum TTC (else at their start), heat = conflicts per edge")
-    return png_bytes(fig)
 
 
 def plot_timeline(timeline: pd.DataFrame) -> bytes:
@@ -99,18 +69,40 @@ def _behaviour_colours(n: int) -> list[str]:
     return [_BEHAVIOUR_COLOURS[k % len(_BEHAVIOUR_COLOURS)] for k in range(n)]
 
 
+#: The baseline behaviour drawn underneath the others, dashed (its modes often coincide with theirs).
+BASELINE_BEHAVIOUR = "traditional"
+
+
+def behaviour_styles(behaviours: Sequence[str]) -> list[dict]:
+    """Per behaviour how its host plan and ambient modes are drawn, so that none hides another where they
+    coincide: :data:`BASELINE_BEHAVIOUR` first (lowest), grey and dashed; the others above it in order, each
+    thinner than the one below (a coincident line shows as a coloured core inside a wider one of another
+    colour)."""
+    colours = _behaviour_colours(len(behaviours))
+    order = sorted(range(len(behaviours)), key=lambda b: (behaviours[b] != BASELINE_BEHAVIOUR, b))
+    styles: list[dict] = [{} for _ in behaviours]
+    for rank, b in enumerate(order):
+        wide = (len(order) - 1 - rank) / max(1, len(order) - 1)  # 1 for the lowest, 0 for the top
+        base = behaviours[b] == BASELINE_BEHAVIOUR
+        styles[b] = {"color": "0.45" if base else colours[b], "ls": "--" if base else "-",
+                     "plan_lw": 1.2 + 3.0 * wide, "mode_lw": 1.0 + 3.5 * wide, "zorder": 2 + rank}
+    return styles
+
+
 def plot_pair_trajectories(snap: CriticalPairSnapshot) -> bytes:
-    """Host history and plans per behaviour; ambient history, modes (opacity = probability) and true future."""
+    """Host history and plans per behaviour; ambient history, modes (opacity = probability) and true future.
+    Behaviours are drawn as :func:`behaviour_styles` says."""
     fig, ax = plt.subplots(figsize=(10, 4.5))
-    colours = _behaviour_colours(len(snap.behaviours))
     ax.plot(*snap.host_history_xy_m.T, "--", color="tab:blue", label=f"host {snap.host_id} history")
     ax.plot(*snap.ambient_history_xy_m.T, ":", color="tab:blue", label=f"ambient {snap.ambient_id} history")
     pmax = max(float(snap.probability.max(initial=0.0)), 1e-12)
-    for b, name in enumerate(snap.behaviours):
-        ax.plot(*snap.host_plans_xy_m[b].T, "-", color=colours[b], lw=2.0, label=f"host plan: {name}")
+    for b, (name, st) in enumerate(zip(snap.behaviours, behaviour_styles(snap.behaviours))):
+        ax.plot(*snap.host_plans_xy_m[b].T, ls=st["ls"], color=st["color"], lw=st["plan_lw"], zorder=st["zorder"],
+                label=f"host plan and ambient modes: {name}")
         for m in range(snap.num_modes):
-            alpha = 0.1 + 0.8 * snap.probability[b, m] / pmax
-            ax.plot(*snap.ambient_modes_xy_m[b, m].T, "-", color=colours[b], lw=1.0, alpha=alpha)
+            alpha = 0.3 + 0.65 * snap.probability[b, m] / pmax
+            ax.plot(*snap.ambient_modes_xy_m[b, m].T, ls=st["ls"], color=st["color"], lw=st["mode_lw"],
+                    alpha=alpha, zorder=st["zorder"])
     if snap.ambient_future_xy_m is not None:
         ax.plot(*snap.ambient_future_xy_m.T, "-", color="tab:green", lw=2.0, label="ambient true future")
     ax.plot(*snap.host_history_xy_m[-1], "s", color="k", ms=8, label="host now")

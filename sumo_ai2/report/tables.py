@@ -28,6 +28,7 @@ from sumo_ai2.atomic import atomic_path
 from sumo_ai2.errors import UserError
 from sumo_ai2.records.schema import CONFLICTS_FORMAT, FORMAT_KEY, ConflictEvent, ConflictType
 from sumo_ai2.records.ssam import SEVERITY_TTC_S, event_conflict_type
+from sumo_ai2.stats import poisson_rate
 
 #: Prefix of the per-behaviour minimum HF-TTC columns.
 MIN_HFTTC_PREFIX = "min_hfttc_s_"
@@ -160,11 +161,13 @@ def ssam_summary(
 
 
 def findings_table(conflicts: pd.DataFrame, vehicle_hours: float,
-                   severity_s: Sequence[float] = SEVERITY_TTC_S) -> pd.DataFrame:
-    """The report's headline: conflicts per vehicle-hour of the HF-TTC set and of the classic set, by type and
-    severity. Severity of an HF-TTC conflict is its smallest minimum HF-TTC over the behaviours, of a classic one
-    its lane TTC (``TTC``); one row per set, columns ``conflicts``, ``per vehicle-hour``, one per type and one
-    per severity bin (per vehicle-hour)."""
+                   severity_s: Sequence[float] = SEVERITY_TTC_S, level: float = 0.95) -> pd.DataFrame:
+    """The report's headline: conflicts per vehicle-hour of the HF-TTC set and of the classic set, in all, by
+    type and by severity, each with its exact (Garwood) Poisson interval (:func:`sumo_ai2.stats.poisson_rate`).
+
+    Severity of an HF-TTC conflict is its smallest minimum HF-TTC over the behaviours, of a classic one its lane
+    TTC (``TTC``); the severity bins are cumulative (``TTC <= x s``). One row per (set, category) with columns
+    ``set, category, conflicts, per_vehicle_hour, low, high`` (NaN rates without exposure)."""
     crit = conflicts["criterion"] if "criterion" in conflicts else pd.Series([], dtype="string")
     hf_cols = [c for c in conflicts.columns if c.startswith(MIN_HFTTC_PREFIX)]
     hf_min = conflicts[hf_cols].min(axis=1).to_numpy(float) if hf_cols else np.full(len(conflicts), np.inf)
@@ -172,16 +175,15 @@ def findings_table(conflicts: pd.DataFrame, vehicle_hours: float,
             "classic set (SUMO device rule)": (crit.isin(["classic", "both"]).to_numpy(),
                                                conflicts["TTC"].to_numpy(float) if "TTC" in conflicts
                                                else np.zeros(0))}
-    hours = vehicle_hours if vehicle_hours > 0 else math.nan
     kinds = conflicts["ConflictType"] if "ConflictType" in conflicts else pd.Series([], dtype="string")
-    rows = {}
+    rows = []
     for name, (mask, sev) in sets.items():
-        row = {"conflicts": int(mask.sum()), "per vehicle-hour": mask.sum() / hours}
-        for t in ConflictType:
-            row[f"{t.value} /veh-h"] = int((mask & (kinds == t.value).to_numpy()).sum()) / hours
-        for x in severity_s:
-            row[f"<= {x:g} s /veh-h"] = int((mask & (sev <= x)).sum()) / hours
-        rows[name] = row
-    out = pd.DataFrame.from_dict(rows, orient="index")
-    out.index.name = "conflict set"
-    return out
+        cats = {"all conflicts": mask}
+        cats.update({t.value: mask & (kinds == t.value).fillna(False).to_numpy(bool) for t in ConflictType})
+        cats.update({f"TTC <= {x:g} s": mask & (sev <= x) for x in severity_s})
+        for cat, sel in cats.items():
+            n = int(sel.sum())
+            rate, low, high = poisson_rate(n, vehicle_hours, level)
+            rows.append({"set": name, "category": cat, "conflicts": n, "per_vehicle_hour": rate, "low": low,
+                         "high": high})
+    return pd.DataFrame(rows)

@@ -5,7 +5,6 @@ from __future__ import annotations
 import os
 import re
 import shutil
-import subprocess
 from pathlib import Path
 
 import numpy as np
@@ -19,8 +18,7 @@ from sumo_ai2.records.schema import RunSummary
 from sumo_ai2.report.summary import collect_versions
 from sumo_ai2.report.tables import conflicts_frame
 
-CHROMIUM = next((p for p in map(shutil.which, ("chromium", "chromium-browser", "google-chrome")) if p), None)
-needs_chromium = pytest.mark.skipif(CHROMIUM is None, reason="chromium is not installed (apt-get install chromium)")
+from report_browser import needs_chromium, run_chromium
 
 #: Marks every <img> with whether it decoded, once the page has loaded.
 ERROR_SCRIPT = """<script>
@@ -37,13 +35,6 @@ window.addEventListener("load", () => {
 </script>"""
 
 
-def _chromium(tmp: Path, *args: str) -> subprocess.CompletedProcess:
-    cmd = [CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-           "--disable-background-networking", "--disable-component-update", "--disable-sync",
-           f"--user-data-dir={tmp / 'chromium-profile'}", "--virtual-time-budget=10000", *args]
-    return subprocess.run(cmd, capture_output=True, text=True, timeout=90, check=True)
-
-
 def _stats(events) -> NetworkStats:
     stats = NetworkStats(NetworkStatsConfig(bin_s=60.0))
     rng = np.random.default_rng(5)
@@ -56,11 +47,21 @@ def _stats(events) -> NetworkStats:
     return stats
 
 
+#: What a live run's summary.json says beyond the counts: the analysed window (the last 300 s of 480 s), the
+#: domain verdict, the drivers' verdict and the analysis parameters (nested, as dataclasses.asdict writes them).
+EXTRA = {"duration_s": 300.0, "analysis_rate": {"window_wall_s": 41.0, "analysed_s": 300.0},
+         "domain": {"inside": True, "reasons": [], "domain": "synthetic two-lane road", "predictor": "model"},
+         "drivers": {"verdict": "partly calibrated", "note": "10 % of the vehicles (truck) were never calibrated."},
+         "analysis": {"rule": {"ttc_threshold_s": 3.0, "p_conflict_level": 0.5},
+                      "selection": {"hosts": {"share": 1.0, "edges": []}, "radius_m": 60.0},
+                      "horizon": {"behaviours": ["self_prediction", "average"]}}}
+
+
 @pytest.fixture(scope="module")
 def report(tmp_path_factory, events, lane_shapes, make_snapshot) -> Path:
     stats = _stats(events)
-    summary = RunSummary("synthetic two-lane road", 3, collect_versions(), simulated_s=300.0, wall_s=41.5,
-                         vehicles=19, analysis_steps=600, conflicts=len(events), complete=True)
+    summary = RunSummary("synthetic two-lane road", 3, collect_versions(), simulated_s=480.0, wall_s=304.23507180699994,
+                         vehicles=19, analysis_steps=600, conflicts=len(events), complete=True, extra=EXTRA)
     path = tmp_path_factory.mktemp("report") / "report.html"
     against = ("runs/base", against_base(BaseRun(Path("runs/base"), BASE_TOTALS), stats.to_frame()))
     write_report(path, summary, conflicts_frame(events), stats.to_frame(), stats.timeline_frame(), lane_shapes,
@@ -81,18 +82,35 @@ def shipped_card():
     return load_card(card_path(resolve("highway")))
 
 
+def _table_after(heading) -> "lxml_html.HtmlElement":
+    """The first table after ``heading`` in document order."""
+    return next(el for el in heading.itersiblings() for el in [el, *el.iter("table")] if el.tag == "table")
+
+
+def _rows(table) -> dict[str, list[str]]:
+    """First cell -> the other cells, of every body row."""
+    return {tr[0].text_content(): [td.text_content() for td in tr[1:]] for tr in table.iter("tr") if tr[0].tag == "td"}
+
+
 def test_the_report_says_how_far_to_trust_p_conflict(report):
-    """The shipped checkpoint's validation card: one row per held-out data set, AUCs as in the card."""
+    """The shipped checkpoint's validation card, one column per held-out data set: AUCs as in the card, and the
+    ECE over the pairs scored P >= 0.1 recomputed here from the card's reliability bins."""
     doc = lxml_html.fromstring(report.read_text())
     (h2,) = [h for h in doc.iter("h2") if h.text_content().startswith("How far to trust")]
-    table = h2.getnext().getnext()
-    rows = [[td.text_content() for td in tr.iter("td")] for tr in table.iter("tr")][1:]
+    rows = _rows(_table_after(h2))
     card = shipped_card()["validations"]
-    assert len(rows) == len(card) >= 2
-    for row, entry in zip(rows, card):
-        assert row[0] == entry["label"] and int(row[1]) == entry["pairs"]
-        assert float(row[3]) == pytest.approx(entry["scores"]["rule"]["auc"], rel=1e-3)
-        assert float(row[3]) > float(row[4])  # the rule ranks near-misses better than the 2-D TTC
+    assert len(rows["AUC, rule"]) == len(card) >= 2
+    for k, entry in enumerate(card):
+        assert float(rows["AUC, rule"][k]) == pytest.approx(entry["scores"]["rule"]["auc"], rel=1e-3)
+        assert float(rows["AUC, rule"][k]) > float(rows["AUC, classic 2-D TTC"][k])  # ranks better than 2-D TTC
+        assert int(rows["pairs [count]"][k].replace(",", "")) == entry["pairs"]
+        rel = entry["reliability"]["rule"]
+        bins = [(n, abs(p - o)) for lo, n, p, o in zip(rel["edges"], rel["count"], rel["mean_predicted"],
+                                                      rel["observed"]) if lo >= 0.1 - 1e-9 and n > 0]
+        want = sum(n * g for n, g in bins) / sum(n for n, _ in bins)
+        assert float(rows["ECE, rule (pairs with P ≥ 0.1)"][k]) == pytest.approx(want, rel=5e-3)
+    names = [li.text_content() for li in h2.getparent().iter("li")]
+    assert names == [entry["label"] for entry in card]  # the sets' full names, not cut in a legend
 
 
 def test_self_contained(report):
@@ -111,7 +129,7 @@ def test_renders_in_chromium_with_all_images(report, tmp_path):
     checked = tmp_path / "checked.html"
     checked.write_text(report.read_text().replace("<head>", "<head>" + ERROR_SCRIPT, 1)
                        .replace("</body>", CHECK_SCRIPT + "</body>"))
-    dom = _chromium(tmp_path, "--dump-dom", checked.as_uri()).stdout
+    dom = run_chromium(tmp_path, "--dump-dom", checked.as_uri()).stdout
     doc = lxml_html.fromstring(dom)
     imgs = list(doc.iter("img"))
     assert doc.body.get("data-images") == "9" and len(imgs) == 9
@@ -120,7 +138,7 @@ def test_renders_in_chromium_with_all_images(report, tmp_path):
     alts = [img.get("alt") for img in imgs]
     assert all(alts) and len(set(alts)) == len(alts)  # every image says what it is
     shot = tmp_path / "report.png"
-    _chromium(tmp_path, f"--screenshot={shot}", "--window-size=1200,3000", report.as_uri())
+    run_chromium(tmp_path, f"--screenshot={shot}", "--window-size=1200,3000", report.as_uri())
     import matplotlib.image
 
     pixels = matplotlib.image.imread(shot)
@@ -137,20 +155,36 @@ def test_empty_run_renders(lane_shapes):
     assert text.count("<img") == 1
 
 
-def test_the_first_screen_holds_the_findings_and_the_map(report, events):
-    """Findings first: the headline table (conflicts per vehicle-hour, recomputed here from the events and the
-    synthetic exposure of 12 vehicles for 300 s) and then the network map; the run details at the end."""
+def test_the_first_screen_holds_the_rates_with_intervals(report, events):
+    """How safe: per conflict set and category the rate per vehicle-hour (12 vehicles for 300 s: 1 vehicle-hour),
+    its exact 95 % interval (Garwood, recomputed here from gamma quantiles) and the count; the line above says
+    the analysed window (300 s of the 480 s simulated), not the whole simulated time."""
+    from scipy import stats
+
     doc = lxml_html.fromstring(report.read_text())
     h2 = [h.text_content() for h in doc.iter("h2")]
     assert h2[0] == "Findings" and h2[-1].startswith("Appendix")
-    first_img = next(doc.iter("img"))
-    assert first_img.get("alt") == "network map of conflicts"
+    assert next(doc.iter("img")).get("alt") == "network map of conflicts"
     table = next(doc.iter("table"))
-    rows = {tr[0].text_content(): [td.text_content() for td in tr[1:]] for tr in table.iter("tr")
-            if tr[0].tag == "td"}
+    heads = [th.text_content() for th in table.iter("th")]
+    assert heads == ["conflict set", "all conflicts", "rear-end", "lane-change", "crossing", "TTC ≤ 0.5 s",
+                     "TTC ≤ 1 s", "TTC ≤ 1.5 s"]
+    cells = {tr[0].text_content(): tr[1:] for tr in table.iter("tr") if tr[0].tag == "td"}
     hours = 12 * 300.0 / 3600.0
-    hf = sum(e.criterion in ("hfttc", "both") for e in events)
-    assert float(rows["HF-TTC set"][0]) == hf and float(rows["HF-TTC set"][1]) == pytest.approx(hf / hours, 1e-3)
+    hf = [e for e in events if e.criterion in ("hfttc", "both")]
+    want = {"all conflicts": len(hf), "rear-end": sum(e.conflict_angle_deg < 30 for e in hf),
+            "crossing": sum(e.conflict_angle_deg > 85 for e in hf),
+            "TTC ≤ 1 s": sum(min(e.min_hfttc_s.values()) <= 1.0 for e in hf)}
+    assert min(want.values()) >= 1 and want["rear-end"] < want["all conflicts"]
+    for cat, n in want.items():
+        td = cells["HF-TTC set"][heads.index(cat) - 1]
+        assert td.get("data-label") == cat  # a phone-width page labels each cell
+        lo, hi, count = re.fullmatch(r"([0-9.]+)-([0-9.]+) · n = (\d+)", td.find("small").text_content()).groups()
+        low, high = stats.gamma.ppf(0.025, n) / hours, stats.gamma.ppf(0.975, n + 1) / hours
+        assert int(count) == n and float(td.find("b").text_content()) == pytest.approx(n / hours, rel=2e-3)
+        assert float(lo) == pytest.approx(low, rel=5e-3) and float(hi) == pytest.approx(high, rel=5e-3)
+    text = doc.text_content()
+    assert "vehicle-hours over the 300 s analysed (simulation time 180-480 s" in text
 
 
 def test_every_plot_axis_says_its_unit(events, lane_shapes, make_snapshot, tmp_path, monkeypatch):
@@ -184,10 +218,10 @@ def test_the_findings_say_what_changed_against_the_base_run(report, events):
 
     doc = lxml_html.fromstring(report.read_text())
     h3 = next(h for h in doc.iter("h3") if h.text_content().startswith("Against the base run"))
-    first_img = next(doc.iter("img"))
-    assert h3.getparent().index(h3) < first_img.getparent().index(first_img)  # on the first screen, before the map
-    table = h3.getnext().getnext()
-    rows = {tr[0].text_content(): [td.text_content() for td in tr[1:]] for tr in table.iter("tr") if tr[0].tag == "td"}
+    first_img, second_h2 = next(doc.iter("img")), [h for h in doc.iter("h2")][1]
+    body = list(doc.body)
+    assert body.index(first_img) < body.index(h3) < body.index(second_h2)  # in the findings, after the map
+    rows = _rows(_table_after(h3))
     n_b = len(events)
     base, this, ratio, _ci, p = rows["conflicts"]
     assert float(base) == pytest.approx(4.5) and float(this) == pytest.approx(n_b / 1.0, abs=1e-3)
