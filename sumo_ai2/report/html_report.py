@@ -48,14 +48,14 @@ img { max-width: 100%; display: block; margin: 0.3em 0; }
 .pair { border-top: 1px dashed #999; margin-top: 1.5em; }
 .grid { display: flex; flex-wrap: wrap; gap: 1em; align-items: flex-start; }
 @media (max-width: 700px) {  /* a phone: each table row becomes a card of "header: value" lines */
-  table, thead, tbody, tr, td { display: block; width: auto; }
+  table, thead, tbody, tr { display: block; width: auto; }
   thead { position: absolute; left: -9999px; }
   tr { border: 1px solid #bbb; margin-bottom: 0.4em; }
-  td { border: none; border-bottom: 1px solid #eee; text-align: right; padding-left: 48%; position: relative; }
-  td::before { content: attr(data-label); position: absolute; left: 6px; width: 44%; text-align: left;
-               font-weight: bold; }
-  table.kv td:first-child { font-weight: bold; padding-left: 6px; }
-  table.kv td:first-child::before { content: none; }
+  td { display: flex; justify-content: space-between; gap: 0.6em; border: none; border-bottom: 1px solid #eee;
+       text-align: right; overflow-wrap: anywhere; }
+  td::before { content: attr(data-label); flex: 0 1 50%; text-align: left; font-weight: bold; }
+  table.kv td:first-child { font-weight: bold; } table.kv td::before { content: none; }
+  table.rates td { display: block; } table.rates td::before { display: block; }
 }
 """
 #: How many conflicts the listing shows (highest P(conflict) first, then smallest TTC).

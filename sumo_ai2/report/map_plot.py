@@ -101,6 +101,12 @@ def _strip(lanes: Sequence[Lane], conflicts: pd.DataFrame | None, axis: corridor
     return png_bytes(fig)
 
 
+def _halfway(shape: np.ndarray) -> np.ndarray:
+    """The point halfway along a polyline."""
+    cum = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(shape, axis=0).T))])
+    return np.array([np.interp(cum[-1] / 2, cum, shape[:, 0]), np.interp(cum[-1] / 2, cum, shape[:, 1])])
+
+
 def _fitted(lanes: Sequence[Lane], conflicts: pd.DataFrame | None) -> bytes:
     pts = np.concatenate([np.asarray(xy, float)[:, :2] for _, _, xy in lanes])
     lo, hi = pts.min(axis=0), pts.max(axis=0)
@@ -119,10 +125,10 @@ def _fitted(lanes: Sequence[Lane], conflicts: pd.DataFrame | None) -> bytes:
     if conflicts is not None and len(conflicts):
         xy = corridor.conflict_xy(conflicts)
         ok = np.isfinite(xy).all(axis=1)
-        keys = pd.DataFrame({"cx": (np.floor(xy[ok, 0] / cell) + 0.5) * cell,
-                             "cy": (np.floor(xy[ok, 1] / cell) + 0.5) * cell,
-                             "ConflictType": conflicts["ConflictType"].to_numpy()[ok]})
-        cells = corridor.counts_per_cell(keys, ["cx", "cy"])
+        keys = pd.DataFrame({"i": np.floor(xy[ok, 0] / cell), "j": np.floor(xy[ok, 1] / cell), "x": xy[ok, 0],
+                             "y": xy[ok, 1], "ConflictType": conflicts["ConflictType"].to_numpy()[ok]})
+        cells = keys.groupby(["i", "j", "ConflictType"]).agg(count=("x", "size"), cx=("x", "mean"), cy=("y", "mean"))
+        cells = cells.reset_index()  # a marker per cell and type, at its conflicts' mean position
         top = int(cells["count"].max()) if len(cells) else 1
         _draw_cells(ax, cells, "cx", "cy", top, offset=False)
     placed: list[np.ndarray] = []
@@ -130,7 +136,7 @@ def _fitted(lanes: Sequence[Lane], conflicts: pd.DataFrame | None) -> bytes:
         shapes = [np.asarray(xy, float)[:, :2] for e, _, xy in lanes if e == edge]
         if not shapes:
             continue
-        mid = shapes[0][len(shapes[0]) // 2]
+        mid = _halfway(shapes[0])
         if all(np.hypot(*(mid - p)) > 0.06 * span.max() for p in placed):
             placed.append(mid)
             ax.annotate(f"{edge} ({per_edge[edge]})", mid, fontsize=7, xytext=(4, 4), textcoords="offset points",

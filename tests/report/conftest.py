@@ -3,11 +3,13 @@
 A two-lane eastbound road (lanes at y = -1.6 and -4.8 m) and a crossing side road. Encounters are built from
 constant-speed kinematics so every measure has a closed form: rear-end TTC = gap / dv with gap measured
 bumper to bumper, DRAC = dv^2 / (2 gap). HF-TTC per mode follows the paper's threshold rule
-(|dx| <= r_x and |dy| <= r_y), evaluated on the sampled trajectories.
+(|dx| <= r_x and |dy| <= r_y), evaluated on the sampled trajectories. A 5 km freeway (:func:`freeway_lanes`)
+with its conflicts and exposure gives the report a long corridor.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -138,3 +140,58 @@ def make_snapshot():
 def make_rear_end():
     """The :func:`rear_end_event` factory."""
     return rear_end_event
+
+
+@pytest.fixture(scope="session")
+def validation_card() -> dict:
+    """The shipped ``highway`` checkpoint's validation card."""
+    from sumo_ai2.predict.checkpoint import resolve
+    from sumo_ai2.predict.model_card import card_path, load_card
+
+    return load_card(card_path(resolve("highway")))
+
+
+def freeway_lanes() -> list[tuple[str, str, np.ndarray]]:
+    """Eastbound lanes at y = -3.8, -7.4, -11 m and westbound at +3.8, +7.4, +11 m, 0..5,000 m in three edges
+    each; an on-ramp per direction joining from 60 m out."""
+    out = []
+    for sign, name in ((1, "eb"), (-1, "wb")):
+        cuts = [0.0, 2000.0, 3500.0, 5000.0] if sign > 0 else [5000.0, 3000.0, 1500.0, 0.0]
+        for k, (a, b) in enumerate(zip(cuts, cuts[1:])):
+            for lane in range(3):
+                y = -sign * (3.8 + 3.6 * (2 - lane))  # lane 0 (rightmost) furthest from the median
+                out.append((f"{name}_main_{k}", f"{name}_main_{k}_{lane}", np.array([[a, y], [b, y]])))
+        x0 = 1500.0 if sign > 0 else 3500.0
+        out.append((f"{name}_on", f"{name}_on_0", np.array([[x0, -sign * 70.0], [x0 + sign * 500.0, -sign * 14.6]])))
+    return out
+
+
+def freeway_events() -> list[ConflictEvent]:
+    """Rear-end conflicts: 30 eastbound near 3,600 m (lane 1 of eb_main_2), 12 westbound near 1,000 m."""
+    out = []
+    for k in range(42):
+        east = k < 30
+        x = 3600.0 + 5.0 * k if east else 1000.0 - 5.0 * k
+        y, lane = (-7.4, "eb_main_2_1") if east else (7.4, "wb_main_2_1")
+        e = rear_end_event(k, 5.0 + 0.1 * k, 25.0, 18.0, 430.0 + k)
+        out.append(dataclasses.replace(e, ego=f"{'eb' if east else 'wb'}_through_peak.{1000 + k}",
+                                       foe=f"{'eb' if east else 'wb'}_exit_peak.{2000 + k}", edge=lane[:-2], lane=lane,
+                                       min_ttc=dataclasses.replace(e.min_ttc, x_m=x, y_m=y), first_xy_m=(x, y)))
+    return out
+
+
+#: Edges whose vehicles are exposed to TTC <= TTC* (the others have no conflict, or their conflicts and no TET).
+EXPOSED = ("eb_main_2", "eb_main_0", "wb_main_1", "eb_on", "(no such edge)")
+
+
+def freeway_stats(events, lanes) -> "NetworkStats":
+    from sumo_ai2.report.network_stats import NetworkStats, NetworkStatsConfig
+
+    stats = NetworkStats(NetworkStatsConfig(bin_s=10.0))
+    ids = [f"v{k}" for k in range(len(lanes))]
+    exposed = np.array([edge in EXPOSED for edge, _, _ in lanes])
+    for step in range(120):  # 60 s after a 420 s warm-up, one vehicle per lane, TTC 2 s on every tenth step
+        ttc = np.where(exposed & (step % 10 == 0), 2.0, np.inf)
+        stats.add_step(420.0 + 0.5 * step, 0.5, ids, [e for e, _, _ in lanes], [lane for _, lane, _ in lanes], ttc)
+    stats.add_conflicts(events)
+    return stats

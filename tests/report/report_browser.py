@@ -1,5 +1,5 @@
-"""Headless Chromium for the report tests: load a page, let a small inline script write what it measured into
-the DOM (``--dump-dom``), take screenshots. Not a test module (imported by ``test_report_*``)."""
+"""Headless Chromium for the report tests: lay a page out at a given size, let a small inline script write what it
+measured into the DOM (``--dump-dom``), take screenshots. Not a test module (imported by ``test_report_*``)."""
 
 from __future__ import annotations
 
@@ -45,12 +45,22 @@ def run_chromium(tmp: Path, *args: str) -> subprocess.CompletedProcess:
 
 
 def measure(page: Path, tmp: Path, width: int, height: int) -> dict:
-    """What :data:`MEASURE_SCRIPT` saw of ``page`` in a ``width`` x ``height`` window."""
+    """What :data:`MEASURE_SCRIPT` saw of ``page`` laid out in a ``width`` x ``height`` viewport.
+
+    The page is framed (``srcdoc``, so the host may read it) at that size: a headless window is at least 500 px
+    wide and its ``--dump-dom`` viewport shorter than the window, a frame is exactly what it is told."""
+    import html
+
     from lxml import html as lxml_html
 
-    probe = tmp / f"measured-{width}.html"
-    probe.write_text(page.read_text().replace("</body>", MEASURE_SCRIPT + "</body>"))
-    dom = run_chromium(tmp, f"--window-size={width},{height}", "--dump-dom", probe.as_uri()).stdout
+    framed = page.read_text().replace("</body>", MEASURE_SCRIPT + "</body>")
+    host = tmp / f"measured-{width}.html"
+    host.write_text(f"<!DOCTYPE html><html><body style='margin:0'><iframe id='f' width='{width}' height='{height}' "
+                    f"style='border:0' srcdoc=\"{html.escape(framed, quote=True)}\"></iframe><script>"
+                    "window.addEventListener('load', () => document.body.setAttribute('data-measure', "
+                    "document.getElementById('f').contentDocument.body.getAttribute('data-measure')));"
+                    "</script></body></html>")
+    dom = run_chromium(tmp, f"--window-size={max(width, 500) + 20},{height + 50}", "--dump-dom", host.as_uri()).stdout
     return json.loads(lxml_html.fromstring(dom).body.get("data-measure"))
 
 
