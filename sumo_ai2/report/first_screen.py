@@ -18,7 +18,7 @@ import pandas as pd
 
 from sumo_ai2.records.schema import RunSummary
 from sumo_ai2.report.driver_card import trust_line
-from sumo_ai2.report.html_tables import fmt, html_table
+from sumo_ai2.report.html_tables import fmt
 from sumo_ai2.report.tables import findings_table
 
 #: The calibration error above P = 0.1 a line calls fine (issue 35's target).
@@ -40,7 +40,8 @@ def _line(css: str, label: str, text: str) -> str:
 
 def ece_above(reliability: dict, p_min: float = 0.1) -> float:
     """Expected calibration error over the pairs scored ``P >= p_min``: the count-weighted mean of
-    ``|mean predicted - observed|`` over the reliability bins starting at or above ``p_min``; NaN when empty."""
+    ``|mean predicted - observed|`` over the reliability bins starting at or above ``p_min`` (a card's 10 bins on
+    [0, 1] give 9 on [0.1, 1]; a card's own ``ece_p_ge_0.1`` is preferred where it has one); NaN when empty."""
     edges = np.asarray(reliability["edges"], float)[:-1]
     count = np.asarray(reliability["count"], float)
     gap = np.abs(np.asarray(reliability["mean_predicted"], float) - np.asarray(reliability["observed"], float))
@@ -65,7 +66,8 @@ def validation_line(card: dict | None) -> str:
                      "P(conflict) compares with what really happened (<code>sumo-ai2 validate</code>).")
     vals = card["validations"]
     rule = [v["scores"].get("rule", {}) for v in vals]
-    ece = [r.get("ece_p_ge_0.1", ece_above(v["reliability"]["rule"])) for r, v in zip(rule, vals)]
+    ece = [r.get("ece_p_ge_0.1") for r in rule]
+    ece = [float(e) if e is not None else ece_above(v["reliability"]["rule"]) for e, v in zip(ece, vals)]
     worst = max((e for e in ece if np.isfinite(e)), default=float("nan"))
     verdict = ("calibrated" if worst <= ECE_OK else "over-confident: read P(conflict) as a ranking, not as a "
                "frequency")
@@ -142,8 +144,10 @@ def first_screen(summary: RunSummary, conflicts: pd.DataFrame, network: pd.DataF
               "warm-up)" if begin > 0 else f"the {analysed:.0f} s analysed")
     head = (f"<p>{summary.vehicles} vehicles, {hours:.1f} vehicle-hours over {window}; {summary.conflicts} "
             "conflicts. Details, parameters and versions in the appendix.</p>")
-    sure = (validation_line(card) + domain_line(extra.get("domain"))
-            + trust_line(extra.get("drivers")))
+    traffic = trust_line(extra.get("drivers"))
+    if not traffic and extra.get("source"):  # an offline analysis: the drivers are the recording's
+        traffic = _line("note", "Traffic:", "recorded trajectories, not simulated: the drivers are real.")
+    sure = validation_line(card) + domain_line(extra.get("domain")) + traffic
     where = "<h3>Where</h3>" + map_img + hotspots_line(conflicts) if map_img else ""
     return (f"<h2>Findings</h2>{_notes(summary)}{head}<h3>How safe: conflicts per vehicle-hour</h3>"
             f"{_safety_table(conflicts, hours)}<h3>How sure</h3>{sure}{where}")

@@ -3,10 +3,11 @@
 Findings first, on the first screen (:mod:`~sumo_ai2.report.first_screen`): how safe (conflicts per
 vehicle-hour of the HF-TTC and the classic set, by type and severity, with 95 % intervals), how sure (the
 checkpoint's validation, the domain, the drivers) and where (:mod:`~sumo_ai2.report.map_plot`); then the worst
-edges, the time series, the most critical conflicts, how far to trust P(conflict) (the checkpoint's validation card), the SSAM-style summary, per
-critical pair the paper's plots (trajectories with modes, incidence matrix, HF-TTC and HF-ITTC PMF/CDF), and
-an appendix (:mod:`~sumo_ai2.report.appendix`). Tables come through :mod:`~sumo_ai2.report.html_tables`
-(human headers, empty rows and columns left out, a card per row at phone width).
+edges, the time series, the most critical conflicts, how far to trust P(conflict) (the checkpoint's validation
+card), the SSAM-style summary, per critical pair the paper's plots (trajectories with modes, incidence matrix,
+HF-TTC and HF-ITTC PMF/CDF), and an appendix (:mod:`~sumo_ai2.report.appendix`). Tables come through
+:mod:`~sumo_ai2.report.html_tables` (human headers, empty rows and columns left out, a card per row at phone
+width).
 """
 
 from __future__ import annotations
@@ -149,7 +150,7 @@ def _edges_section(network: pd.DataFrame | None) -> str:
     by_edge = by_edge.sort_values(["conflicts", "tet_s"], ascending=False).head(TOP_EDGES)
     by_edge["vehicle_hours"] = by_edge.pop("vehicle_seconds") / 3600.0
     if not len(by_edge):
-        return "<h3>Edges ranked by conflicts</h3><p>No edge had a conflict or a time exposed to TTC*.</p>"
+        return "<h2>Edges ranked by conflicts</h2><p>No edge had a conflict or a time exposed to TTC*.</p>"
     return (f"<h2>Edges ranked by conflicts (at most {TOP_EDGES}; edges without conflicts or TET left out)</h2>"
             + html_table(by_edge.reset_index()))
 

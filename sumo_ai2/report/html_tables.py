@@ -58,7 +58,8 @@ def drop_na_columns(frame: pd.DataFrame) -> pd.DataFrame:
 
 def fmt(value: object, digits: int = 3) -> str:
     """A cell: ``NA`` for a missing value, ``∞`` for inf, whole numbers as integers (thousands separated from
-    10,000), other numbers to ``digits`` significant digits (no trailing zeros), lists joined with commas, text as it is."""
+    10,000), other numbers to ``digits`` significant digits (no trailing zeros), lists joined with commas, text
+    as it is."""
     if isinstance(value, str):
         return value
     if isinstance(value, bool):

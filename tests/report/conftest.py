@@ -184,7 +184,8 @@ def freeway_events() -> list[ConflictEvent]:
 EXPOSED = ("eb_main_2", "eb_main_0", "wb_main_1", "eb_on", "(no such edge)")
 
 
-def freeway_stats(events, lanes) -> "NetworkStats":
+def freeway_stats(events, lanes):
+    """The freeway's network statistics (a ``NetworkStats``): 60 s analysed from 420 s, ``events`` counted."""
     from sumo_ai2.report.network_stats import NetworkStats, NetworkStatsConfig
 
     stats = NetworkStats(NetworkStatsConfig(bin_s=10.0))

@@ -230,3 +230,19 @@ def test_the_findings_say_what_changed_against_the_base_run(report, events):
     want = min(1.0, 2 * min(x.cdf(n_b), x.sf(n_b - 1)))
     assert float(p) == pytest.approx(want, abs=1e-3)
     assert float(rows["TET [s]"][0]) == pytest.approx(20.0)
+
+
+def test_how_sure_says_outside_the_domain_and_offline_traffic(lane_shapes):
+    """An offline analysis outside the domain: the domain line warns and names the reasons, the traffic line says
+    the drivers are the recording's, and a checkpoint without a card says so."""
+    extra = {"domain": {"inside": False, "reasons": ["traffic lights"], "predictor": "physics"},
+             "source": {"kind": "NGSIM", "file": "i80.csv", "missing": ["traffic-light states"]}}
+    page = render_report(RunSummary("offline", 0, {}, simulated_s=60.0, extra=extra, complete=True),
+                         conflicts_frame([]), lanes=lane_shapes)
+    lines = {p.find("b").text_content(): (p.get("class"), p.text_content())
+             for p in lxml_html.fromstring(page).iter("p") if "line" in (p.get("class") or "").split()}
+    assert list(lines) == ["Validation:", "Domain:", "Traffic:"]
+    assert lines["Domain:"][0] == "warn line" and "Outside the predictor's training domain: traffic lights" in \
+        lines["Domain:"][1] and "physics-only" in lines["Domain:"][1]
+    assert lines["Validation:"][0] == "warn line" and "no validation card" in lines["Validation:"][1]
+    assert lines["Traffic:"] == ("note line", "Traffic: recorded trajectories, not simulated: the drivers are real.")

@@ -44,7 +44,8 @@ def test_conflicts_land_on_their_lane_or_the_nearest_drawn_one():
     frame.loc[1, ["xMinTTC", "yMinTTC", "FirstX", "FirstY"]] = np.nan  # nowhere: left off the map
     placed = corridor.place_on_corridor(frame, lanes_, axis, table)
     assert len(placed) == len(events) - 1
-    assert tuple(placed.iloc[0][["direction", "row"]]) == (-1, 1) and placed.iloc[0]["s"] == pytest.approx(2500.0, abs=0.5)
+    assert tuple(placed.iloc[0][["direction", "row"]]) == (-1, 1)
+    assert placed.iloc[0]["s"] == pytest.approx(2500.0, abs=0.5)
     east = placed.iloc[1:29]
     assert (east["direction"] == 1).all() and (east["row"] == 1).all()
     np.testing.assert_allclose(east["s"], [3600.0 + 5.0 * k for k in range(2, 30)], atol=0.5)
