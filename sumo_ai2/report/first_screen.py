@@ -142,8 +142,9 @@ def first_screen(summary: RunSummary, conflicts: pd.DataFrame, network: pd.DataF
     extra = summary.extra or {}
     window = (f"the {analysed:.0f} s analysed (simulation time {begin:.0f}-{summary.simulated_s:.0f} s, after the "
               "warm-up)" if begin > 0 else f"the {analysed:.0f} s analysed")
-    head = (f"<p>{summary.vehicles} vehicles, {hours:.1f} vehicle-hours over {window}; {summary.conflicts} "
-            "conflicts. Details, parameters and versions in the appendix.</p>")
+    head = (f"<p>{summary.vehicles} vehicles, {f'{hours:.1f}' if hours >= 1 else fmt(hours)} vehicle-hours over "
+            f"{window}; {summary.conflicts} conflict{'' if summary.conflicts == 1 else 's'}. Details, parameters and "
+            "versions in the appendix.</p>")
     traffic = trust_line(extra.get("drivers"))
     if not traffic and extra.get("source"):  # an offline analysis: the drivers are the recording's
         traffic = _line("note", "Traffic:", "recorded trajectories, not simulated: the drivers are real.")

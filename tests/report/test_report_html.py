@@ -184,7 +184,7 @@ def test_the_first_screen_holds_the_rates_with_intervals(report, events):
         assert int(count) == n and float(td.find("b").text_content()) == pytest.approx(n / hours, rel=2e-3)
         assert float(lo) == pytest.approx(low, rel=5e-3) and float(hi) == pytest.approx(high, rel=5e-3)
     text = doc.text_content()
-    assert "vehicle-hours over the 300 s analysed (simulation time 180-480 s" in text
+    assert "19 vehicles, 1.0 vehicle-hours over the 300 s analysed (simulation time 180-480 s" in text
 
 
 def test_every_plot_axis_says_its_unit(events, lane_shapes, make_snapshot, tmp_path, monkeypatch):

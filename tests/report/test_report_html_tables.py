@@ -113,4 +113,6 @@ def test_the_appendix_is_filled_and_formatted(freeway_page):
            if tr[0].tag == "td"}
     assert run["wall_s"] == "304" and run["option: stats.nested.deep"] == "1.23"
     assert not any(v.startswith("{") for v in run.values())
-    assert "vehicle-hours over the 60 s analysed (simulation time 420-480 s" in doc.text_content()
+    hours = 120 * 0.5 * len(freeway_lanes()) / 3600.0  # one vehicle per lane for 60 s
+    want = f"900 vehicles, {hours:.3g} vehicle-hours over the 60 s analysed (simulation time 420-480 s"
+    assert want in doc.text_content()
