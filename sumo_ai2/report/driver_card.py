@@ -16,11 +16,12 @@ import pandas as pd
 from sumo_ai2.paths import repo_root
 from sumo_ai2.report import plots
 from sumo_ai2.report.html_bits import img_tag
+from sumo_ai2.report.html_tables import html_table
 
-ROWS = (("ttc3_episodes_per_veh_h", "episodes of TTC <= 3 s per vehicle-hour"),
-        ("tet3_s_per_veh_h", "time exposed at TTC <= 3 s [s per vehicle-hour]"),
-        ("pairs_min_ttc_le_3_share", "share of pairs reaching TTC <= 3 s"),
-        ("drac_gt_3_frames_per_veh_h", "frames with DRAC > 3 m/s2 per vehicle-hour"),
+ROWS = (("ttc3_episodes_per_veh_h", "episodes of TTC ≤ 3 s per vehicle-hour"),
+        ("tet3_s_per_veh_h", "time exposed at TTC ≤ 3 s [s per vehicle-hour]"),
+        ("pairs_min_ttc_le_3_share", "share of pairs reaching TTC ≤ 3 s"),
+        ("drac_gt_3_frames_per_veh_h", "frames with DRAC > 3 m/s² per vehicle-hour"),
         ("collisions", "collisions"))
 
 
@@ -75,5 +76,5 @@ def driver_section(drivers: dict | None, record: dict | None) -> str:
             f"vehicle-hours, {val['seeds']} replicates) are held out and shown here. Each real leader is replayed "
             f"as recorded; its follower is either the real driver or a simulated one. KS distances: time gap "
             f"{_fmt(ks['time_gap_s'])}, minimum TTC {_fmt(ks['min_ttc_s'])}, TTC {_fmt(ks['ttc_s'])}.</p>")
-    table = pd.DataFrame(rows).to_html(index=False, border=0)
+    table = html_table(pd.DataFrame(rows), headers={})
     return head + text + table + img_tag(plots.plot_driver_cdfs(val["cdf"]), "driver calibration CDFs")

@@ -97,12 +97,6 @@ def flatten(data: Mapping, prefix: str = "") -> dict[str, object]:
     return out
 
 
-def _cell(text: str) -> str:
-    """Escaped, with a line-break opportunity after each ``_`` and ``.`` of a long word (vehicle and lane ids)."""
-    out = html.escape(text)
-    return out.replace("_", "_<wbr>").replace(".", ".<wbr>") if len(text) > 12 and " " not in text else out
-
-
 def html_table(frame: pd.DataFrame, headers: Mapping[str, str] | None = None, css: str = "",
                digits: int = 3) -> str:
     """``frame`` (its index left out) as an HTML table: headers through ``headers`` (default :func:`header`),
@@ -111,7 +105,7 @@ def html_table(frame: pd.DataFrame, headers: Mapping[str, str] | None = None, cs
     head = "".join(f"<th>{html.escape(n)}</th>" for n in names)
     rows = []
     for values in frame.itertuples(index=False, name=None):
-        cells = "".join(f'<td data-label="{html.escape(n)}">{_cell(fmt(v, digits))}</td>'
+        cells = "".join(f'<td data-label="{html.escape(n)}">{html.escape(fmt(v, digits))}</td>'
                         for n, v in zip(names, values))
         rows.append(f"<tr>{cells}</tr>")
     cls = f' class="{css}"' if css else ""
