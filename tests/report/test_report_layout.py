@@ -14,6 +14,7 @@ import shutil
 import pytest
 
 from sumo_ai2.records.schema import RunSummary
+from sumo_ai2.report.driver_card import load_record
 from sumo_ai2.report.html_report import write_report
 from sumo_ai2.report.summary import collect_versions
 from sumo_ai2.report.tables import conflicts_frame
@@ -28,13 +29,14 @@ def _page(tmp_path, name, events, lanes, snapshots, card) -> object:
     stats = freeway_stats(events, lanes)
     extra = {"duration_s": 60.0, "analysis_rate": {"analysed_s": 60.0},
              "domain": {"inside": True, "domain": "a divided motorway"},
-             "drivers": {"verdict": "calibrated", "note": "every vehicle type was calibrated."},
+             "drivers": {"verdict": "calibrated", "note": "every vehicle type was calibrated.",
+                         "records": {"routes/calibration/safety.json": 900}},
              "analysis": {"rule": {"ttc_threshold_s": 3.0}, "horizon": {"behaviours": ["self_prediction", "average"]}}}
     summary = RunSummary(name, 1, collect_versions(), simulated_s=480.0, wall_s=304.23507180699994, vehicles=900,
                          analysis_steps=120, conflicts=len(events), complete=True, extra=extra)
     path = tmp_path / f"{name}.html"
     write_report(path, summary, conflicts_frame(events), stats.to_frame(), stats.timeline_frame(), lanes, snapshots,
-                 validation_card=card)
+                 validation_card=card, driver_record=load_record(extra["drivers"]))
     return path
 
 
@@ -56,6 +58,7 @@ def test_the_first_screen_holds_how_safe_how_sure_and_where(page, tmp_path):
     assert [label for label, _ in m["lines"][:3]] == ["Validation", "Domain", "Traffic"]
     bottoms = [*m["rates"], *m["map"], *(b for _, b in m["lines"][:3])]
     assert len(bottoms) == 5 and max(bottoms) <= 900, m
+    assert "How real the simulated traffic is" in page.read_text()  # the drivers' card is on the page measured
 
 
 @needs_chromium
