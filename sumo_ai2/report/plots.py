@@ -41,23 +41,30 @@ def png_bytes(fig: plt.Figure) -> bytes:
 
 
 def plot_timeline(timeline: pd.DataFrame) -> bytes:
-    """Vehicles and conflicts per time bin (``timeline`` as from ``NetworkStats.timeline_frame()``)."""
+    """Vehicles and conflicts per time bin (``timeline`` as from ``NetworkStats.timeline_frame()``): bars span
+    their bins (half transparent, so the TET markers at the bins' centres show through), the axis spans the
+    bins (the analysed window)."""
     fig, (top, bottom) = plt.subplots(2, 1, figsize=(10, 5), sharex=True)
-    t_min = timeline["t_begin_s"].to_numpy(float) / 60.0
-    width = float(np.diff(t_min).min()) * 0.8 if len(t_min) > 1 else 1.0
-    top.plot(t_min, timeline["vehicles"], marker=".", color="tab:blue")
+    begin = timeline["t_begin_s"].to_numpy(float)
+    bin_s = float(np.diff(begin).min()) if len(begin) > 1 else 60.0
+    mid = (begin + 0.5 * bin_s) / 60.0
+    top.plot(mid, timeline["vehicles"], marker=".", color="tab:blue")
     top.set_ylabel("vehicles [count]")
-    bottom.bar(t_min, timeline["conflicts"], width=width, align="edge", color="tab:red", label="conflicts")
+    bottom.bar(mid, timeline["conflicts"], width=0.9 * bin_s / 60.0, color="tab:red", alpha=0.55, label="conflicts")
     if "tet_s" in timeline:
         ax2 = bottom.twinx()
-        ax2.plot(t_min, timeline["tet_s"], color="k", marker=".", label="TET")
+        ax2.plot(mid, timeline["tet_s"], color="k", marker="o", ms=4, label="TET")
         if "expected_tet_s" in timeline:
-            ax2.plot(t_min, timeline["expected_tet_s"], color="tab:green", marker=".", label="expected TET")
+            ax2.plot(mid, timeline["expected_tet_s"], color="tab:green", marker="s", ms=4, label="expected TET")
         ax2.set_ylabel("TET [s]")
-        ax2.legend(loc="upper right", fontsize=8)
+        ax2.set_ylim(bottom=0)
+        ax2.legend(loc="best", fontsize=8)
+    if len(begin):
+        bottom.set_xlim(begin.min() / 60.0, (begin.max() + bin_s) / 60.0)
     bottom.set_ylabel("conflicts [count per bin]")
-    bottom.set_xlabel("simulation time [min] (bin start)")
+    bottom.set_xlabel(f"simulation time [min] (bins of {bin_s:g} s, marked at their centres)")
     top.set_title("Vehicles and conflicts over time")
+    fig.tight_layout()
     return png_bytes(fig)
 
 

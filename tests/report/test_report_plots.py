@@ -71,3 +71,20 @@ def test_the_reliability_legend_is_whole(validation_card, drawn):
     assert texts[1:] == [f"{name} (ECE {r['ece']:.3f})" for name, r in rel.items()]
     box, page = legend.get_window_extent(renderer), fig.get_window_extent(renderer)
     assert page.x0 <= box.x0 and box.x1 <= page.x1 and page.y0 <= box.y0 and box.y1 <= page.y1
+
+
+def test_the_time_series_spans_the_analysed_window(drawn):
+    """The freeway's 60 s analysed from 420 s in 10 s bins: the axis runs 7-8 min, the markers sit at the bins'
+    centres and the bars (conflicts per bin: 30 + 12 from 430 s to 471 s) let them show through."""
+    from conftest import freeway_events, freeway_lanes, freeway_stats
+
+    timeline = freeway_stats(freeway_events(), freeway_lanes()).timeline_frame()
+    plots.plot_timeline(timeline)
+    fig, _ = drawn[0]
+    top, bottom, right = fig.axes
+    assert bottom.get_xlim() == pytest.approx((7.0, 8.0))
+    centres = (np.arange(420.0, 480.0, 10.0) + 5.0) / 60.0
+    (tet, _expected) = right.get_lines()
+    np.testing.assert_allclose(tet.get_xdata(), centres)
+    bars = bottom.patches
+    assert [round(b.get_height()) for b in bars] == [0, 10, 10, 10, 10, 2] and all(b.get_alpha() < 1 for b in bars)
