@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -127,15 +127,21 @@ class LiveView:
         self._centre: tuple[float, float] | None = None
         self._legend_box: tuple | None = None
 
-    def update(self, t_s: float, risk: Mapping[str, float], marks: Sequence[ConflictMark]) -> None:
+    def update(self, t_s: float, risk: Mapping[str, float], open_marks: Sequence[ConflictMark]) -> None:
         """Draw the state after the analysis step at ``t_s``: ``risk`` the P(conflict) of each analysed vehicle,
-        ``marks`` the open conflicts and those closed in the last :attr:`keep_s` (others are dropped)."""
+        ``open_marks`` the open conflicts; a conflict no longer open is marked closed at ``t_s`` and kept
+        :attr:`keep_s`."""
         api = libsumo()
         present = set(api.vehicle.getIDList())
         self._colour(api, {v: p for v, p in risk.items() if v in present})
-        live = {m.key: m for m in marks if m.closed_s is None or t_s - m.closed_s <= self.keep_s}
+        live = {m.key: m for m in open_marks}
+        for key, old in self._marks.items():
+            if key not in live:
+                closed = old if old.closed_s is not None else replace(old, closed_s=t_s)
+                if t_s - closed.closed_s <= self.keep_s:
+                    live[key] = closed
         self._draw_marks(api, live, present)
-        self._follow(api, [m for m in live.values() if m.closed_s is None])
+        self._follow(api, list(open_marks))
         self._draw_legend(api)
 
     def _colour(self, api, risk: Mapping[str, float]) -> None:

@@ -57,6 +57,7 @@ def test_vehicles_carry_their_risk_colour_and_the_view_follows_the_conflict(tmp_
         assert api.gui.getOffset(VIEW) == pytest.approx((x, y), abs=0.5)  # centred on the conflict
         assert api.vehicle.getColor(ego) == RISK_COLOURS[5] and api.vehicle.getColor(foe) == RISK_COLOURS[3]
         assert f"conflict {ego} / {foe}" in api.poi.getIDList()
+        assert len([p for p in api.polygon.getIDList() if not p.startswith("legend")]) == 2  # a ring around each
         assert api.poi.getType(f"conflict {ego} / {foe}") == f"{ego} / {foe} rear-end, HF-TTC 1.0 s, TTC 2.0 s"
         api.vehicle.setSpeed(ego, 0.0)  # hold both where they are for the screenshot
         api.vehicle.setSpeed(foe, 0.0)
@@ -64,8 +65,14 @@ def test_vehicles_carry_their_risk_colour_and_the_view_follows_the_conflict(tmp_
         fx, fy = api.vehicle.getPosition(foe)
         view.screenshot(str(shot))
         session.step()
-        view.update(session.time_s + 10.0, {}, [ConflictMark(ego, foe, "rear-end", x, y, 1.0, 2.0, closed_s=0.0)])
-        assert f"conflict {ego} / {foe}" not in api.poi.getIDList()  # closed more than 3 s ago: gone
+        t = session.time_s
+        view.update(t + 1.0, {}, [])  # closed at t + 1: kept for 3 s, its ring removed
+        assert f"conflict {ego} / {foe}" in api.poi.getIDList()
+        assert [p for p in api.polygon.getIDList() if not p.startswith("legend")] == []  # no ring left
+        view.update(t + 3.9, {}, [])
+        assert f"conflict {ego} / {foe}" in api.poi.getIDList()
+        view.update(t + 4.2, {}, [])
+        assert f"conflict {ego} / {foe}" not in api.poi.getIDList()
     assert not gui_active()
     image = Image.open(shot)
     (x0, _), (x1, _) = boundary
