@@ -159,6 +159,7 @@ class _Open:
     min_pet: tuple[float, PairObservation] | None = None
     min_hf: dict[str, float] = field(default_factory=dict)
     max_p: float = 0.0
+    p_now: float = 0.0  # P(conflict) of the latest HF-TTC observation (classic ones carry none)
     max_speed: float = 0.0
     first_decel: dict[str, float] = field(default_factory=dict)
     max_decel: dict[str, float] = field(default_factory=dict)
@@ -186,6 +187,8 @@ class _Open:
         for b, row in zip(o.behaviours, o.hfttc_s):
             self.min_hf[b] = min(self.min_hf.get(b, math.inf), float(np.min(row, initial=math.inf)))
         self.max_p = max(self.max_p, o.p_conflict)
+        if len(o.p_threshold):
+            self.p_now = o.p_conflict
         self.max_speed = max(self.max_speed, float(np.hypot(*o.host_vel_mps)), float(np.hypot(*o.amb_vel_mps)))
         if o.host_accel_mps2 < 0:
             self.first_decel.setdefault(o.host, -o.host_accel_mps2)
@@ -273,6 +276,15 @@ class EventTracker:
     def open_vehicles(self) -> set[str]:
         """The vehicles of the open events."""
         return {v for key in self._open for v in key}
+
+    def live(self) -> tuple[dict[str, float], list[ConflictEvent]]:
+        """What the live view draws now: (vehicle -> the largest P(conflict) of its open pairs' latest HF-TTC
+        observations; the flagged open events as they would be written now)."""
+        risk: dict[str, float] = {}
+        for ev in self._open.values():
+            for vid in (ev.last.host, ev.last.ambient):
+                risk[vid] = max(risk.get(vid, 0.0), ev.p_now)
+        return risk, [ev.event() for ev in self._open.values() if ev.hf_flagged or ev.classic_flagged]
 
     def _span(self, key) -> tuple[float, float] | None:
         return None if self.encounters is None else self.encounters.span(*key)

@@ -17,9 +17,10 @@ from pathlib import Path
 
 from sumo_ai2.analysis.analyzer import Analyzer, RunState
 from sumo_ai2.analysis.config import OutsideDomain
+from sumo_ai2.run.live import LiveOptions, LiveRun
 from sumo_ai2.run.outputs import RunOutputs
 from sumo_ai2.analysis.scenario import Scenario
-from sumo_ai2.clock import DT_S
+from sumo_ai2.clock import DT_S, HISTORY_STEPS
 from sumo_ai2.analysis.sumo_ssm import compare_following, ssm_device_args
 from sumo_ai2.interrupt import StopRequest
 from sumo_ai2.predict.checkpoint import resolve
@@ -27,6 +28,7 @@ from sumo_ai2.predict.model_card import checkpoint_domain, domain_verdict
 from sumo_ai2.predict.physics import PhysicsPredictor
 from sumo_ai2.sim.driver_origin import DriverOrigins
 from sumo_ai2.sim.grade import GradeMap
+from sumo_ai2.sim.gui import connection_lost
 from sumo_ai2.sim.leaders import LeaderReader
 from sumo_ai2.sim.network_profile import profile
 from sumo_ai2.sim.session import SumoSession
@@ -53,8 +55,13 @@ def warmup_done(counts: dict[int, int], t: float, vehicles: int) -> bool:
     return t >= WARMUP_MIN_S and before is not None and vehicles > 0 and vehicles <= (1 + WARMUP_GROWTH) * before
 
 
+HISTORY_LEAD_S = (HISTORY_STEPS + 1) * DT_S
+"""With a fixed warm-up, vehicle states are read from this long before the analysed window only: the histories
+its first step needs (3 s); earlier states are never used, and reading them costs most of a --gui run's time."""
+
+
 def _loop(session, scenario, analyzer: Analyzer, state: RunState, progress, stop: StopRequest,
-          origins: DriverOrigins):
+          origins: DriverOrigins, live: LiveRun | None = None):
     puller = FramePuller()
     leaders = LeaderReader(scenario.analysis.rule.ssm_range_m)
     duration_steps = int(round(scenario.duration_s / DT_S))
@@ -71,6 +78,13 @@ def _loop(session, scenario, analyzer: Analyzer, state: RunState, progress, stop
         stop.check()  # a Ctrl-C stops here, between steps, never inside SUMO, torch or a file write
         t = session.step()
         origins.note_departed()
+        if warmup_s is not None and t < warmup_s - HISTORY_LEAD_S - 1e-9:
+            state.simulated_s = t
+            if session.min_expected_vehicles <= 0 and t > 1.0:
+                break  # the demand is over during the warm-up
+            if progress is not None:
+                progress(t, False)
+            continue
         frame = puller()
         analyzer.buffer(frame)
         state.simulated_s = t
@@ -97,6 +111,8 @@ def _loop(session, scenario, analyzer: Analyzer, state: RunState, progress, stop
                           "analysed (no host, no ambient vehicle)", file=sys.stderr)
                 state.persons_max = persons
         analyzer.step(frame, *leaders(frame.ids))
+        if live is not None:
+            live.after_step(t, analyzer.tracker, state.window_begin_s, last=n_steps is not None and k == n_steps - 1)
     if window_start is not None:
         state.window_wall_s = time.perf_counter() - window_start
 
@@ -177,7 +193,7 @@ def _adapted(scenario: Scenario, settings) -> dict:
 
 def run_scenario(scenario: Scenario, out_dir: Path, predictor, progress=None,
                  sumo_ssm_file: Path | None = None, fcd_file: Path | None = None,
-                 base=None) -> tuple[RunState, RunOutputs]:
+                 base=None, live: LiveOptions | None = None) -> tuple[RunState, RunOutputs]:
     """Run and analyse ``scenario`` into ``out_dir``; returns the counters and the (closed) outputs.
 
     With ``sumo_ssm_file``, SUMO's own SSM device runs on every vehicle in the same simulation, writing there,
@@ -187,6 +203,9 @@ def run_scenario(scenario: Scenario, out_dir: Path, predictor, progress=None,
 
     With ``base`` (a :class:`~sumo_ai2.report.compare.BaseRun`), summary.json and the report compare the run's
     conflict rates with that run's.
+
+    With ``live`` (:class:`~sumo_ai2.run.live.LiveOptions`) the run is watched in sumo-gui (:mod:`~sumo_ai2.run.live`);
+    closing its window stops the run as Ctrl-C does.
 
     ``progress(t, analysing)`` is called after every SUMO step with the simulated time and whether the step is
     in the analysed window (:class:`~sumo_ai2.run.progress.RunProgress`).
@@ -203,7 +222,8 @@ def run_scenario(scenario: Scenario, out_dir: Path, predictor, progress=None,
         extra = (*extra, "--scale", repr(scenario.scale))
     settings = read_sumocfg(scenario.sumocfg)
     extra = (*settings.run_args(Path(out_dir)), *extra)  # SUMO's own outputs land in the run folder
-    session = SumoSession(sumocfg=scenario.sumocfg, seed=scenario.seed, step_length_s=DT_S, extra_args=extra)
+    session = SumoSession(sumocfg=scenario.sumocfg, seed=scenario.seed, step_length_s=DT_S, extra_args=extra,
+                          gui=live is not None)
     outputs = RunOutputs(out_dir, scenario, cfg, base=base)
     error: BaseException | None = None
     analyzer = None
@@ -219,12 +239,16 @@ def run_scenario(scenario: Scenario, out_dir: Path, predictor, progress=None,
             signals = SignalReader(red=bool(domain["network"]["traffic_lights"]))
             analyzer = Analyzer(cfg, predictor, outputs, state, scenario.seed, grade_map, signals,
                                 accel_limits=VTypeLimits())
-            _loop(session, scenario, analyzer, state, progress, stop, origins)
-        except KeyboardInterrupt:
-            state.interrupted = "interrupted by the user"
+            _loop(session, scenario, analyzer, state, progress, stop, origins,
+                  LiveRun(live) if live is not None else None)
         except BaseException as exc:  # still close every file below, then re-raise
-            state.interrupted = f"failed: {type(exc).__name__}: {exc}"
-            error = exc
+            if live is not None and connection_lost(exc):
+                state.interrupted = "the sumo-gui window was closed"
+            elif isinstance(exc, KeyboardInterrupt):
+                state.interrupted = "interrupted by the user"
+            else:
+                state.interrupted = f"failed: {type(exc).__name__}: {exc}"
+                error = exc
         try:  # vehicle types are read from the running simulation
             outputs.extra["drivers"] = origins.summary()
         except Exception as exc:  # noqa: BLE001 - a crashed simulation must not cost the run its outputs

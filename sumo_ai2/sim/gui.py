@@ -4,8 +4,8 @@ A ``--gui`` run drives sumo-gui over TraCI (:func:`~sumo_ai2.sim._libsumo.use_gu
 documented as experimental), so the analysis reads the same states through the same API. After every analysis
 step :meth:`LiveView.update` draws, in sumo-gui's view:
 
-- every analysed vehicle in the colour of its current P(conflict) (the largest over its pairs, host or ambient),
-  on the fixed scale :data:`RISK_LEVELS` / :data:`RISK_COLOURS`, with a legend in the view's upper-left corner;
+- every vehicle in the colour of its current P(conflict) (the largest over its open pairs, host or ambient; 0,
+  grey, without one), on the fixed scale :data:`RISK_LEVELS` / :data:`RISK_COLOURS`, with a legend in the view's upper-left corner;
 - a ring around both vehicles of each open conflict (``vehicle.highlight``, removed when it closes);
 - a marker (POI) at each conflict's place, labelled with the pair, its type and its minimum HF-TTC / TTC so far,
   kept :data:`KEEP_S` after the conflict closes;
@@ -48,10 +48,20 @@ LEGEND_LAYER = 200.0
 """Drawing layer of the legend (above roads and vehicles)."""
 VIEW = "View #0"
 """sumo-gui's main view."""
+GUI_WIDTH_PX = 1400
+"""Width of sumo-gui's window of a live run (:data:`~sumo_ai2.sim.session.GUI_WINDOW` is built from it) [px]."""
 
 
 class ViewClosed(KeyboardInterrupt):
     """The sumo-gui window was closed: the run stops as after Ctrl-C (a KeyboardInterrupt, handled the same)."""
+
+
+def connection_lost(exc: BaseException) -> bool:
+    """Whether ``exc`` is TraCI's "connection closed" (sumo-gui's window closed, or its process gone), which any
+    call of a GUI session may raise."""
+    import traci
+
+    return isinstance(exc, (ViewClosed, traci.exceptions.FatalTraCIError))
 
 
 def risk_class(p: np.ndarray) -> np.ndarray:
@@ -104,6 +114,36 @@ class ConflictMark:
         return ", ".join(parts)
 
 
+LABEL_CHAR_PX = (9.0, 22.0)
+"""Width of one label character and the label's height in the view [px] (sumo-gui's POI text at size 70)."""
+
+
+def declutter(marks: Sequence[ConflictMark], metres_per_px: float) -> dict[str, str]:
+    """Each mark's label text such that labels do not overlap in the view: most critical first, a mark whose
+    full label would overlap a placed one gets its HF-TTC (or TTC) only, and no text if that overlaps too.
+
+    Args:
+        marks: the marks drawn.
+        metres_per_px: the view's scale [m/px].
+
+    Returns:
+        ``{mark.key: text}`` for every mark.
+    """
+    placed: list[tuple[float, float, float, float]] = []
+    out: dict[str, str] = {}
+    for m in sorted(marks, key=lambda m: (m.severity_s, m.key)):
+        short = f"{m.severity_s:.1f} s" if math.isfinite(m.severity_s) else ""
+        out[m.key] = ""
+        for text in (m.label(), short):
+            half_w = 0.5 * len(text) * LABEL_CHAR_PX[0] * metres_per_px
+            box = (m.x_m - half_w, m.y_m - LABEL_CHAR_PX[1] * metres_per_px, m.x_m + half_w, m.y_m)
+            if text and not any(box[0] < b[2] and b[0] < box[2] and box[1] < b[3] and b[1] < box[3] for b in placed):
+                placed.append(box)
+                out[m.key] = text
+                break
+    return out
+
+
 def settings_xml() -> str:
     """sumo-gui view settings of a live run: no delay, vehicles in their assigned colour, POI types shown as
     text (the conflict labels)."""
@@ -121,7 +161,7 @@ class LiveView:
     def __init__(self, follow: bool = True, keep_s: float = KEEP_S):
         self.follow = follow
         self.keep_s = keep_s
-        self._coloured: set[str] = set()
+        self._class: dict[str, int] = {}  # vehicle -> colour class SUMO shows
         self._marks: dict[str, ConflictMark] = {}
         self._rings: dict[str, str] = {}  # vehicle -> id of its highlight polygon
         self._centre: tuple[float, float] | None = None
@@ -133,7 +173,7 @@ class LiveView:
         :attr:`keep_s`."""
         api = libsumo()
         present = set(api.vehicle.getIDList())
-        self._colour(api, {v: p for v, p in risk.items() if v in present})
+        self._colour(api, present, risk)
         live = {m.key: m for m in open_marks}
         for key, old in self._marks.items():
             if key not in live:
@@ -144,23 +184,28 @@ class LiveView:
         self._follow(api, list(open_marks))
         self._draw_legend(api)
 
-    def _colour(self, api, risk: Mapping[str, float]) -> None:
-        ids = list(risk)
-        for vid, cls in zip(ids, risk_class(np.array([risk[v] for v in ids])).tolist()):
-            api.vehicle.setColor(vid, RISK_COLOURS[cls])
-        self._coloured = set(ids)
+    def _colour(self, api, present: set[str], risk: Mapping[str, float]) -> None:
+        """Every vehicle in the network in its class's colour (0 without a pair); SUMO is told changes only."""
+        ids = sorted(present)
+        classes = risk_class(np.array([risk.get(v, 0.0) for v in ids])).tolist()
+        for vid, cls in zip(ids, classes):
+            if self._class.get(vid) != cls:
+                api.vehicle.setColor(vid, RISK_COLOURS[cls])
+        self._class = dict(zip(ids, classes))
 
     def _draw_marks(self, api, live: dict[str, ConflictMark], present: set[str]) -> None:
         for key in set(self._marks) - set(live):
             api.poi.remove(f"conflict {key}")
+        (x0, _), (x1, _) = api.gui.getBoundary(VIEW)
+        labels = declutter(list(live.values()), (x1 - x0) / float(GUI_WIDTH_PX))
         for key, mark in live.items():
             poi = f"conflict {key}"
             if key not in self._marks:
-                api.poi.add(poi, mark.x_m, mark.y_m, MARK_COLOUR, poiType=mark.label(), layer=LEGEND_LAYER - 1,
+                api.poi.add(poi, mark.x_m, mark.y_m, MARK_COLOUR, poiType=labels[key], layer=LEGEND_LAYER - 1,
                             width=4.0, height=4.0)
             else:
                 api.poi.setPosition(poi, mark.x_m, mark.y_m)
-                api.poi.setType(poi, mark.label())
+                api.poi.setType(poi, labels[key])
         self._marks = live
         self._ring(api, {v for m in live.values() if m.closed_s is None for v in (m.ego, m.foe) if v in present})
 
@@ -215,6 +260,17 @@ class LiveView:
                 api.poi.setPosition(poi, *text_at)
         self._legend_box = box
 
-    def screenshot(self, path: str) -> None:
-        """Ask sumo-gui to write the view to ``path`` (PNG); SUMO writes it when it draws the next step."""
-        libsumo().gui.screenshot(VIEW, str(path))
+    def screenshot(self, path: str) -> dict:
+        """Ask sumo-gui to write the view to ``path`` (PNG; SUMO writes it when it draws the next step) and
+        return what it shows: ``{"boundary": [[x0, y0], [x1, y1]], "vehicles": {id: {"x_m", "y_m", "class"}},
+        "conflicts": [label, ...]}`` (network coordinates, SUMO's vehicle position = front bumper)."""
+        api = libsumo()
+        api.gui.screenshot(VIEW, str(path))
+        (x0, y0), (x1, y1) = api.gui.getBoundary(VIEW)
+        vehicles = {}
+        for vid, cls in self._class.items():
+            x, y = api.vehicle.getPosition(vid)
+            if x0 <= x <= x1 and y0 <= y <= y1:
+                vehicles[vid] = {"x_m": float(x), "y_m": float(y), "class": int(cls)}
+        return {"boundary": [[float(x0), float(y0)], [float(x1), float(y1)]], "vehicles": vehicles,
+                "conflicts": [m.label() for m in self._marks.values()]}

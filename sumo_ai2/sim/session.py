@@ -21,10 +21,10 @@ from lxml import etree
 from sumo_ai2.errors import UserError
 from sumo_ai2.xmlsafe import refuse_entities
 from sumo_ai2.sim._libsumo import libsumo, sumo_binary, use_gui
-from sumo_ai2.sim.gui import ViewClosed, settings_xml
+from sumo_ai2.sim.gui import GUI_WIDTH_PX, ViewClosed, settings_xml
 from sumo_ai2.sim.state import state_time_s
 
-GUI_WINDOW = "1400,900"
+GUI_WINDOW = f"{GUI_WIDTH_PX},900"
 """sumo-gui's window size of a ``gui`` session [px]."""
 
 #: The session that currently owns libsumo in this process (None when libsumo is free).

@@ -79,3 +79,17 @@ def test_vehicles_carry_their_risk_colour_and_the_view_follows_the_conflict(tmp_
     assert 150.0 <= x1 - x0 <= 300.0  # zoomed in on the conflict
     assert _near(image, _pixel(image, boundary, x, y), RISK_COLOURS[5], radius=8)  # SUMO's position: front bumper
     assert _near(image, _pixel(image, boundary, fx, fy), RISK_COLOURS[3], radius=8)
+
+
+def test_labels_of_marks_close_together_do_not_overlap():
+    from sumo_ai2.sim.gui import LABEL_CHAR_PX, declutter
+
+    worst = ConflictMark("a", "b", "rear-end", 100.0, 0.0, 0.5, 0.6)
+    near = ConflictMark("c", "d", "rear-end", 125.0, 0.0, 1.2)
+    nearer = ConflictMark("e", "f", "rear-end", 100.5, 0.0, 2.0)
+    far = ConflictMark("g", "h", "lane-change", 400.0, 0.0, None, 2.5)
+    labels = declutter([near, far, nearer, worst], metres_per_px=0.1)  # a full label: 25-33 m wide
+    assert labels[worst.key] == worst.label() and labels[far.key] == far.label()
+    assert labels[near.key] == "1.2 s"  # the full one would overlap the worst's; its number fits to the side
+    half = 0.5 * len(worst.label()) * LABEL_CHAR_PX[0] * 0.1
+    assert abs(nearer.x_m - worst.x_m) < half and labels[nearer.key] == ""  # inside the worst's label: no text
