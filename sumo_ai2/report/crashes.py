@@ -1,0 +1,136 @@
+"""Expected crashes from pooled run folders (issue 36): the ``crashes.json`` document and its estimates.
+
+The extremes come from :mod:`sumo_ai2.report.crash_records`, the fits from :mod:`sumo_ai2.safety.extremes`
+and the threshold / block choice from :mod:`sumo_ai2.safety.threshold`. Per area (the network, or one edge):
+
+- POT: ``P(crash per encounter) = zeta_u * GPD_sf(-u)``; expected crashes = that times the encounters;
+- block maxima: expected crashes = ``Lambda`` (per block) times the blocks with an observation;
+  ``P(crash per encounter)`` = expected crashes / encounters;
+- ``crashes_per_million_veh_h`` = expected crashes / the area's vehicle-hours (``vehicle_seconds`` of
+  network.parquet) * 1e6, with ``ci95`` its bootstrap interval (that of ``p_crash_per_encounter`` is the same
+  scaled by vehicle-hours / 1e6 / encounters).
+
+Each edge uses the network's threshold (or block length): an edge has too few extremes for its own choice,
+and one threshold keeps the edges comparable. **Yearly exposure** (:func:`yearly_exposure`): ``X`` veh-h a
+year as given, or ``AADT * H / 24 * T`` for AADT vehicles a day whose hourly mean AADT / 24 passes during the
+H hours a year the analysed traffic stands for, each vehicle spending the runs' mean time in the network
+``T = vehicle-hours / vehicles analysed``. Then crashes per year = crashes per veh-h * X.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from sumo_ai2.report.crash_records import Encounters
+from sumo_ai2.safety import extremes, threshold as thr
+
+VERDICT_NULLS = ("threshold", "p_crash_per_encounter", "crashes_per_million_veh_h", "ci95")
+
+
+def yearly_exposure(enc: Encounters, veh_h_per_year: float | None = None, aadt: float | None = None,
+                    hours_per_year: float | None = None) -> float | None:
+    """Yearly exposure [veh-h / year] from ``--exposure-veh-h-per-year`` or ``--aadt --hours-per-year``."""
+    if veh_h_per_year is not None:
+        return float(veh_h_per_year)
+    if aadt is None:
+        return None
+    mean_h = enc.vehicle_hours / enc.vehicles if enc.vehicles else math.nan
+    return float(aadt) * float(hours_per_year) / 24.0 * mean_h
+
+
+def choose(enc: Encounters, method: str, threshold: str | float, block: str | float) -> dict:
+    """The network's threshold (POT) or block length [s] (block maxima) and the diagnostics behind it.
+
+    Returns {"threshold" or "block_s", "candidates", "mrl", "stability", "chosen"} (POT) or {"block_s"}.
+    """
+    if method == "block":
+        return {"block_s": thr.choose_block(enc.x, _times(enc), 0.0, _obs_run(enc)) if block == "auto"
+                else float(block)}
+    cand = thr.candidate_thresholds(enc.x, enc.w, enc.floor)
+    stab = thr.stability(enc.x, enc.w, cand)
+    mrl = thr.mean_residual_life(enc.x, enc.w, cand)
+    chosen = thr.choose_threshold(stab["xi"], stab["xi_low"], stab["xi_high"])
+    if threshold == "auto":
+        u = float(cand[chosen]) if chosen >= 0 else math.nan
+    else:
+        u = float(threshold)
+    return {"threshold": u, "candidates": cand, "mrl": mrl, "stability": stab, "chosen": chosen}
+
+
+def _obs_run(enc: Encounters) -> np.ndarray:
+    return enc.run[enc.encounter]
+
+
+def _times(enc: Encounters) -> np.ndarray:
+    """Observation times measured from their run's first analysis time [s] (blocks start there)."""
+    return enc.time_s - enc.start_s[_obs_run(enc)]
+
+
+def estimate(enc: Encounters, vehicle_hours: float, method: str, choice: dict, *, n_boot: int = 200,
+             seed: int = 0) -> dict:
+    """One area's EST (the issue's shape) plus "fit" (the fitted parameters, for the report)."""
+    n = enc.n_encounters
+    est = {"encounters": n, "exceedances": 0, "threshold": None, "p_crash_per_encounter": None,
+           "crashes_per_million_veh_h": None, "ci95": None, "verdict": extremes.TOO_FEW}
+    if method == "pot":
+        u = choice["threshold"]
+        if not math.isfinite(u) or n == 0:
+            return {**est, "fit": {}}
+        fit = extremes.pot_estimate(enc.x, enc.w, enc.encounter, n, u, n_boot=n_boot, seed=seed)
+        est["exceedances"] = int(np.unique(enc.encounter[enc.x > u]).size)
+        crashes, low, high = (fit[k] * n for k in ("p_crash", "low", "high"))
+    else:
+        b = choice["block_s"]
+        if not math.isfinite(b):
+            return {**est, "fit": {}}
+        maxima = thr.block_maxima(enc.x, _times(enc), b, 0.0, _obs_run(enc))
+        fit = extremes.block_estimate(maxima, n_boot=n_boot, seed=seed)
+        est["exceedances"] = int(fit["blocks"])
+        crashes, low, high = (fit[k] * fit["blocks"] for k in ("crashes_per_block", "low", "high"))
+    est["verdict"] = fit["verdict"]
+    if fit["verdict"] != extremes.ESTIMATED or not vehicle_hours > 0:
+        return {**est, "fit": fit}
+    per = 1e6 / vehicle_hours
+    est.update(threshold=choice.get("threshold"), p_crash_per_encounter=crashes / n,
+               crashes_per_million_veh_h=crashes * per,
+               ci95=[low * per, high * per] if math.isfinite(low) else None)
+    return {**est, "fit": fit}
+
+
+def crashes_doc(enc: Encounters, runs: int, measure: str, method: str, threshold: str | float = "auto",
+                block: str | float = "auto", by: str = "network", *, n_boot: int = 200, seed: int = 0,
+                exposure_veh_h_per_year: float | None = None) -> tuple[dict, dict]:
+    """-> (crashes.json document, details for the report: {"choice", "fits": {area: fit}}).
+
+    ``edges`` holds every edge with an encounter when ``by == "edge"`` (else it is empty); with a yearly
+    exposure the document gains "per_year": {"exposure_veh_h_per_year", "network": [crashes, low, high],
+    "edges": {EDGE: [...]}} (null where not estimated).
+    """
+    choice = choose(enc, method, threshold, block)
+    net = estimate(enc, enc.vehicle_hours, method, choice, n_boot=n_boot, seed=seed)
+    fits = {"network": net.pop("fit")}
+    edges = {}
+    if by == "edge":
+        for edge in sorted(e for e in set(enc.edge.tolist()) if e):
+            sub = enc.subset(enc.edge == edge)
+            edges[edge] = estimate(sub, enc.edge_vehicle_hours.get(edge, 0.0), method, choice, n_boot=n_boot,
+                                   seed=seed)
+            fits[edge] = edges[edge].pop("fit")
+    doc = {"measure": measure, "method": method, "runs": runs, "vehicle_hours": enc.vehicle_hours,
+           "network": net, "edges": edges}
+    if exposure_veh_h_per_year is not None:
+        doc["per_year"] = {"exposure_veh_h_per_year": exposure_veh_h_per_year,
+                           "network": _per_year(net, exposure_veh_h_per_year),
+                           "edges": {e: _per_year(v, exposure_veh_h_per_year) for e, v in edges.items()}}
+    return doc, {"choice": choice, "fits": fits}
+
+
+def _per_year(est: dict, exposure: float) -> list | None:
+    """[crashes, low, high] a year (low/high null without an interval) or None when not estimated."""
+    if est["crashes_per_million_veh_h"] is None:
+        return None
+    scale = exposure / 1e6
+    ci = est["ci95"] or [None, None]
+    return [est["crashes_per_million_veh_h"] * scale, *(None if c is None else c * scale for c in ci)]
