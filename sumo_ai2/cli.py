@@ -28,6 +28,7 @@ COMMANDS: dict[str, str] = {
     "calibrate": "sumo_ai2.calibration.cli",
     "record": "sumo_ai2.sim.cli_record",
     "compare": "sumo_ai2.report.cli_compare",
+    "crashes": "sumo_ai2.report.cli_crashes",
     "export-trj": "sumo_ai2.report.cli_export_trj",
     "study": "sumo_ai2.study.cli",
 }
