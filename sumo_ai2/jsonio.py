@@ -11,6 +11,7 @@ import math
 import os
 
 from sumo_ai2.atomic import atomic_write_text
+from sumo_ai2.errors import UserError
 
 
 def jsonable(x: object) -> object:
@@ -27,3 +28,11 @@ def jsonable(x: object) -> object:
 def write_json(path: str | os.PathLike, doc: object) -> None:
     """Write ``doc`` as indented strict JSON (:func:`jsonable`) to ``path`` atomically."""
     atomic_write_text(path, json.dumps(jsonable(doc), indent=2, allow_nan=False) + "\n")
+
+
+def write_json_out(path: str | os.PathLike, doc: object) -> None:
+    """:func:`write_json` for a command's ``--out``: a write that fails is a one-line UserError naming it."""
+    try:
+        write_json(path, doc)
+    except OSError as exc:
+        raise UserError(f"--out {path}: cannot write ({exc.strerror or exc})") from None

@@ -48,7 +48,7 @@ def _load_side(runs: list[Path]):
 
 
 def run(args: argparse.Namespace) -> int:
-    from sumo_ai2.jsonio import write_json
+    from sumo_ai2.jsonio import write_json_out
     from sumo_ai2.markdown import interval, markdown_table
     from sumo_ai2.report.compare import measure_tests, rate_tests, records
 
@@ -84,9 +84,6 @@ def run(args: argparse.Namespace) -> int:
                "vehicle_hours_a": [t["vehicle_hours"] for t in totals_a],
                "vehicle_hours_b": [t["vehicle_hours"] for t in totals_b],
                "measures": records(measures), "rates": records(rates)}
-        try:
-            write_json(args.out, doc)
-        except OSError as exc:
-            raise UserError(f"--out {args.out}: cannot write ({exc.strerror or exc})") from None
+        write_json_out(args.out, doc)
         print(f"\n-> {args.out}", file=sys.stderr)
     return 0

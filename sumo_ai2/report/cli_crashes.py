@@ -94,7 +94,7 @@ def _line(name: str, est: dict, method: str) -> str:
 
 
 def run(args: argparse.Namespace) -> int:
-    from sumo_ai2.jsonio import write_json
+    from sumo_ai2.jsonio import write_json_out
     from sumo_ai2.report.crash_records import load
     from sumo_ai2.report.crashes import crashes_doc, yearly_exposure
 
@@ -114,9 +114,6 @@ def run(args: argparse.Namespace) -> int:
         y = doc["per_year"]["network"]
         print(f"network per year ({exposure:.4g} veh-h): {y[0]:.3g} crashes"
               + (f" [{y[1]:.3g}, {y[2]:.3g}]" if y[1] is not None else ""))
-    try:
-        write_json(args.out, doc)
-    except OSError as exc:
-        raise UserError(f"--out {args.out}: cannot write ({exc.strerror or exc})") from None
+    write_json_out(args.out, doc)
     print(f"-> {args.out}", file=sys.stderr)
     return 0
