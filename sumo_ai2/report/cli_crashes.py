@@ -105,7 +105,8 @@ def run(args: argparse.Namespace) -> int:
                                n_boot=args.bootstrap, seed=args.seed, exposure_veh_h_per_year=exposure)
     choice = details["choice"]
     how = (f"threshold {choice['threshold']:.3g}" if args.method == "pot" else f"blocks of {choice['block_s']:g} s")
-    print(f"{args.measure} ({modes}), {args.method}, {how}, {len(args.runs)} run(s), "
+    what = f"{args.measure} ({modes} modes)" if args.measure == "hfttc" else args.measure
+    print(f"{what}, {args.method}, {how}, {len(args.runs)} run(s), "
           f"{enc.vehicle_hours:.2f} veh-h; 95 % percentile bootstrap intervals")
     print(_line("network", doc["network"], args.method))
     for edge, est in doc["edges"].items():

@@ -165,3 +165,18 @@ def block_estimate(maxima, *, n_boot: int = 200, seed: int = 0, level: float = 0
         draws.append(est["crashes_per_block"] if est["verdict"] == ESTIMATED else math.nan)
     out["low"], out["high"] = _percentile(draws, level)
     return out
+
+
+def gpd_return_level(threshold: float, xi: float, sigma: float, p_exceed: float, periods) -> np.ndarray:
+    """Level of X exceeded once in ``m`` encounters (periods (k,) of m) [measure unit]:
+    ``u + sigma / xi ((m zeta)^xi - 1)`` (``u + sigma log(m zeta)`` at xi = 0); NaN for m zeta < 1."""
+    mz = np.asarray(periods, dtype=float) * p_exceed
+    with np.errstate(divide="ignore", invalid="ignore"):
+        lvl = threshold + (sigma * np.log(mz) if abs(xi) < 1e-9 else sigma / xi * (mz ** xi - 1.0))
+    return np.where(mz >= 1.0, lvl, np.nan)
+
+
+def gev_return_level(mu: float, sigma: float, xi: float, periods) -> np.ndarray:
+    """Level of the block maximum exceeded once in ``m`` blocks (periods (k,) of m > 1): G^-1(1 - 1/m)."""
+    m = np.asarray(periods, dtype=float)
+    return stats.genextreme.ppf(1.0 - 1.0 / m, -xi, mu, sigma)

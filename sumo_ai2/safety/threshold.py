@@ -11,7 +11,7 @@ Diagnostics over candidate thresholds u_1 < ... < u_J of the negated measure X (
   xi > -0.5 (a smaller fitted xi uses -0.5 there: a floor on the spread, not a claim of regularity).
 
 **Automatic threshold** (:func:`choose_threshold`): the lowest candidate whose shape lies inside the 95 % Wald
-interval of the shape at *every* higher candidate, i.e. the lowest threshold above which the shape is stable
+interval of the shape at *every* higher candidate (among those whose fitted shape is in range), i.e. the lowest threshold above which the shape is stable
 within its sampling error (the parameter stability plot read by rule). Lower thresholds use more data (a
 narrower interval); the rule stops where the bias of a too-low threshold shows as a shape outside the spread.
 The candidates (:func:`candidate_thresholds`) are weighted quantiles of the observations at
@@ -29,7 +29,7 @@ import math
 
 import numpy as np
 
-from sumo_ai2.safety.extremes import MIN_EXTREMES, fit_gpd
+from sumo_ai2.safety.extremes import MIN_EXTREMES, SHAPE_RANGE, fit_gpd
 
 N_CANDIDATES = 15
 #: Block lengths tried by :func:`choose_block` [s].
@@ -99,14 +99,18 @@ def stability(x, w, thresholds) -> dict[str, np.ndarray]:
 def choose_threshold(xi, xi_low, xi_high) -> int:
     """Shapes (J,) at ascending candidate thresholds with their interval bounds (J,) -> the index chosen.
 
-    The lowest j with ``xi_low[l] <= xi[j] <= xi_high[l]`` for every l > j (the highest always qualifies);
-    -1 for no candidates.
+    Only candidates whose shape lies in :data:`~sumo_ai2.safety.extremes.SHAPE_RANGE` take part (a fit outside
+    it is degenerate, e.g. excesses piled at the top, and says nothing of stability): the lowest such j with
+    ``xi_low[l] <= xi[j] <= xi_high[l]`` for every such l > j (the highest always qualifies). With none in
+    range, the lowest candidate (its fit then gives the verdict); -1 for no candidates.
     """
     xi, lo, hi = (np.asarray(a, dtype=float) for a in (xi, xi_low, xi_high))
-    for j in range(xi.size):
-        if np.all((lo[j + 1:] <= xi[j]) & (xi[j] <= hi[j + 1:])):
-            return j
-    return -1
+    ok = np.flatnonzero((SHAPE_RANGE[0] < xi) & (xi < SHAPE_RANGE[1]))
+    for i, j in enumerate(ok):
+        rest = ok[i + 1:]
+        if np.all((lo[rest] <= xi[j]) & (xi[j] <= hi[rest])):
+            return int(j)
+    return 0 if xi.size else -1
 
 
 def block_maxima(x, time_s, block_s: float, t0_s: float, run) -> np.ndarray:

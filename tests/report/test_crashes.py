@@ -158,3 +158,35 @@ def test_a_folder_without_tables_is_named(tmp_path, capsys):
     assert len(err.splitlines()) == 1 and "empty/conflicts.parquet: missing" in err
     assert main(["crashes", str(tmp_path / "nowhere"), "--out", str(tmp_path / "c.json")]) == 2
     assert "nowhere: not a folder" in capsys.readouterr().err
+
+
+def test_crash_card_shows_the_estimates_and_diagnostics(tmp_path):
+    from sumo_ai2.report.crash_card import crash_card
+
+    run = make_run(tmp_path / "r", gpd_ttc(300, -2.0, -0.2, 0.9, 6), extra_pairs=2700)
+    section, entry = crash_card(run, n_boot=40)
+    out = tmp_path / "c.json"
+    assert main(["crashes", str(run), "--measure", "ttc", "--bootstrap", "40", "--out", str(out)]) == 0
+    assert entry["ttc"] == json.loads(out.read_text())["network"]  # the card is the command's network estimate
+    assert entry["vehicle_hours"] == pytest.approx(10.0)
+    # the synthetic HF-TTC is 5 s or inf for every pair: one value, no tail to fit
+    assert entry["hfttc"]["verdict"] == "too few extremes" and entry["hfttc"]["p_crash_per_encounter"] is None
+    assert "<h2>Expected crashes</h2>" in section and "TTC (classic)" in section
+    assert section.count("data:image/png;base64,") == 2  # MRL and stability; a return level only when estimated
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    section, entry = crash_card(empty)
+    assert "conflicts.parquet: missing" in entry["verdict"] and "No estimate" in section
+
+
+def test_crash_plots_draw_the_diagnostics():
+    from sumo_ai2.report import crash_plots
+    from sumo_ai2.safety import threshold as thr
+
+    x = -stats.genpareto.rvs(0.1, 0, 1.0, size=400, random_state=np.random.default_rng(0)) - 0.5
+    w = np.ones_like(x)
+    cand = thr.candidate_thresholds(x, w)
+    for png in (crash_plots.plot_mean_residual_life(thr.mean_residual_life(x, w, cand), cand[0], "X"),
+                crash_plots.plot_stability(thr.stability(x, w, cand), cand[0], "X"),
+                crash_plots.plot_return_level([10.0, 100.0], [-1.0, -0.5], [10.0], [-1.1], "encounters", "X")):
+        assert png[:8] == b"\x89PNG\r\n\x1a\n"

@@ -76,6 +76,10 @@ def test_threshold_rule_on_a_hand_computed_case():
     assert thr.choose_threshold(xi, xi - 0.1, xi + 0.1) == 1
     assert thr.choose_threshold(np.array([0.1, 0.5]), np.array([0.0, 0.45]), np.array([0.2, 0.55])) == 1
     assert thr.choose_threshold(np.zeros(0), np.zeros(0), np.zeros(0)) == -1
+    # degenerate top fits (xi <= -1) take no part: index 1 is checked against index 2 only
+    xi = np.array([0.5, -0.3, -0.35, -2.0, -2.1])
+    assert thr.choose_threshold(xi, xi - 0.1, xi + 0.1) == 1
+    assert thr.choose_threshold(np.array([-2.0, -3.0]), np.array([-2.1, -3.1]), np.array([-1.9, -2.9])) == 0
 
 
 def test_auto_threshold_lands_where_the_tail_turns_gpd():
@@ -114,3 +118,14 @@ def test_block_maxima_and_block_choice_by_hand():
     assert thr.choose_block(x, t, 0.0, run) == 5.0
     two = thr.block_maxima(np.r_[x, x], np.r_[t, t], 10.0, 0.0, np.r_[run, run + 1])
     assert two.size == 20  # blocks are per run
+
+
+def test_return_levels_invert_the_tails():
+    """A level exceeded once in m encounters has P(X > level) = 1 / m under the fitted tail."""
+    u, xi, sigma, zeta = -2.0, -0.2, 0.9, 0.1
+    m = np.array([20.0, 100.0, 1000.0])
+    lvl = extremes.gpd_return_level(u, xi, sigma, zeta, m)
+    np.testing.assert_allclose(zeta * stats.genpareto.sf(lvl - u, xi, 0, sigma), 1 / m)
+    assert math.isnan(extremes.gpd_return_level(u, xi, sigma, zeta, [5.0])[0])  # below the threshold
+    z = extremes.gev_return_level(-1.0, 0.4, -0.2, m)
+    np.testing.assert_allclose(stats.genextreme.sf(z, 0.2, -1.0, 0.4), 1 / m)
