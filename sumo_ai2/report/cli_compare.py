@@ -24,6 +24,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--level", type=float, default=0.95, help="confidence level of the intervals (default 0.95)")
     p.add_argument("--max-ttc", type=float, default=None, metavar="S",
                    help="per-measure tests only over conflicts with TTC <= S (SSAM's conflict definition, e.g. 1.5)")
+    p.add_argument("--crashes", choices=("hfttc", "ttc", "ttc2d", "pet"), default=None, metavar="MEASURE",
+                   help="also expected crashes per design by extreme value theory (as `sumo-ai2 crashes` with "
+                        "its defaults) and their ratio B / A")
     p.add_argument("--out", type=Path, default=None, metavar="FILE.json", help="also write the tables as JSON")
 
 
@@ -78,12 +81,37 @@ def run(args: argparse.Namespace) -> int:
     print(f"\nPer vehicle-hour ({hours}; ratio = B / A, exact Poisson test; p runs: Welch over runs)\n")
     print(markdown_table(["Quantity", "total A", "total B", "A per veh-h", "B per veh-h", "B / A",
                           f"{pct} interval", "p", "p runs"], r_rows))
+    crashes = _crash_table(args) if args.crashes else None
     if args.out is not None:
         doc = {"level": args.level, "max_ttc_s": args.max_ttc,
                "runs_a": [str(p) for p in args.runs_a], "runs_b": [str(p) for p in args.runs_b],
                "vehicle_hours_a": [t["vehicle_hours"] for t in totals_a],
                "vehicle_hours_b": [t["vehicle_hours"] for t in totals_b],
                "measures": records(measures), "rates": records(rates)}
+        if crashes is not None:
+            doc["crashes"] = crashes
         write_json_out(args.out, doc)
         print(f"\n-> {args.out}", file=sys.stderr)
     return 0
+
+
+def _crash_table(args: argparse.Namespace) -> dict:
+    """Print the expected crashes of both designs and their ratio; return the row for the JSON."""
+    from sumo_ai2.markdown import interval, markdown_table
+    from sumo_ai2.report.compare import crash_ratio
+    from sumo_ai2.report.crash_records import load
+    from sumo_ai2.report.crashes import crashes_doc
+
+    sides = []
+    for seed, runs in ((0, args.runs_a), (1, args.runs_b)):  # independent bootstraps
+        doc, details = crashes_doc(load(runs, args.crashes, "weighted"), len(runs), args.crashes, "pot", seed=seed)
+        sides += [doc["network"], details["fits"]["network"]]
+    r = crash_ratio(*sides, level=args.level)
+    print(f"\nExpected crashes per million veh-h ({args.crashes}, peaks over an automatic threshold, 95 % bootstrap "
+          "intervals; B / A with the interval of the bootstrap ratios; no crash record validates them)\n")
+    print(markdown_table(["A", "A interval", "B", "B interval", "B / A", "interval"],
+                         [[r["rate_a"] if r["verdict_a"] == "estimated" else r["verdict_a"],
+                           interval(r["low_a"], r["high_a"]),
+                           r["rate_b"] if r["verdict_b"] == "estimated" else r["verdict_b"],
+                           interval(r["low_b"], r["high_b"]), r["ratio"], interval(r["low"], r["high"])]]))
+    return {args.crashes: r}

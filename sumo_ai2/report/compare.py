@@ -148,3 +148,27 @@ def against_base(base: BaseRun, network: pd.DataFrame, level: float = 0.95) -> p
     design A and this run as B (ratio = this run / base)."""
     return rate_tests([base.totals], [run_totals(network)], level)
 
+
+
+def crash_ratio(est_a: dict, fit_a: dict, est_b: dict, fit_b: dict, level: float = 0.95) -> dict:
+    """Two designs' network crash estimates (EST and fit of :func:`sumo_ai2.report.crashes.estimate`) -> one row.
+
+    {"verdict_a", "rate_a", "low_a", "high_a", the same for b, "ratio", "low", "high"}: rates are crashes per
+    million veh-h with their intervals; ``ratio`` = rate B / rate A (:func:`~sumo_ai2.stats.ratio`), its
+    interval the percentiles of the ratios of the two sides' bootstrap values, drawn independently (NaN where a
+    side is not estimated or its rate is 0 in too many samples).
+    """
+    row = {}
+    for side, est in (("a", est_a), ("b", est_b)):
+        ci = est["ci95"] or [np.nan, np.nan]
+        rate = est["crashes_per_million_veh_h"]
+        row.update({f"verdict_{side}": est["verdict"], f"rate_{side}": np.nan if rate is None else rate,
+                    f"low_{side}": ci[0], f"high_{side}": ci[1]})
+    row.update(ratio=ratio(row["rate_b"], row["rate_a"]), low=np.nan, high=np.nan)
+    if "rate_draws" in fit_a and "rate_draws" in fit_b:
+        with np.errstate(divide="ignore", invalid="ignore"):
+            r = fit_b["rate_draws"] / fit_a["rate_draws"]
+        r = r[np.isfinite(r)]
+        if r.size >= 0.9 * fit_a["rate_draws"].size:
+            row.update(low=float(np.quantile(r, (1 - level) / 2)), high=float(np.quantile(r, (1 + level) / 2)))
+    return row

@@ -70,7 +70,8 @@ def _times(enc: Encounters) -> np.ndarray:
 
 def estimate(enc: Encounters, vehicle_hours: float, method: str, choice: dict, *, n_boot: int = 200,
              seed: int = 0) -> dict:
-    """One area's EST (the issue's shape) plus "fit" (the fitted parameters, for the report)."""
+    """One area's EST (the issue's shape) plus "fit" (the fitted parameters, for the report; when estimated also
+    "rate_draws", the bootstrap values of crashes per million veh-h)."""
     n = enc.n_encounters
     est = {"encounters": n, "exceedances": 0, "threshold": None, "p_crash_per_encounter": None,
            "crashes_per_million_veh_h": None, "ci95": None, "verdict": extremes.TOO_FEW}
@@ -80,7 +81,7 @@ def estimate(enc: Encounters, vehicle_hours: float, method: str, choice: dict, *
             return {**est, "fit": {}}
         fit = extremes.pot_estimate(enc.x, enc.w, enc.encounter, n, u, n_boot=n_boot, seed=seed)
         est["exceedances"] = int(np.unique(enc.encounter[enc.x > u]).size)
-        crashes, low, high = (fit[k] * n for k in ("p_crash", "low", "high"))
+        scale = n
     else:
         b = choice["block_s"]
         if not math.isfinite(b):
@@ -88,11 +89,14 @@ def estimate(enc: Encounters, vehicle_hours: float, method: str, choice: dict, *
         maxima = thr.block_maxima(enc.x, _times(enc), b, 0.0, _obs_run(enc))
         fit = extremes.block_estimate(maxima, n_boot=n_boot, seed=seed)
         est["exceedances"] = int(fit["blocks"])
-        crashes, low, high = (fit[k] * fit["blocks"] for k in ("crashes_per_block", "low", "high"))
+        fit = {**fit, "p_crash": fit["crashes_per_block"]}
+        scale = fit["blocks"]
+    crashes, low, high = (fit[k] * scale for k in ("p_crash", "low", "high"))
     est["verdict"] = fit["verdict"]
     if fit["verdict"] != extremes.ESTIMATED or not vehicle_hours > 0:
         return {**est, "fit": fit}
     per = 1e6 / vehicle_hours
+    fit["rate_draws"] = fit["draws"] * scale * per  # bootstrap values of crashes per million veh-h
     est.update(threshold=choice.get("threshold"), p_crash_per_encounter=crashes / n,
                crashes_per_million_veh_h=crashes * per,
                ci95=[low * per, high * per] if math.isfinite(low) else None)

@@ -96,7 +96,8 @@ def _percentile(values: list[float], level: float) -> tuple[float, float]:
 
 def pot_estimate(x, w, encounter, n_encounters: int, threshold: float, *, n_boot: int = 200, seed: int = 0,
                  level: float = 0.95) -> dict:
-    """:func:`pot_point` plus the percentile bootstrap interval of ``p_crash`` ("low", "high").
+    """:func:`pot_point` plus the percentile bootstrap interval of ``p_crash`` ("low", "high") and the bootstrap
+    values themselves ("draws" (n_boot,), NaN where a sample was refused).
 
     ``encounter`` (n,) int labels each observation's encounter (0 .. n_encounters-1); a bootstrap sample draws
     ``n_encounters`` encounters with replacement (an encounter never observed above -inf carries no rows), so
@@ -120,6 +121,7 @@ def pot_estimate(x, w, encounter, n_encounters: int, threshold: float, *, n_boot
         est = pot_point(x[rows], w[rows], n_encounters, threshold)
         draws.append(est["p_crash"] if est["verdict"] == ESTIMATED else math.nan)  # refused samples drop out
     out["low"], out["high"] = _percentile(draws, level)
+    out["draws"] = np.asarray(draws)
     return out
 
 
@@ -152,7 +154,8 @@ def block_point(maxima) -> dict:
 
 
 def block_estimate(maxima, *, n_boot: int = 200, seed: int = 0, level: float = 0.95) -> dict:
-    """:func:`block_point` plus the percentile bootstrap interval ("low", "high") of ``crashes_per_block``."""
+    """:func:`block_point` plus the percentile bootstrap interval ("low", "high") of ``crashes_per_block`` and
+    its bootstrap values ("draws" (n_boot,))."""
     m = np.asarray(maxima, dtype=float)
     m = m[np.isfinite(m)]
     out = {**block_point(m), "low": math.nan, "high": math.nan}
@@ -164,6 +167,7 @@ def block_estimate(maxima, *, n_boot: int = 200, seed: int = 0, level: float = 0
         est = block_point(m[rng.integers(0, m.size, m.size)])
         draws.append(est["crashes_per_block"] if est["verdict"] == ESTIMATED else math.nan)
     out["low"], out["high"] = _percentile(draws, level)
+    out["draws"] = np.asarray(draws)
     return out
 
 

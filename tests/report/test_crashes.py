@@ -190,3 +190,17 @@ def test_crash_plots_draw_the_diagnostics():
                 crash_plots.plot_stability(thr.stability(x, w, cand), cand[0], "X"),
                 crash_plots.plot_return_level([10.0, 100.0], [-1.0, -0.5], [10.0], [-1.1], "encounters", "X")):
         assert png[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_compare_gains_the_crash_ratio(tmp_path, capsys):
+    """B has A's conflicts (the same TTC values) in half A's vehicle-hours: its rate is exactly twice A's."""
+    ttc = gpd_ttc(300, -2.0, -0.2, 0.9, 8)
+    a = make_run(tmp_path / "a", ttc, extra_pairs=2700, vehicle_s=72000.0)
+    b = make_run(tmp_path / "b", ttc, extra_pairs=700, vehicle_s=36000.0)
+    out = tmp_path / "compare.json"
+    assert main(["compare", "--a", str(a), "--b", str(b), "--crashes", "ttc", "--out", str(out)]) == 0
+    row = json.loads(out.read_text())["crashes"]["ttc"]
+    assert (row["verdict_a"], row["verdict_b"]) == ("estimated", "estimated")
+    assert row["rate_b"] == pytest.approx(2 * row["rate_a"]) and row["ratio"] == pytest.approx(2.0)
+    assert row["low"] < 2.0 < row["high"]
+    assert "Expected crashes per million veh-h (ttc" in capsys.readouterr().out
