@@ -104,7 +104,9 @@ def run(args: argparse.Namespace) -> int:
     doc, details = crashes_doc(enc, len(args.runs), args.measure, args.method, threshold, block, args.by,
                                n_boot=args.bootstrap, seed=args.seed, exposure_veh_h_per_year=exposure)
     choice = details["choice"]
-    how = (f"threshold {choice['threshold']:.3g}" if args.method == "pot" else f"blocks of {choice['block_s']:g} s")
+    value = choice["threshold"] if args.method == "pot" else choice["block_s"]
+    how = ("no threshold or block (too few values)" if not math.isfinite(value) else
+           f"threshold {value:.3g}" if args.method == "pot" else f"blocks of {value:g} s")
     what = f"{args.measure} ({modes} modes)" if args.measure == "hfttc" else args.measure
     print(f"{what}, {args.method}, {how}, {len(args.runs)} run(s), "
           f"{enc.vehicle_hours:.2f} veh-h; 95 % percentile bootstrap intervals")
