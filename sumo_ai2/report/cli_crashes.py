@@ -100,6 +100,9 @@ def run(args: argparse.Namespace) -> int:
 
     modes, threshold, block = _options(args)
     enc = load(args.runs, args.measure, modes)
+    if threshold != "auto" and threshold < enc.floor:
+        raise UserError(f"--threshold: {threshold:g} is below {enc.floor:g}, under which the runs do not record "
+                        f"{args.measure} (their threshold {-enc.floor:g} s): excesses there are unobserved")
     exposure = yearly_exposure(enc, args.exposure_veh_h_per_year, args.aadt, args.hours_per_year)
     doc, details = crashes_doc(enc, len(args.runs), args.measure, args.method, threshold, block, args.by,
                                n_boot=args.bootstrap, seed=args.seed, exposure_veh_h_per_year=exposure)

@@ -143,6 +143,7 @@ def test_yearly_exposure_both_ways(tmp_path):
     (["--aadt", "1000"], "--aadt and --hours-per-year go together"),
     (["--method", "block", "--modes", "weighted"], "block maxima need one value per encounter"),
     (["--exposure-veh-h-per-year", "-1"], "--exposure-veh-h-per-year: -1 is not a positive number"),
+    (["--measure", "ttc", "--threshold", "-4"], "--threshold: -4 is below -3, under which the runs do not record"),
 ])
 def test_bad_input_is_one_line_exit_2(tmp_path, capsys, flags, message):
     run = make_run(tmp_path / "r", [1.0, 2.0])
