@@ -1,4 +1,4 @@
-"""``sumo-ai2 crashes``: expected crashes from the extremes of pooled run folders (issue 36).
+"""``sumo-ai2 crashes``: expected crashes from the extremes of pooled run folders.
 
 ``sumo-ai2 crashes RUN [RUN ...] [--measure hfttc|ttc|ttc2d|pet] [--modes weighted|most-probable]
 [--method pot|block] [--threshold auto|S] [--block auto|S] [--exposure-veh-h-per-year X | --aadt N

@@ -1,8 +1,9 @@
-"""The expected-crashes section of ``report.html`` and ``summary.json`` (issue 36): :func:`crash_card`.
+"""The expected-crashes section of ``report.html`` and ``summary.json``: :func:`crash_card`.
 
-For one run folder, peaks over threshold with the automatic threshold, the network only, for three extremes:
-HF-TTC with the probability-weighted tail (the default of ``sumo-ai2 crashes``), HF-TTC's most probable mode
-and the classic TTC (:mod:`sumo_ai2.report.crashes`). The section shows them in one table, a verdict instead
+For one run folder, peaks over threshold with the automatic threshold, the network only, for two extremes:
+HF-TTC with the probability-weighted tail (the default of ``sumo-ai2 crashes``) and the classic TTC
+(:mod:`sumo_ai2.report.crashes`; HF-TTC's most probable mode agrees with the weighted tail within the
+intervals on every shipped run, README, and is left to the command, which costs a third of the section's time). The section shows them in one table, a verdict instead
 of a number where the tail cannot be fitted, and the HF-TTC diagnostics: mean residual life, parameter
 stability and the return level. No crash record validates these figures.
 """
@@ -21,11 +22,11 @@ from sumo_ai2.report import crash_plots
 from sumo_ai2.report.crash_records import Encounters, load
 from sumo_ai2.report.crashes import crashes_doc
 from sumo_ai2.report.html_bits import img_tag
+from sumo_ai2.report.html_tables import html_table
 from sumo_ai2.safety.extremes import gpd_return_level
 
 #: summary key -> (measure, modes, table label).
 VARIANTS = {"hfttc": ("hfttc", "weighted", "HF-TTC, probability-weighted modes"),
-            "hfttc_most_probable": ("hfttc", "most-probable", "HF-TTC, most probable mode"),
             "ttc": ("ttc", "weighted", "TTC (classic)")}
 LABEL = "X = -HF-TTC [s]"
 
@@ -94,4 +95,4 @@ def crash_card(run: str | Path, n_boot: int = 100) -> tuple[str, dict]:
             "crash level is a breach of the predicted safety zone, not contact. A verdict replaces the number "
             "where the tail cannot be fitted. No crash record validates these figures; "
             "<code>sumo-ai2 crashes</code> pools several runs, per edge and per year.</p>")
-    return "<h2>Expected crashes</h2>" + text + pd.DataFrame(rows).to_html(index=False, border=0) + figures, entry
+    return "<h2>Expected crashes</h2>" + text + html_table(pd.DataFrame(rows), headers={}) + figures, entry

@@ -1,4 +1,4 @@
-"""The crash estimate's diagnostic figures, each returning PNG bytes (matplotlib, Agg backend; issue 36).
+"""The crash estimate's diagnostic figures, each returning PNG bytes (matplotlib, Agg backend).
 
 - :func:`plot_mean_residual_life`: the mean excess over each candidate threshold with its 95 % band;
 - :func:`plot_stability`: the GPD shape and modified scale per candidate threshold with Wald 95 % bars;

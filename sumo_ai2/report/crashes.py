@@ -1,4 +1,4 @@
-"""Expected crashes from pooled run folders (issue 36): the ``crashes.json`` document and its estimates.
+"""Expected crashes from pooled run folders: the ``crashes.json`` document and its estimates.
 
 The extremes come from :mod:`sumo_ai2.report.crash_records`, the fits from :mod:`sumo_ai2.safety.extremes`
 and the threshold / block choice from :mod:`sumo_ai2.safety.threshold`. Per area (the network, or one edge):

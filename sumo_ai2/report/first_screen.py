@@ -21,7 +21,7 @@ from sumo_ai2.report.driver_card import trust_line
 from sumo_ai2.report.html_tables import fmt
 from sumo_ai2.report.tables import findings_table
 
-#: The calibration error above P = 0.1 a line calls fine (issue 35's target).
+#: The calibration error above P = 0.1 a line calls fine (the report's target for a calibrated rule).
 ECE_OK = 0.05
 
 

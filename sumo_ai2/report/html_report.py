@@ -212,6 +212,7 @@ def render_report(
     validation_card: dict | None = None,
     against_base: tuple[str, pd.DataFrame] | None = None,
     driver_record: dict | None = None,
+    crash_html: str = "",
 ) -> str:
     """The report page as a string.
 
@@ -227,6 +228,7 @@ def render_report(
         against_base: (base run folder, :func:`~sumo_ai2.report.compare.against_base` table), or None.
         driver_record: the safety calibration record of the run's drivers
             (:func:`~sumo_ai2.report.driver_card.load_record`), or None.
+        crash_html: the expected-crashes section (:func:`~sumo_ai2.report.crash_card.crash_card`), or "".
     """
     title = title or f"sumo-ai2 report: {summary.scenario}"
     map_img = img_tag(plot_network_map(lanes, conflicts), "network map of conflicts") if lanes else ""
@@ -236,6 +238,7 @@ def render_report(
     if timeline is not None and len(timeline):
         body.append("<h2>Over time</h2>" + img_tag(plots.plot_timeline(timeline), "time series"))
     body.append(_listing_section(conflicts))
+    body.append(crash_html)
     body.append(_trust_section(validation_card))
     body.append(driver_section((summary.extra or {}).get("drivers"), driver_record))
     body.append(_ssam_section(conflicts))

@@ -8,6 +8,7 @@ is written at the start (``complete: false``) and at the end.
 from __future__ import annotations
 
 import dataclasses
+import html
 from pathlib import Path
 
 import numpy as np
@@ -17,6 +18,7 @@ from sumo_ai2.errors import UserError
 from sumo_ai2.predict.checkpoint import resolve
 from sumo_ai2.predict.model_card import card_path, load_card
 from sumo_ai2.report.compare import against_base, records
+from sumo_ai2.report.crash_card import crash_card
 from sumo_ai2.report.hfttc_parquet import HfttcParquetWriter
 from sumo_ai2.report.driver_card import load_record
 from sumo_ai2.report.html_report import write_report
@@ -129,6 +131,19 @@ class RunOutputs:
         except UserError:
             return None
 
+    def _crashes(self, complete: bool) -> tuple[str, dict]:
+        """The expected-crashes section and summary entry (:func:`~sumo_ai2.report.crash_card.crash_card`):
+        skipped for an interrupted run (its user asked to stop; ``sumo-ai2 crashes`` estimates it later), and a
+        failure of the fit costs the section, never the run's outputs."""
+        if not complete:
+            reason = "not estimated: the run was interrupted (sumo-ai2 crashes RUN estimates it)"
+            return f"<h2>Expected crashes</h2><p>{reason}.</p>", {"verdict": reason}
+        try:
+            return crash_card(self.dir)
+        except Exception as exc:  # noqa: BLE001 - the estimate is an addition; the run's files come first
+            reason = f"no estimate ({type(exc).__name__}: {exc})"
+            return f"<h2>Expected crashes</h2><p class='warn'>{html.escape(reason)}</p>", {"verdict": reason}
+
     def close(self, state, wall_s: float, snapshots, complete: bool) -> None:
         """Close the streams, write the tables, the report and the final summary."""
         self.ssm.close(interrupted=None if complete else KeyboardInterrupt())
@@ -142,8 +157,9 @@ class RunOutputs:
         if self.base is not None:
             against = (str(self.base.path), against_base(self.base, network))
             self.extra["against_base"] = {"run": against[0], "rates": records(against[1])}
+        crash_html, self.extra["crashes"] = self._crashes(complete)
         summary = self.summary(state, wall_s, complete)
         write_report(self.dir / "report.html", summary, conflicts, network, self.network.timeline_frame(),
                      self._lanes, snapshots, validation_card=self._card(), against_base=against,
-                     driver_record=load_record(self.extra.get("drivers")))
+                     driver_record=load_record(self.extra.get("drivers")), crash_html=crash_html)
         write_summary(self.dir / "summary.json", summary)

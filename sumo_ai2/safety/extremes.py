@@ -1,4 +1,4 @@
-"""Crash probability from the tail of a surrogate measure: extreme value fits (issue 36).
+"""Crash probability from the tail of a surrogate measure: extreme value fits.
 
 Every encounter ``e`` gives one or more weighted observations ``(x, w)`` of the *negated* measure
 ``X = -measure`` (so a larger ``X`` is more critical and ``X >= 0`` is a crash: TTC, PET or HF-TTC of 0); the

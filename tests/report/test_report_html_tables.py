@@ -15,7 +15,7 @@ from sumo_ai2.report.html_report import listing_frame, render_report
 from sumo_ai2.report.html_tables import drop_na_columns, drop_zero_rows, flatten, fmt, header, html_table
 from sumo_ai2.report.tables import conflicts_frame
 
-from conftest import EXPOSED, freeway_events, freeway_lanes, freeway_stats
+from report_records import EXPOSED, freeway_events, freeway_lanes, freeway_stats
 
 
 @pytest.mark.parametrize("column, want", [

@@ -19,7 +19,7 @@ from sumo_ai2.report.html_report import write_report
 from sumo_ai2.report.summary import collect_versions
 from sumo_ai2.report.tables import conflicts_frame
 
-from conftest import freeway_events, freeway_lanes, freeway_stats
+from report_records import freeway_events, freeway_lanes, freeway_stats
 from report_browser import measure, needs_chromium, screenshot
 
 WIDTHS = {"desktop": (1400, 900), "phone": (390, 844)}

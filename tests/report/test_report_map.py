@@ -11,7 +11,7 @@ from sumo_ai2.report import corridor
 from sumo_ai2.report.map_plot import plot_network_map
 from sumo_ai2.report.tables import conflicts_frame
 
-from conftest import freeway_events, freeway_lanes, lanes
+from report_records import freeway_events, freeway_lanes, lanes
 
 
 def test_a_freeway_is_a_corridor_and_a_crossroad_is_not():

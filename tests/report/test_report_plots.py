@@ -76,7 +76,7 @@ def test_the_reliability_legend_is_whole(validation_card, drawn):
 def test_the_time_series_spans_the_analysed_window(drawn):
     """The freeway's 60 s analysed from 420 s in 10 s bins: the axis runs 7-8 min, the markers sit at the bins'
     centres and the bars (conflicts per bin: 30 + 12 from 430 s to 471 s) let them show through."""
-    from conftest import freeway_events, freeway_lanes, freeway_stats
+    from report_records import freeway_events, freeway_lanes, freeway_stats
 
     timeline = freeway_stats(freeway_events(), freeway_lanes()).timeline_frame()
     plots.plot_timeline(timeline)
