@@ -189,6 +189,18 @@ class Horizon:
             Behaviour(b)  # ValueError names the bad value; the scenario loader turns it into a UserError
         _enums(self)
 
+    @property
+    def follows_lane(self) -> bool:
+        """Whether a behaviour plans along the host's lane (the hosts' lanes ahead are needed)."""
+        from sumo_ai2.dynamics import Behaviour
+
+        return any(Behaviour(b).follows_lane for b in self.behaviours)
+
+    @property
+    def extends_along_lanes(self) -> bool:
+        """Whether ambient modes are extended past the horizon along their lanes (their lanes are needed)."""
+        return self.ambient_extension == AmbientExtension.LANE and self.extension_s > 0
+
 
 @dataclass(frozen=True)
 class OutputChoice:

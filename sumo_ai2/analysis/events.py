@@ -241,7 +241,7 @@ class EventTracker:
     ``merge_gap_s``, or when one of its vehicles left. Events flagged by neither definition are dropped.
 
     Time windows (a sharded analysis, :mod:`~sumo_ai2.run.windows`): with ``claim = (lo, hi)`` only the events
-    *opened* while the clock ``now_s`` (the current frame's time, set by the analyzer) was in ``[lo, hi)`` are
+    *opened* at a clock ``now_s`` (the time of the frame that observed them, :meth:`observe`) in ``[lo, hi)`` are
     returned; :meth:`claims_open` says whether such an event is still open (the window then runs on).
     """
 
@@ -253,17 +253,19 @@ class EventTracker:
                                      float(pet_threshold_s))
         self.encounters = encounters
         self.claim = claim
-        self.now_s = -math.inf
         self._open: dict[tuple[str, str], _Open] = {}
 
     def __len__(self) -> int:
         return len(self._open)
 
-    def observe(self, o: PairObservation) -> None:
+    def observe(self, o: PairObservation, now_s: float | None = None) -> None:
+        """Add an observation to its pair's event, opened now if it has none; ``now_s``: the time of the frame
+        that observed it [s] (a window's claim; None: the observation's own time)."""
         key = (o.host, o.ambient) if o.host < o.ambient else (o.ambient, o.host)
         ev = self._open.get(key)
         if ev is None:
-            ev = self._open[key] = _Open(self.now_s, o.time_s, o.time_s, o, o, o)
+            opened = o.time_s if now_s is None else now_s
+            ev = self._open[key] = _Open(opened, o.time_s, o.time_s, o, o, o)
         ev.add(o, self.thresholds)
 
     def tracks(self, a: str, b: str) -> bool:

@@ -17,6 +17,7 @@ import numpy as np
 from sumo_ai2.arrays import wrap_angle
 from sumo_ai2.data.leaders import leader_features
 from sumo_ai2.data.scene_batch import SceneBatch
+from sumo_ai2.sim.history import HistoryField
 from sumo_ai2.sim.neighbours import neighbours_within
 
 
@@ -33,6 +34,11 @@ class LiveScenes:
     batch: SceneBatch
     agents: np.ndarray
     history: np.ndarray
+
+    @property
+    def host_slope_rad(self) -> np.ndarray:
+        """(S, T_h) the hosts' road slope history [rad] (NaN where invalid)."""
+        return self.history[:, 0, :, HistoryField.SLOPE_RAD]
 
 
 def nearest_on_level(xyz_m: np.ndarray, hosts: np.ndarray, radius_m: float, dz_max_m: float,
@@ -108,3 +114,18 @@ def build_live_scenes(history: np.ndarray, valid: np.ndarray, size_m: np.ndarray
         lead_feat=None if lead_feat is None else np.where(mask[..., None], lead_feat[safe], 0.0).astype(np.float32),
     )
     return LiveScenes(batch, agents, hist)
+
+
+def scenes_from_history(states: np.ndarray, valid: np.ndarray, length_m: np.ndarray, width_m: np.ndarray,
+                        ids: tuple[str, ...], agents: np.ndarray, frame_index: int) -> LiveScenes:
+    """The scenes of one analysis step from the history buffers' window (``HistoryField`` order): every
+    vehicle's leader-chain features (:func:`frame_leaders`), then the scenes (:func:`build_live_scenes`).
+
+    Args:
+        states: (V, T_h, F) world-frame histories; valid: (V, T_h). length_m, width_m: (V,) sizes [m].
+        ids: (V,) vehicle ids. agents: (S, N) from :func:`nearest_on_level`. frame_index: 10 Hz frame of t0.
+    """
+    f = HistoryField
+    lead = frame_leaders(states, valid, length_m, f.X_M, f.Y_M, f.Z_M, f.HEADING_RAD, f.SPEED_MPS)
+    return build_live_scenes(states, valid, np.column_stack([length_m, width_m]), ids, agents, f.X_M, f.Y_M,
+                             f.HEADING_RAD, f.SPEED_MPS, frame_index, lead_feat=lead)

@@ -10,55 +10,51 @@ from __future__ import annotations
 
 import numpy as np
 
-from sumo_ai2.analysis.live_scenes import build_live_scenes, frame_leaders
+from sumo_ai2.analysis.live_scenes import scenes_from_history
 from sumo_ai2.analysis.step import analyse
-from sumo_ai2.clock import DT_S
+from sumo_ai2.clock import DT_S, HISTORY_STEPS
 from sumo_ai2.dynamics.class_limits import class_limits
-from sumo_ai2.dynamics.grade import GradeProfile
-from sumo_ai2.dynamics.lane_extend import FramedLanes
 from sumo_ai2.dynamics.lane_follow import LaneReference
+from sumo_ai2.records.road_context import AHEAD_M, STEP_M, RoadContext
 from sumo_ai2.sim.history import HistoryField
 
 # three cars in one lane of a straight flat road, along +x: (position [m], speed [m/s]); the second closes on
 # the first within the horizon, the third only past it (the extension is run too)
 _CARS = ((0.0, 20.0), (15.0, 15.0), (45.0, 15.0))
-_LENGTH_M, _WIDTH_M, _LANE_M = 4.5, 1.8, 400.0
+_LENGTH_M, _WIDTH_M, _LANE_WIDTH_M = 4.5, 1.8, 3.2
 
 
-def prime(analyzer, history_steps: int) -> None:
-    """Run the analysis step (:func:`~sumo_ai2.analysis.step.analyse`) once on the synthetic scene above with
-    an :class:`~sumo_ai2.analysis.analyzer.Analyzer`'s configuration, predictor and choices (host lanes,
-    ambient modes extended along lanes); nothing of the analyzer is changed and nothing is written. Its lane
-    paths (with a network) get an empty query, which loads their kernel."""
-    cfg, predictor = analyzer.cfg, analyzer.predictor
-    max_ambient = cfg.selection.max_ambient
-    v, t = len(_CARS), history_steps
-    times = (np.arange(t) - (t - 1)) * DT_S
-    states = np.zeros((v, t, len(HistoryField)))
+def _history(history_steps: int) -> np.ndarray:
+    """(V, T_h, F) the cars' histories: constant speeds along +x, t0 last."""
+    times = (np.arange(history_steps) - (history_steps - 1)) * DT_S
+    states = np.zeros((len(_CARS), history_steps, len(HistoryField)))
     for k, (x0, speed) in enumerate(_CARS):
         states[k, :, HistoryField.X_M] = x0 + speed * times
         states[k, :, HistoryField.SPEED_MPS] = speed
-    valid = np.ones((v, t), bool)
-    length = np.full(v, _LENGTH_M)
-    agents = np.full((v, 1 + max_ambient), -1, np.int64)
+    return states
+
+
+def _roads(x_m: np.ndarray) -> RoadContext:
+    """The flat road context of the cars at ``x_m`` (V,): every car a host, all in one straight lane."""
+    v = len(x_m)
+    centre = np.zeros((v, int(AHEAD_M / STEP_M) + 1, 2))
+    centre[..., 0] = x_m[:, None] + np.arange(centre.shape[1]) * STEP_M
+    lane = LaneReference(STEP_M, centre, np.zeros(v), np.full(v, _LANE_WIDTH_M), np.ones(v, bool),
+                         np.zeros(v, bool), np.ones(v, bool))
+    return RoadContext.flat(np.arange(v), accel_bounds=class_limits(["passenger"] * v), host_lanes=lane,
+                            vehicle_lanes=lane, lane_ids=np.full(v, "prime", dtype=object), heading_rad=np.zeros(v))
+
+
+def prime(cfg, predictor, roads, history_steps: int = HISTORY_STEPS) -> None:
+    """Run the analysis step (:func:`~sumo_ai2.analysis.step.analyse`) once on the synthetic scene above with a
+    run's configuration and predictor; nothing is written. The road reader ``roads`` loads its own kernels
+    (``roads.prime()``)."""
+    states = _history(history_steps)
+    v = len(_CARS)
+    agents = np.full((v, 1 + cfg.selection.max_ambient), -1, np.int64)
     for k in range(v):
         agents[k, :v] = [k] + [j for j in range(v) if j != k]
-    lead = frame_leaders(states, valid, length, HistoryField.X_M, HistoryField.Y_M, HistoryField.Z_M,
-                         HistoryField.HEADING_RAD, HistoryField.SPEED_MPS)
-    scenes = build_live_scenes(states, valid, np.column_stack([length, np.full(v, _WIDTH_M)]),
-                               tuple(f"prime{k}" for k in range(v)), agents, HistoryField.X_M, HistoryField.Y_M,
-                               HistoryField.HEADING_RAD, HistoryField.SPEED_MPS, 0, lead_feat=lead)
-    p = int(_LANE_M) + 1
-    centre = np.zeros((v, p, 2))
-    centre[..., 0] = states[:, -1, HistoryField.X_M][:, None] + np.arange(p)
-    lane = LaneReference(1.0, centre, np.zeros(v), np.full(v, 3.2), np.ones(v, bool), np.zeros(v, bool),
-                         np.ones(v, bool))
-    batch = scenes.batch
-    analyse(scenes, scenes.history[:, 0, :, HistoryField.SLOPE_RAD], predictor, cfg,
-            grade=GradeProfile(1.0, np.zeros((v, p))), lane=lane if analyzer.follows_lane else None,
-            oncoming=np.zeros(agents.shape, bool), accel_bounds=class_limits(["passenger"] * v),
-            ambient_lanes=FramedLanes(lane, agents, np.asarray(batch.origin_xy, float),
-                                      np.asarray(batch.origin_heading_rad, float))
-            if analyzer.extends_along_lanes else None)
-    if analyzer.lane_paths is not None:
-        analyzer.lane_paths.reference([], np.zeros((0, 2)), [])
+    scenes = scenes_from_history(states, np.ones(states.shape[:2], bool), np.full(v, _LENGTH_M),
+                                 np.full(v, _WIDTH_M), tuple(f"prime{k}" for k in range(v)), agents, 0)
+    analyse(scenes, _roads(states[:, -1, HistoryField.X_M]), predictor, cfg)
+    roads.prime()

@@ -31,6 +31,7 @@ from sumo_ai2.dynamics.extend import extension
 from sumo_ai2.dynamics.lane_extend import FramedLanes
 from sumo_ai2.dynamics.reach import reachable
 from sumo_ai2.dynamics.stopping import stop_profile
+from sumo_ai2.records.road_context import HoldReason, RoadContext
 from sumo_ai2.safety import default_thresholds, hf_ttc, p_conflict, ttc_rectangles
 from sumo_ai2.safety.hfttc import hf_ttc_rows
 
@@ -52,6 +53,10 @@ class StepResult:
         p_horizon: (S, B, N) P(HF-TTC within the extended horizon).
         ttc_s: (S, N) constant-velocity 2-D TTC [s].
         lon_m, lat_m: (S, N) ambient offsets at t0 in the host frame [m].
+        r_lat_size_m: (S, N) size-based lateral threshold (W_i + W_j) / 2 + ``margin_lat_m`` [m] (before the
+            oncoming cap): the lane band of the exposure.
+        hold: (S, N) int8 :class:`~sumo_ai2.records.road_context.HoldReason` of each slot's vehicle, or None
+            (nobody can be held).
     """
 
     behaviours: tuple[str, ...]
@@ -65,6 +70,8 @@ class StepResult:
     ttc_s: np.ndarray
     lon_m: np.ndarray
     lat_m: np.ndarray
+    r_lat_size_m: np.ndarray
+    hold: np.ndarray | None
 
 
 def host_plans(host_hist: np.ndarray, host_valid: np.ndarray, slope_hist: np.ndarray, behaviours, grade,
@@ -113,76 +120,96 @@ def _hold_slots(traj_xy: np.ndarray, batch, held: np.ndarray, stop_m: np.ndarray
     traj_xy[s_idx, :, n_idx] = (p0[:, None] + dist[..., None] * u[:, None])[:, None, None]
 
 
-def analyse(scenes, slope_hist: np.ndarray, predictor, config, grade=None,
-            lane: LaneReference | None = None, held: np.ndarray | None = None,
-            stop_m: np.ndarray | None = None, oncoming: np.ndarray | None = None,
-            accel_bounds: tuple[np.ndarray, np.ndarray] | None = None,
-            ambient_lanes: FramedLanes | None = None, scratch=None) -> StepResult:
+def analyse(scenes, roads: RoadContext, predictor, config, scratch=None) -> StepResult:
     """Run steps 1-5 on one step's scenes (see module docstring).
 
     Args:
-        scenes: :class:`~sumo_ai2.analysis.live_scenes.LiveScenes`.
-        slope_hist: (S, T_h) the hosts' road slope history [rad] (NaN where invalid).
+        scenes: :class:`~sumo_ai2.analysis.live_scenes.LiveScenes` (its ``agents`` index the frame rows of
+            ``roads``; its ``host_slope_rad`` (S, T_h) is the hosts' road slope history [rad]).
+        roads: the step's :class:`~sumo_ai2.records.road_context.RoadContext`: the hosts' grade and lanes ahead
+            (plans along them), their acceleration bounds (every plan's speed profile is kept within them,
+            :func:`~sumo_ai2.dynamics.class_limits.limit_acceleration`), the vehicles held at a stop line (held
+            hosts' plans and held slots' modes stop at it: :func:`_hold_hosts`, :func:`_hold_slots`), the
+            slots driving the other way (:func:`_oncoming_cap`) and every vehicle's lane (a predictor that
+            follows lanes gets each slot's; with ``ambient_extension = "lane"`` modes are extended along them,
+            :func:`~sumo_ai2.dynamics.lane_extend.lane_extension`, else by their last controls).
         predictor: a :class:`sumo_ai2.predict.api.Predictor` (or one with its ``prepare``, ``self_predictor``
             and ``predict``, e.g. :class:`~sumo_ai2.predict.physics.PhysicsPredictor`).
         config: :class:`~sumo_ai2.analysis.config.AnalysisConfig`.
-        grade: grade ahead of each host, a callable of distance travelled (S, ...) -> rad, or None (flat).
-        lane: the hosts' lanes ahead in the world frame (:class:`~sumo_ai2.dynamics.LaneReference`), or None.
-        held, stop_m: (S, N) vehicles held by a red light and their distance to its stop line [m], or None:
-            held hosts' plans and held slots' modes stop at the line (:func:`_hold_hosts`, :func:`_hold_slots`).
-        oncoming: (S, N) slots driving the other way in another lane than the host, or None: their lateral
-            threshold is at most ``ONCOMING_LAT_SHARE`` of their lateral separation now (:func:`_oncoming_cap`).
-        accel_bounds: ((S,) largest acceleration, (S,) largest braking) of each host [m/s^2], or None: every
-            plan's speed profile is kept within them (:func:`~sumo_ai2.dynamics.class_limits.limit_acceleration`).
-        ambient_lanes: the lanes of the scenes' slot vehicles, or None: ambient modes are extended past the
-            horizon along their lanes where a lane applies (:func:`~sumo_ai2.dynamics.lane_extend.lane_extension`),
-            else by their last controls.
         scratch: a :class:`~sumo_ai2.memory.Scratch` that holds the predicted modes from step to step (the
             result's ``modes`` is then a view of it, valid until the next step), or None (a new array).
     """
-    batch = scenes.batch
-    behaviours = tuple(config.horizon.behaviours)
-    n_ext = int(round(config.horizon.extension_s / DT_S))
-    wants_self = any(Behaviour(b).uses_self_prediction for b in behaviours)
-    scene_lane = None if lane is None else lane.rotated(batch.origin_xy, batch.origin_heading_rad)
-    # the scenes' tensors and history embeddings, shared by the hosts' self-prediction and the prediction
-    prepared = predictor.prepare(batch)
-    plans = host_plans(batch.host_hist_state, batch.hist_valid[:, 0], slope_hist, behaviours, grade,
-                       predictor.self_predictor(batch.host_lead_feat, batch.hist_valid[:, 0], prepared=prepared)
-                       if wants_self else None, FUTURE_STEPS + n_ext, scene_lane)
-    if accel_bounds is not None:  # the vehicle's own bounds (a bus does not pull away at 5 m/s^2)
-        plans = limit_acceleration(plans, DT_S, *accel_bounds)
+    batch, horizon = scenes.batch, config.horizon
+    n_ext = int(round(horizon.extension_s / DT_S))
+    holds = roads.slot_holds(scenes.agents)
+    held = None if holds is None else holds[0] != HoldReason.NONE
+    stop_m = None if holds is None else holds[1]
+    prepared = predictor.prepare(batch)  # the scenes' tensors and history embeddings, shared by both predictions
+    plans = _plans(scenes, roads, predictor, horizon.behaviours, n_ext, prepared)
     if held is not None and held[:, 0].any():  # before the prediction: the plans condition it
         _hold_hosts(plans, batch, held[:, 0], stop_m)
-    valid = batch.ambient_mask
-    s, n = valid.shape
-    # (S, B, N, M, 51, 2): t0 and the modes, float32 as the predictor gives them (half the bytes of float64;
-    # float32 keeps 0.1 mm at 1 km, and the kernels read it as it is)
-    shape = (s, plans.shape[1], n, predictor.n_modes, FUTURE_STEPS + 1, 2)
-    modes = np.empty(shape, np.float32) if scratch is None else scratch.get("modes", shape, np.float32)
-    modes[..., 0, :] = batch.hist_xy[:, None, :, None, -1]
-    pred = predictor.predict(batch, plans[:, :, 1:FUTURE_STEPS + 1, :2], rows=valid,  # the host's rows unused
-                             out=modes[..., 1:, :], prepared=prepared)
-    prob = pred.prob / pred.prob.sum(axis=-1, keepdims=True)  # float32 softmax sums to 1 +- 1e-7
+    lanes = roads.slot_lanes(scenes.agents, batch.origin_xy, batch.origin_heading_rad) \
+        if getattr(predictor, "follows_lanes", False) else None
+    modes, prob, incidence = _predict(batch, predictor, plans, prepared, lanes, scratch)
     if held is not None and held[:, 1:].any():
         slots = held.copy()
         slots[:, 0] = False
         _hold_slots(modes[..., 1:, :], batch, slots, stop_m)
     size = batch.size_m.astype(float)
-    r_long, r_lat = default_thresholds(size[:, :1, 0], size[:, :1, 1], size[..., 0], size[..., 1],
-                                       config.rule.margin_long_m, config.rule.margin_lat_m)  # (S, N)
-    if oncoming is not None:
-        r_lat = _oncoming_cap(r_lat, batch, oncoming)
-    host_path = plans[..., :3]  # (S, B, 51 + E, 3) [x, y, heading]
+    r_long, r_lat_size = default_thresholds(size[:, :1, 0], size[:, :1, 1], size[..., 0], size[..., 1],
+                                            config.rule.margin_long_m, config.rule.margin_lat_m)  # (S, N)
+    oncoming = roads.slot_oncoming(scenes.agents)
+    r_lat = r_lat_size if oncoming is None else _oncoming_cap(r_lat_size, batch, oncoming)
+    ambient_lanes = roads.slot_framed_lanes(scenes.agents, batch.origin_xy, batch.origin_heading_rad) \
+        if horizon.extends_along_lanes else None
+    ttc = _pair_ttc(plans[..., :3], modes, r_long, r_lat, n_ext, batch.ambient_mask, ambient_lanes)
+    cv_ttc, lon, lat = classic_measures(batch)
+    return StepResult(tuple(horizon.behaviours), plans, modes, prob, incidence, ttc,
+                      p_conflict(ttc, prob, config.rule.hf_ttc_threshold_s), p_conflict(ttc, prob, np.inf), cv_ttc,
+                      lon, lat, r_lat_size, None if holds is None else holds[0])
+
+
+def _plans(scenes, roads: RoadContext, predictor, behaviours, n_ext: int, prepared) -> np.ndarray:
+    """Step 1: (S, B, 51 + E, 4) host plans in the scene frame, within the hosts' acceleration bounds."""
+    batch = scenes.batch
+    wants_self = any(Behaviour(b).uses_self_prediction for b in behaviours)
+    lane = None if roads.host_lanes is None else roads.host_lanes.rotated(batch.origin_xy, batch.origin_heading_rad)
+    plans = host_plans(batch.host_hist_state, batch.hist_valid[:, 0], scenes.host_slope_rad, tuple(behaviours),
+                       roads.grade, predictor.self_predictor(batch.host_lead_feat, batch.hist_valid[:, 0],
+                                                             prepared=prepared) if wants_self else None,
+                       FUTURE_STEPS + n_ext, lane)
+    if roads.accel_bounds is not None:  # the vehicle's own bounds (a bus does not pull away at 5 m/s^2)
+        plans = limit_acceleration(plans, DT_S, *roads.accel_bounds)
+    return plans
+
+
+def _predict(batch, predictor, plans: np.ndarray, prepared, lanes, scratch):
+    """Step 2: (modes (S, B, N, M, 51, 2) float32 with t0 first, probabilities (S, B, N, M), incidence (S, N, N))
+    of every slot conditioned on each plan's first 5 s; ``lanes``: each slot's lane (S x N rows, scene frame) for
+    a predictor that follows lanes, or None."""
+    valid = batch.ambient_mask
+    s, n = valid.shape
+    # float32 as the predictor gives them (half the bytes of float64; float32 keeps 0.1 mm at 1 km, and the
+    # kernels read it as it is)
+    shape = (s, plans.shape[1], n, predictor.n_modes, FUTURE_STEPS + 1, 2)
+    modes = np.empty(shape, np.float32) if scratch is None else scratch.get("modes", shape, np.float32)
+    modes[..., 0, :] = batch.hist_xy[:, None, :, None, -1]
+    extra = {} if lanes is None else {"lanes": lanes}
+    pred = predictor.predict(batch, plans[:, :, 1:FUTURE_STEPS + 1, :2], rows=valid,  # the host's rows unused
+                             out=modes[..., 1:, :], prepared=prepared, **extra)
+    prob = pred.prob / pred.prob.sum(axis=-1, keepdims=True)  # float32 softmax sums to 1 +- 1e-7
+    return modes, prob, pred.incidence
+
+
+def _pair_ttc(host_path, modes, r_long, r_lat, n_ext: int, valid: np.ndarray, ambient_lanes) -> np.ndarray:
+    """Steps 3-4: (S, B, N, M) HF-TTC [s] of every (host, slot, behaviour, mode) within the horizon and, for
+    those without a breach there, in the extension (inf for the host and empty slots)."""
     ttc = hf_ttc(host_path[:, :, None, :FUTURE_STEPS + 1], modes, DT_S, r_long[:, None, :, None],
                  r_lat[:, None, :, None])
     ttc = np.where(valid[:, None, :, None], ttc, np.inf)
     if n_ext:
         _extend_breaches(ttc, host_path, modes, r_long, r_lat, n_ext, valid, ambient_lanes)
-    p_thr = p_conflict(ttc, prob, config.rule.hf_ttc_threshold_s)
-    p_hor = p_conflict(ttc, prob, np.inf)
-    cv_ttc, lon, lat = classic_measures(batch)
-    return StepResult(behaviours, plans, modes, prob, pred.incidence, ttc, p_thr, p_hor, cv_ttc, lon, lat)
+    return ttc
 
 
 ONCOMING_LAT_SHARE = 0.9

@@ -35,6 +35,7 @@ from sumo_ai2.analysis.rule import rule_probability
 from sumo_ai2.analysis.scoring import reliability, score_summary
 from sumo_ai2.analysis.step import analyse
 from sumo_ai2.clock import DT_S
+from sumo_ai2.records.road_context import RoadContext
 from sumo_ai2.safety import default_thresholds, hf_ttc
 
 #: (name, margin_long_m, margin_lat_m, horizon_s) of the alternative labels.
@@ -44,9 +45,16 @@ SENSITIVITY = (("margin_3m", 3.0, 0.0, 3.0), ("margin_7m", 7.0, 0.0, 3.0), ("mar
 
 @dataclasses.dataclass(frozen=True)
 class _Scenes:
-    """The one attribute :func:`~sumo_ai2.analysis.step.analyse` reads of its live scenes."""
+    """What :func:`~sumo_ai2.analysis.step.analyse` reads of its live scenes: the scenes, no frame rows (the
+    road context is the flat one) and a flat road's slope history."""
 
     batch: object
+    agents = None
+
+    @property
+    def host_slope_rad(self) -> np.ndarray:
+        """(S, T_h) zeros: the recorded scenes carry no slope."""
+        return np.zeros(self.batch.hist_valid.shape[::2])
 
 
 def host_true_path(batch) -> np.ndarray:
@@ -92,8 +100,8 @@ def _analyse_in_chunks(batch, predictor, cfg, lane, chunk: int = 256):
     for start in range(0, len(batch), chunk):
         idx = np.arange(start, min(start + chunk, len(batch)))
         part = batch.take(idx)
-        res = analyse(_Scenes(part), np.zeros(part.hist_valid.shape[::2]), predictor, cfg,
-                      lane=None if lane is None else lane.take(idx))
+        roads = RoadContext.flat(np.arange(len(part)), host_lanes=None if lane is None else lane.take(idx))
+        res = analyse(_Scenes(part), roads, predictor, cfg)
         p.append(res.p_threshold)
         ttc.append(res.ttc_s)
         behaviours = res.behaviours

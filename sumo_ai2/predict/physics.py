@@ -4,7 +4,7 @@ Same interface as :class:`~sumo_ai2.predict.api.Predictor` (``predict``, ``self_
 every ambient vehicle gets the M = 6 constant-acceleration modes of :func:`~sumo_ai2.predict.baselines.
 constant_acceleration` (-1, -0.5, -0.2, 0.2, 0.5, 1 m/s^2 along its current heading, no reversing) with equal
 probabilities, whatever the host plan; the incidence is empty (no inferred groups). Where the analysis gives
-each slot's lane ahead (``slot_lanes``, a :class:`~sumo_ai2.dynamics.lane_follow.LaneReference` of S x N rows
+each slot's lane ahead (``lanes`` of ``predict``, a :class:`~sumo_ai2.dynamics.lane_follow.LaneReference` of S x N rows
 in the scene frames), the distances are laid along the lane's centreline at the vehicle's current lateral
 offset instead of along its heading, so modes on a curved street stay in their lane rather than cutting into
 the oncoming one. The host's own "self-prediction" is its constant-velocity path. This is the documented fallback of a run outside the domain
@@ -28,20 +28,18 @@ class PhysicsPredictor:
     """Constant-acceleration modes for every agent (module docstring)."""
 
     n_modes = len(DEFAULT_ACCELS_MPS2)
-    follows_lanes = True  # the analysis sets ``slot_lanes`` before each ``predict``
-
-    def __init__(self) -> None:
-        self.slot_lanes = None
+    follows_lanes = True  # the analysis gives ``predict`` each slot's lane (``lanes``)
 
     def prepare(self, batch) -> tuple[None, None]:
         """The learnt predictor's interface (:meth:`~sumo_ai2.predict.api.Predictor.prepare`): nothing is
         shared between the hosts' self-prediction and the scenes' prediction."""
         return None, None
 
-    def predict(self, batch, host_plans_xy, rows=None, out=None, prepared=None) -> PredictionResult:
+    def predict(self, batch, host_plans_xy, rows=None, out=None, prepared=None, lanes=None) -> PredictionResult:
         """batch: SceneBatch (S scenes of N); host_plans_xy (S, B, T, 2) (only B is used) -> (S, B, N, M, 50, 2).
         ``rows`` and ``prepared`` are accepted for the learnt predictor's interface (every row is computed: it
-        is cheap); ``out``, when given, receives the paths."""
+        is cheap); ``out``, when given, receives the paths; ``lanes``: each slot's lane ahead (S x N rows, scene
+        frames) or None (modes along the headings)."""
         p0 = np.asarray(batch.hist_xy, float)[:, :, -1]
         speed = np.asarray(batch.agent_speed_mps, float)[:, :, -1]
         heading = np.asarray(batch.agent_heading_rad, float)[:, :, -1]
@@ -49,7 +47,7 @@ class PhysicsPredictor:
                                            DEFAULT_ACCELS_MPS2, FUT_STEPS, DT_S)  # (S, N, M, T, 2), (S, N, M)
         b = np.asarray(host_plans_xy).shape[1]
         s, n = p0.shape[:2]
-        ref = self.slot_lanes
+        ref = lanes
         if ref is not None and len(ref.valid) == s * n and ref.valid.any():
             traj = _along_lanes(traj, np.nan_to_num(p0), ref)
         paths = np.broadcast_to(traj[:, None], (s, b) + traj.shape[1:])

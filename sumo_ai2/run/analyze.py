@@ -23,6 +23,8 @@ from pathlib import Path
 import numpy as np
 
 from sumo_ai2.analysis.analyzer import Analyzer, RunState
+from sumo_ai2.analysis.config import Candidates
+from sumo_ai2.analysis.learnt_roads import LearntRoads
 from sumo_ai2.analysis.scenario import Scenario
 from sumo_ai2.clock import DT_S
 from sumo_ai2.errors import UserError
@@ -33,6 +35,7 @@ from sumo_ai2.sim.fcd import read_fcd_frames, read_vehroutes, scan_fcd, vtype_si
 from sumo_ai2.sim.frame_leaders import FrameLeaders, HeadingLeaders
 from sumo_ai2.sim.grade import GradeMap
 from sumo_ai2.sim.recorded import RecordedRoutes, check_network, mark_parked
+from sumo_ai2.sim.roads import NetworkRoads
 from sumo_ai2.sim.session import SumoSession
 
 
@@ -157,13 +160,14 @@ def prepare(rec: Recording, scenario: Scenario, outputs, predictor, state: RunSt
         outputs.set_network(rec.net_file)
         predictor, domain = domain_check(cfg, predictor, grade_map)
         leaders = FrameLeaders(grade_map, rec.routes, search_m=search_m)
+        roads = NetworkRoads(grade_map, cfg.selection.candidates == Candidates.NETWORK, cfg.selection.junction_foes,
+                             routes=rec.routes)
     else:  # the road type is unknown: the model is used as asked (said in source.missing)
         domain = {"inside": True, "reasons": [], "network": {}, "predictor": "model", "checked": False}
+        roads = LearntRoads()  # along the road directions learnt from the traffic
+        leaders = HeadingLeaders(search_m=search_m, direction=roads.lanes.direction)
     outputs.extra["domain"] = domain
-    analyzer = Analyzer(cfg, predictor, outputs, state, scenario.seed, grade_map, signals=None, routes=rec.routes,
-                        window=window)
-    if grade_map is None:  # along the road directions the analyzer learns from the traffic
-        leaders = HeadingLeaders(search_m=search_m, direction=analyzer.traffic_lanes.direction)
+    analyzer = Analyzer(cfg, predictor, outputs, state, scenario.seed, roads, window=window)
     return analyzer, leaders, domain
 
 

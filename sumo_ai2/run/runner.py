@@ -16,7 +16,7 @@ import time
 from pathlib import Path
 
 from sumo_ai2.analysis.analyzer import Analyzer, RunState
-from sumo_ai2.analysis.config import OutsideDomain
+from sumo_ai2.analysis.config import Candidates, OutsideDomain
 from sumo_ai2.run.outputs import RunOutputs
 from sumo_ai2.analysis.scenario import Scenario
 from sumo_ai2.clock import DT_S
@@ -29,6 +29,7 @@ from sumo_ai2.sim.driver_origin import DriverOrigins
 from sumo_ai2.sim.grade import GradeMap
 from sumo_ai2.sim.leaders import LeaderReader
 from sumo_ai2.sim.network_profile import profile
+from sumo_ai2.sim.roads import NetworkRoads
 from sumo_ai2.sim.session import SumoSession
 from sumo_ai2.sim.signals import SignalReader
 from sumo_ai2.sim.vtype_limits import VTypeLimits
@@ -161,6 +162,14 @@ def summarise(cfg, classes: set[str], domain: dict, outputs: RunOutputs, state: 
                     "pedestrians are not measured."}
 
 
+def live_roads(cfg, grade_map: GradeMap, domain: dict) -> NetworkRoads:
+    """The road reader of a live run: the network's lanes, grade and pair relations, libsumo's routes, the
+    signals (red lights read where the network has any) and the vTypes' acceleration bounds."""
+    signals = SignalReader(red=bool(domain["network"]["traffic_lights"])) if cfg.horizon.signals else None
+    return NetworkRoads(grade_map, cfg.selection.candidates == Candidates.NETWORK, cfg.selection.junction_foes,
+                        signals=signals, accel_limits=VTypeLimits())
+
+
 def _adapted(scenario: Scenario, settings) -> dict:
     """What the run took from, and changed in, the user's configuration (summary.json ``extra``)."""
     doc = {"seed": scenario.seed, "seed_source": scenario.seed_source,
@@ -216,9 +225,7 @@ def run_scenario(scenario: Scenario, out_dir: Path, predictor, progress=None,
         predictor, domain = domain_check(cfg, predictor, grade_map)
         outputs.extra["domain"] = domain
         try:
-            signals = SignalReader(red=bool(domain["network"]["traffic_lights"]))
-            analyzer = Analyzer(cfg, predictor, outputs, state, scenario.seed, grade_map, signals,
-                                accel_limits=VTypeLimits())
+            analyzer = Analyzer(cfg, predictor, outputs, state, scenario.seed, live_roads(cfg, grade_map, domain))
             _loop(session, scenario, analyzer, state, progress, stop, origins)
         except KeyboardInterrupt:
             state.interrupted = "interrupted by the user"

@@ -21,17 +21,19 @@ from __future__ import annotations
 
 import numpy as np
 
+from sumo_ai2.records.road_context import HoldReason, StopLines
 from sumo_ai2.sim._libsumo import libsumo, vehicle_getter
 
 RED_STATES = frozenset("rRu")
 
 
 class SignalReader:
-    """Callable: ``(frame, yields)`` -> (held (N,) bool, distance to the stop line [m] (N,), inf if none).
+    """Callable: ``(frame, yields)`` -> :class:`~sumo_ai2.records.road_context.StopLines` of the frame's N
+    vehicles: what holds each (:class:`~sumo_ai2.records.road_context.HoldReason`) and its distance to the stop
+    line [m] (inf if none).
 
     ``red``: read the signals (False for a network without traffic lights: no ``getNextTLS`` calls).
     ``yields`` (per call): apply the must-yield rule (pass False where the network has no junction foes).
-    ``held_by`` after a call: (N,) str, ``"red"``, ``"yield"`` or ``""`` (what held each vehicle).
     """
 
     def __init__(self, reach_m: float = 100.0, decel_mps2: float = 9.0, red: bool = True) -> None:
@@ -39,7 +41,6 @@ class SignalReader:
         self._next_tls = vehicle_getter("getNextTLS")
         self._next_links = vehicle_getter("getNextLinks")
         self._lane_length: dict[str, float] = {}
-        self.held_by = np.zeros(0, dtype=object)
 
     def _length(self, lane_id: str) -> float:
         length = self._lane_length.get(lane_id)
@@ -47,7 +48,7 @@ class SignalReader:
             length = self._lane_length[lane_id] = float(libsumo().lane.getLength(lane_id))
         return length
 
-    def __call__(self, frame, yields: bool = False) -> tuple[np.ndarray, np.ndarray]:
+    def __call__(self, frame, yields: bool = False) -> StopLines:
         ids = frame.ids
         n = len(ids)
         dist = np.full(n, np.inf)
@@ -72,5 +73,6 @@ class SignalReader:
         with np.errstate(divide="ignore", invalid="ignore"):
             can_stop = (dist <= self.reach_m) & ((dist < 0.5) | (v * v / (2.0 * np.maximum(dist, 1e-6))
                                                                <= self.decel_mps2))
-        self.held_by = np.where(red & can_stop, "red", np.where(must_yield & can_stop, "yield", "")).astype(object)
-        return (red | must_yield) & can_stop, dist
+        reason = np.where(red & can_stop, HoldReason.RED, np.where(must_yield & can_stop, HoldReason.YIELD,
+                                                                     HoldReason.NONE)).astype(np.int8)
+        return StopLines(reason, dist)

@@ -15,6 +15,7 @@ and length/2 * sin alpha lower (0.2 mm and 0.1 m for a 5 m car on a 4 % grade); 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 from itertools import chain
 
 import numpy as np
@@ -99,6 +100,16 @@ class VehicleFrame:
 
     def __len__(self) -> int:
         return len(self.ids)
+
+    @cached_property
+    def lane_array(self) -> np.ndarray:
+        """(N,) object array of ``lane_id``, built once per frame."""
+        return np.asarray(self.lane_id, dtype=object)
+
+    @cached_property
+    def edge_array(self) -> np.ndarray:
+        """(N,) object array of ``edge_id``, built once per frame."""
+        return np.asarray(self.edge_id, dtype=object)
 
 
 #: libsumo vehicle getters that return one float, in the order :class:`FramePuller` unpacks them.

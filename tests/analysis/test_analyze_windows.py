@@ -92,9 +92,8 @@ def _run_tracker(stream, claim=None):
             continue
         if claim is not None and t >= claim[1] and not tracker.claims_open():
             break
-        tracker.now_s = t
         for o in stream[t]:
-            tracker.observe(o)
+            tracker.observe(o, t)
         out += tracker.close_stale(t)
     return out + tracker.close_all()
 

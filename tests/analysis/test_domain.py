@@ -75,9 +75,9 @@ def test_physics_modes_follow_a_curved_lane():
                             agent_heading_rad=np.array([[[0.0]]]))
     p = PhysicsPredictor()
     straight = p.predict(batch, np.zeros((1, 2, 50, 2))).traj_xy
-    p.slot_lanes = LaneReference(1.0, centre, np.array([0.5]), np.array([3.2]), np.array([False]),
-                                 np.array([False]), np.array([True]))
-    res = p.predict(batch, np.zeros((1, 2, 50, 2)))
+    lanes = LaneReference(1.0, centre, np.array([0.5]), np.array([3.2]), np.array([False]), np.array([False]),
+                          np.array([True]))
+    res = p.predict(batch, np.zeros((1, 2, 50, 2)), lanes=lanes)
     assert res.traj_xy.shape == (1, 2, 1, 6, 50, 2)
     d = np.hypot(res.traj_xy[..., 0], res.traj_xy[..., 1] - r)
     np.testing.assert_allclose(d, r - 0.5, atol=0.02)  # chords of 1 m sag by at most 1.25 mm
