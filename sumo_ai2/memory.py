@@ -66,8 +66,8 @@ class Scratch:
     """Large per-step arrays kept from step to step instead of allocated anew.
 
     An array above the mmap threshold (32 MiB) is served by a fresh ``mmap`` whose pages the kernel zeroes on
-    first touch and takes back on ``free``: the default scenario's predicted modes, (S, B, N, M, 51, 2) float64,
-    are about 130 MB a step. ``get(name, shape)`` returns an *uninitialised* array of that shape backed by the
+    first touch and takes back on ``free``: the default scenario's predicted modes, (S, B, N, M, 51, 2) float32
+    (what the analysis step keeps, :func:`~sumo_ai2.analysis.step.analyse`), are about 65 MB a step. ``get(name, shape)`` returns an *uninitialised* array of that shape backed by the
     buffer kept under ``name``, grown by a quarter when a larger one is asked for. The caller owns the
     contents until its next ``get`` of the same name: nothing that outlives the step may keep a view of it.
     """

@@ -141,11 +141,8 @@ class Analyzer:
         self.needs_vehicle_lanes = getattr(predictor, "follows_lanes", False) or cfg.horizon.extends_along_lanes
         self.history = HistoryBuffer(1024, HISTORY_STEPS)
         self.selector = HostSelector(cfg.selection.hosts, seed)
-        self.monitor = ClassicMonitor(cfg.rule.ssm_range_m, cfg.selection.dz_max_m, cfg.rule.ttc_threshold_s,
-                                      cfg.rule.drac_threshold_mps2, cfg.rule.pet_threshold_s, cfg.rule.merge_gap_s)
-        self.tracker = EventTracker(cfg.rule.merge_gap_s, cfg.rule.p_conflict_level, cfg.rule.ttc_threshold_s,
-                                    cfg.rule.drac_threshold_mps2, cfg.rule.pet_threshold_s, encounters=self.monitor,
-                                    claim=window)
+        self.monitor = ClassicMonitor(cfg.rule, cfg.selection.dz_max_m)
+        self.tracker = EventTracker(cfg.rule, encounters=self.monitor, claim=window)
         self.window = window
         self.critical = CriticalPairs(cfg.outputs.critical_pairs)
         self._scratch = Scratch()  # the predicted modes, reused from step to step

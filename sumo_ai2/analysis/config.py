@@ -61,8 +61,10 @@ def choices(kind) -> str:
     return names[0] if len(names) == 1 else f"{', '.join(names[:-1])} or {names[-1]}"
 
 
-def _f(default, lo=None, hi=None, doc=""):
-    return field(default=default, metadata={"min": lo, "max": hi, "doc": doc})
+def _field(default, lo=None, hi=None):
+    """A field with its default and its range [lo, hi] (None: unbounded), checked when a scenario is loaded; its
+    meaning and unit are written once, in its class's ``Attributes:``."""
+    return field(default=default, metadata={"min": lo, "max": hi})
 
 
 def _enums(obj) -> None:
@@ -86,9 +88,9 @@ class HostSelection:
         edges: only vehicles currently on these edges (default: no restriction).
     """
 
-    share: float = _f(1.0, 0.0, 1.0, "fraction of vehicles that are hosts (seeded hash of the id)")
-    ids: tuple[str, ...] = _f((), doc="only these vehicle ids")
-    edges: tuple[str, ...] = _f((), doc="only vehicles on these edges")
+    share: float = _field(1.0, 0.0, 1.0)
+    ids: tuple[str, ...] = _field(())
+    edges: tuple[str, ...] = _field(())
 
 
 @dataclass(frozen=True)
@@ -109,12 +111,12 @@ class Selection:
             (default 3.0).
     """
 
-    hosts: HostSelection = field(default_factory=HostSelection, metadata={"doc": "host selection"})
-    radius_m: float = _f(60.0, 1.0, 500.0, "ambient vehicles within this distance [m]")
-    max_ambient: int = _f(8, 1, 64, "nearest ambient vehicles per host")
-    candidates: Candidates = _f(Candidates.NETWORK, doc='"network" or "radius"')
-    junction_foes: bool = _f(True, doc="at a shared junction only vehicles on conflicting links are candidates")
-    dz_max_m: float = _f(3.0, 0.1, 50.0, "vertical separation of different levels [m]")
+    hosts: HostSelection = field(default_factory=HostSelection)
+    radius_m: float = _field(60.0, 1.0, 500.0)
+    max_ambient: int = _field(8, 1, 64)
+    candidates: Candidates = _field(Candidates.NETWORK)
+    junction_foes: bool = _field(True)
+    dz_max_m: float = _field(3.0, 0.1, 50.0)
 
     def __post_init__(self):
         _enums(self)
@@ -141,15 +143,15 @@ class ConflictRule:
             this [s] (default 1.0).
     """
 
-    hf_ttc_threshold_s: float = _f(3.0, 0.1, 10.0, "HF-TTC conflict threshold [s]")
-    p_conflict_level: float = _f(0.5, 0.0, 1.0, "P(HF-TTC <= threshold) above which a pair is in conflict")
-    ttc_threshold_s: float = _f(3.0, 0.1, 10.0, "lane TTC conflict threshold [s]")
-    drac_threshold_mps2: float = _f(3.0, 0.1, 20.0, "DRAC conflict threshold [m/s^2]")
-    pet_threshold_s: float = _f(2.0, 0.1, 20.0, "PET conflict threshold [s]")
-    ssm_range_m: float = _f(50.0, 5.0, 500.0, "encounter range [m]")
-    margin_long_m: float = _f(0.0, 0.0, 10.0, "longitudinal HF-TTC margin [m]")
-    margin_lat_m: float = _f(0.0, 0.0, 5.0, "lateral HF-TTC margin [m]")
-    merge_gap_s: float = _f(1.0, 0.0, 60.0, "encounters end after this long out of range [s]")
+    hf_ttc_threshold_s: float = _field(3.0, 0.1, 10.0)
+    p_conflict_level: float = _field(0.5, 0.0, 1.0)
+    ttc_threshold_s: float = _field(3.0, 0.1, 10.0)
+    drac_threshold_mps2: float = _field(3.0, 0.1, 20.0)
+    pet_threshold_s: float = _field(2.0, 0.1, 20.0)
+    ssm_range_m: float = _field(50.0, 5.0, 500.0)
+    margin_long_m: float = _field(0.0, 0.0, 10.0)
+    margin_lat_m: float = _field(0.0, 0.0, 5.0)
+    merge_gap_s: float = _field(1.0, 0.0, 60.0)
 
 
 @dataclass(frozen=True)
@@ -174,11 +176,10 @@ class Horizon:
             :mod:`sumo_ai2.sim.signals`).
     """
 
-    behaviours: tuple[str, ...] = _f(("self_prediction", "traditional"), doc="host behaviour hypotheses")
-    extension_s: float = _f(2.0, 0.0, 10.0, "beyond-horizon extension of the modes [s]")
-    ambient_extension: AmbientExtension = _f(AmbientExtension.LANE,
-                                             doc='"lane" or "controls": how ambient modes are extended')
-    signals: bool = _f(True, doc="vehicles held by a red light or a right of way they must yield stop at the line")
+    behaviours: tuple[str, ...] = _field(("self_prediction", "traditional"))
+    extension_s: float = _field(2.0, 0.0, 10.0)
+    ambient_extension: AmbientExtension = _field(AmbientExtension.LANE)
+    signals: bool = _field(True)
 
     def __post_init__(self):
         from sumo_ai2.dynamics import Behaviour
@@ -220,12 +221,12 @@ class OutputChoice:
             trajectory file with z (:mod:`sumo_ai2.report.trj`; default false; ``sumo-ai2 run --trj``).
     """
 
-    time_bin_s: float = _f(0.0, 0.0, 86400.0, "network.parquet time bin [s] (0: chosen from the window)")
-    severity_s: tuple[float, ...] = _f((0.5, 1.0, 1.5), doc="TTC severity bins [s]")
-    critical_pairs: int = _f(5, 0, 50, "pairs plotted in report.html")
-    write_distributions: Distributions = _f(Distributions.BREACH, doc='"breach" or "all"')
-    gzip_ssm: bool = _f(False, doc="write ssm.xml.gz (gzip) instead of ssm.xml")
-    write_trj: bool = _f(False, doc="also write trajectories.trj (SSAM 3.0 with z)")
+    time_bin_s: float = _field(0.0, 0.0, 86400.0)
+    severity_s: tuple[float, ...] = _field((0.5, 1.0, 1.5))
+    critical_pairs: int = _field(5, 0, 50)
+    write_distributions: Distributions = _field(Distributions.BREACH)
+    gzip_ssm: bool = _field(False)
+    write_trj: bool = _field(False)
 
     def __post_init__(self):
         _enums(self)
@@ -252,10 +253,10 @@ class PredictorChoice:
             checkpoint anyway). Either way the run says so on stderr, in summary.json and in report.html.
     """
 
-    checkpoint: str = _f("highway", doc="predictor checkpoint name or file")
-    num_threads: int = _f(0, 0, 64, "torch threads (0: auto, at most 2 unless OMP_NUM_THREADS says)")
-    device: Device = _f(Device.AUTO, doc='"auto", "cpu" or "cuda"')
-    outside_domain: OutsideDomain = _f(OutsideDomain.PHYSICS, doc='"physics" or "model" outside the training domain')
+    checkpoint: str = _field("highway")
+    num_threads: int = _field(0, 0, 64)
+    device: Device = _field(Device.AUTO)
+    outside_domain: OutsideDomain = _field(OutsideDomain.PHYSICS)
 
     def __post_init__(self):
         _enums(self)
@@ -271,8 +272,8 @@ class Runtime:
             before are not counted) [s] (default 0).
     """
 
-    interval_s: float = _f(0.5, 0.1, 60.0, "analysis interval of simulated time [s]")
-    warmup_s: float = _f(0.0, 0.0, 86400.0, "simulated time before the first analysis step [s]")
+    interval_s: float = _field(0.5, 0.1, 60.0)
+    warmup_s: float = _field(0.0, 0.0, 86400.0)
 
 
 @dataclass(frozen=True)

@@ -38,8 +38,9 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.spatial import cKDTree
 
-from sumo_ai2.clock import DT_S
+from sumo_ai2.analysis.config import ConflictRule, Selection
 from sumo_ai2.analysis.events import PairObservation
+from sumo_ai2.clock import DT_S
 from sumo_ai2.records.ssam import conflict_angle_deg
 from sumo_ai2.safety import drac, pet_from_paths, ttc_1d, ttc_rectangles
 
@@ -74,14 +75,19 @@ class ClassicMonitor:
     Use: ``observations = monitor.step(frame, leader, gap)`` after every SUMO step; ``monitor.span(a, b)``
     gives an encounter's (begin_s, last_s); ``monitor.ended(now_s, gone)`` the PET observations of encounters
     that ended (call before the event tracker closes them); ``monitor.prune(now_s, gone)`` forgets them.
+
+    ``rule``: the :class:`~sumo_ai2.analysis.config.ConflictRule` (encounter range ``ssm_range_m``, the TTC, DRAC
+    and PET thresholds, ``merge_gap_s``; None: its defaults); ``dz_max_m``: vehicles further apart vertically
+    are on different levels [m] (None: :class:`~sumo_ai2.analysis.config.Selection`'s default).
     """
 
-    def __init__(self, range_m: float = 50.0, dz_max_m: float = 3.0, ttc_threshold_s: float = 3.0,
-                 drac_threshold_mps2: float = 3.0, pet_threshold_s: float = 2.0, gap_s: float = 1.0):
-        self.range_m, self.dz_max_m, self.gap_s = float(range_m), float(dz_max_m), float(gap_s)
-        self.ttc_threshold_s = float(ttc_threshold_s)
-        self.drac_threshold_mps2 = float(drac_threshold_mps2)
-        self.pet_threshold_s = float(pet_threshold_s)
+    def __init__(self, rule: ConflictRule | None = None, dz_max_m: float | None = None):
+        rule = rule if rule is not None else ConflictRule()
+        self.range_m, self.gap_s = float(rule.ssm_range_m), float(rule.merge_gap_s)
+        self.dz_max_m = float(dz_max_m if dz_max_m is not None else Selection().dz_max_m)
+        self.ttc_threshold_s = float(rule.ttc_threshold_s)
+        self.drac_threshold_mps2 = float(rule.drac_threshold_mps2)
+        self.pet_threshold_s = float(rule.pet_threshold_s)
         self._uid: dict[str, int] = {}
         self._next_uid = 0
         self._vid: dict[int, _Static] = {}

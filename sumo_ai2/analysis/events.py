@@ -34,6 +34,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from sumo_ai2.analysis.config import ConflictRule
 from sumo_ai2.analysis.rule import rule_probability
 from sumo_ai2.records.schema import (BehaviourDistribution, ConflictEvent, ConflictType, EncounterType, MeasurePoint,
                                     NA_POINT)
@@ -243,14 +244,16 @@ class EventTracker:
     Time windows (a sharded analysis, :mod:`~sumo_ai2.run.windows`): with ``claim = (lo, hi)`` only the events
     *opened* at a clock ``now_s`` (the time of the frame that observed them, :meth:`observe`) in ``[lo, hi)`` are
     returned; :meth:`claims_open` says whether such an event is still open (the window then runs on).
+
+    ``rule``: the :class:`~sumo_ai2.analysis.config.ConflictRule` (``merge_gap_s``, ``p_conflict_level`` and the
+    TTC, DRAC and PET thresholds; None: its defaults).
     """
 
-    def __init__(self, merge_gap_s: float, p_level: float = 0.5, ttc_threshold_s: float = 3.0,
-                 drac_threshold_mps2: float = 3.0, pet_threshold_s: float = 2.0, encounters=None,
-                 claim: tuple[float, float] | None = None):
-        self.merge_gap_s = float(merge_gap_s)
-        self.thresholds = Thresholds(float(p_level), float(ttc_threshold_s), float(drac_threshold_mps2),
-                                     float(pet_threshold_s))
+    def __init__(self, rule: ConflictRule | None = None, encounters=None, claim: tuple[float, float] | None = None):
+        rule = rule if rule is not None else ConflictRule()
+        self.merge_gap_s = float(rule.merge_gap_s)
+        self.thresholds = Thresholds(float(rule.p_conflict_level), float(rule.ttc_threshold_s),
+                                     float(rule.drac_threshold_mps2), float(rule.pet_threshold_s))
         self.encounters = encounters
         self.claim = claim
         self._open: dict[tuple[str, str], _Open] = {}

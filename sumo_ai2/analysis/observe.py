@@ -17,6 +17,7 @@ import numpy as np
 
 from sumo_ai2.analysis.events import PairObservation
 from sumo_ai2.analysis.rule import rule_probability
+from sumo_ai2.dynamics import Behaviour
 from sumo_ai2.records.schema import CriticalPairSnapshot
 from sumo_ai2.safety import p_conflict
 
@@ -68,7 +69,7 @@ def exposure(res, scenes, lat_band_m: np.ndarray, config):
     """Per host: (leader TTC (S,) [s], P(HF-TTC <= TTC*) (S,))."""
     ahead = (res.lon_m > 0) & (np.abs(res.lat_m) <= lat_band_m) & scenes.batch.ambient_mask
     ttc = np.where(ahead, res.ttc_s, np.inf).min(axis=1)
-    b = res.behaviours.index("average") if "average" in res.behaviours else 0
+    b = res.behaviours.index(Behaviour.AVERAGE) if Behaviour.AVERAGE in res.behaviours else 0
     p = p_conflict(res.hfttc_s[:, b], res.prob[:, b], config.rule.ttc_threshold_s)  # (S, N), TTC* = ttc_threshold_s
     p[:, 0] = 0.0
     return ttc, p.max(axis=1)

@@ -48,7 +48,7 @@ def rk4_step(z: np.ndarray, u: np.ndarray, dt_s: float, grade_fn: GradeFn) -> np
 
 
 @njit(cache=True, nogil=True, inline="always")
-def _f(px, py, psi, v, a, w, alpha):
+def _derivative_one(px, py, psi, v, a, w, alpha):
     """The augmented derivative (bicycle.derivative plus ds/dt) for one vehicle, as a tuple."""
     vp = max(v, 0.0)
     dv = a - G_MPS2 * np.sin(alpha)
@@ -71,12 +71,12 @@ def _rk4_table(px, py, psi, v, s, a, w, dt, table, r, step_m):
     """One RK4 step of one vehicle under controls (a, w) on grade table row r -> (px, py, psi, v, s); the speed
     clamped at 0 after the step, as in :func:`rk4_step`."""
     h = 0.5 * dt
-    k1 = _f(px, py, psi, v, a, w, _grade_at(table, r, step_m, s))
-    k2 = _f(px + h * k1[0], py + h * k1[1], psi + h * k1[2], v + h * k1[3], a, w,
+    k1 = _derivative_one(px, py, psi, v, a, w, _grade_at(table, r, step_m, s))
+    k2 = _derivative_one(px + h * k1[0], py + h * k1[1], psi + h * k1[2], v + h * k1[3], a, w,
             _grade_at(table, r, step_m, s + h * k1[4]))
-    k3 = _f(px + h * k2[0], py + h * k2[1], psi + h * k2[2], v + h * k2[3], a, w,
+    k3 = _derivative_one(px + h * k2[0], py + h * k2[1], psi + h * k2[2], v + h * k2[3], a, w,
             _grade_at(table, r, step_m, s + h * k2[4]))
-    k4 = _f(px + dt * k3[0], py + dt * k3[1], psi + dt * k3[2], v + dt * k3[3], a, w,
+    k4 = _derivative_one(px + dt * k3[0], py + dt * k3[1], psi + dt * k3[2], v + dt * k3[3], a, w,
             _grade_at(table, r, step_m, s + dt * k3[4]))
     c = dt / 6.0
     return (px + c * (k1[0] + 2.0 * k2[0] + 2.0 * k3[0] + k4[0]),

@@ -30,6 +30,7 @@ from sumo_ai2.clock import DT_S
 from sumo_ai2.errors import UserError
 from sumo_ai2.interrupt import StopRequest
 from sumo_ai2.run.outputs import RunOutputs
+from sumo_ai2.run.recording_kind import RecordingKind
 from sumo_ai2.run.runner import domain_check, wrap_up
 from sumo_ai2.sim.fcd import read_fcd_frames, read_vehroutes, scan_fcd, vtype_sizes
 from sumo_ai2.sim.frame_leaders import FrameLeaders, HeadingLeaders
@@ -45,7 +46,7 @@ class Recording:
 
     Attributes:
         path: the file.
-        kind: its format (``fcd``, ``trj``, ``ngsim``, ``highd``, ``sumo``).
+        kind: its format (:class:`~sumo_ai2.run.recording_kind.RecordingKind`).
         frames: a fresh iterator over its frames (in time order, 0.1 s apart).
         net_file: the network it was recorded on (None: none; a flat road, no lanes ahead, no edge map).
         grade_map: that network read (:class:`~sumo_ai2.sim.grade.GradeMap`), or None.
@@ -56,7 +57,7 @@ class Recording:
     """
 
     path: Path
-    kind: str
+    kind: RecordingKind
     frames: Callable[[], Iterator]
     net_file: Path | None
     grade_map: GradeMap | None
@@ -99,7 +100,7 @@ def open_fcd(path: Path, sumocfg: Path | None, network: Path | None, types: list
         del missing[2]  # the routes are SUMO's own
     else:
         routes = RecordedRoutes(scan.routes, scan.last_ids, grade_map.net)
-    return Recording(path=path, kind="fcd", frames=lambda: read_fcd_frames(path, sizes, step_s=DT_S),
+    return Recording(path=path, kind=RecordingKind.FCD, frames=lambda: read_fcd_frames(path, sizes, step_s=DT_S),
                      net_file=Path(network), grade_map=grade_map, first_s=scan.first_s, last_s=scan.last_s,
                      routes=routes, missing=missing, scan=scan)
 
@@ -124,7 +125,7 @@ def open_trj(path: Path) -> Recording:
     missing = NO_NETWORK + ["vehicle classes (from the length: over 7 m a truck)"]
     if not trj.with_z:
         missing.append("elevation (one level)")
-    return Recording(path=path, kind="trj", frames=lambda: trj_frames(trj, path, step_s=DT_S, names=names),
+    return Recording(path=path, kind=RecordingKind.TRJ, frames=lambda: trj_frames(trj, path, step_s=DT_S, names=names),
                      net_file=None,
                      grade_map=None, first_s=float(trj.times_s[0]), last_s=float(trj.times_s[-1]), routes=None,
                      missing=missing)
@@ -144,6 +145,17 @@ def open_table(path: Path, kind: str) -> Recording:
     return Recording(path=path, kind=kind, frames=lambda: table_frames(table), net_file=None, grade_map=None,
                      first_s=float(table["t_s"].min()), last_s=float(table["t_s"].max()), routes=None,
                      missing=missing)
+
+
+def open_recording(path: Path, kind: RecordingKind, sumocfg: Path | None = None, network: Path | None = None,
+                   types=(), scan=None) -> Recording:
+    """The recording ``path`` of format ``kind`` (:func:`open_fcd` with its network and vehicle types,
+    :func:`open_trj` or :func:`open_table`)."""
+    if kind == RecordingKind.FCD:
+        return open_fcd(path, sumocfg, network, list(types), scan=scan)
+    if kind == RecordingKind.TRJ:
+        return open_trj(path)
+    return open_table(path, kind)
 
 
 def prepare(rec: Recording, scenario: Scenario, outputs, predictor, state: RunState, begin_s: float, end_s: float,
@@ -239,5 +251,5 @@ def recording_scenario(base: Scenario, rec: Recording, begin_s: float, end_s: fl
                                auto_warmup=False, sumocfg=rec.path)
 
 
-__all__ = ["Recording", "analyze_recording", "open_fcd", "open_table", "open_trj", "prepare", "recording_scenario",
+__all__ = ["Recording", "analyze_recording", "open_fcd", "open_recording", "open_table", "open_trj", "prepare", "recording_scenario",
            "replay"]

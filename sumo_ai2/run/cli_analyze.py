@@ -9,7 +9,9 @@ from pathlib import Path
 HELP = ("analyse a recorded trajectory file (SUMO fcd-output, SSAM .trj, NGSIM, HighD, our recordings) into the "
         "same run folder as `run`")
 
-KINDS = ("fcd", "trj", "ngsim", "highd", "sumo")
+from sumo_ai2.run.recording_kind import RecordingKind
+
+KINDS = tuple(k.value for k in RecordingKind)
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -51,33 +53,31 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
 
 
-def _kind(path: Path, kind: str | None) -> str:
+def _kind(path: Path, kind: str | None) -> RecordingKind:
     from sumo_ai2.errors import UserError
 
     if kind is not None:
-        return kind
+        return RecordingKind(kind)
     name = path.name.lower()
     if name.endswith((".xml", ".xml.gz")):
-        return "fcd"
-    by_suffix = {".trj": "trj", ".parquet": "sumo", ".csv": "highd" if name.endswith("_tracks.csv") else "ngsim"}
+        return RecordingKind.FCD
+    by_suffix = {".trj": RecordingKind.TRJ, ".parquet": RecordingKind.SUMO,
+                 ".csv": RecordingKind.HIGHD if name.endswith("_tracks.csv") else RecordingKind.NGSIM}
     if path.suffix.lower() in by_suffix:
         return by_suffix[path.suffix.lower()]
     raise UserError(f"{path}: cannot tell the file's format from its name; give --kind ({', '.join(KINDS)})")
 
 
-def run(args: argparse.Namespace) -> int:
-    from sumo_ai2.analysis.scenario import load_scenario
+def _checked(args: argparse.Namespace, kind: RecordingKind, base) -> tuple[Path | None, bool]:
+    """(the .sumocfg to read the network and vehicle types from, or None; whether the span is cut into time
+    windows) after checking that the arguments go together (a one-line UserError otherwise)."""
     from sumo_ai2.errors import UserError
-    from sumo_ai2.interrupt import stop_with_parent
 
-    stop_with_parent()
-    overrides = list(args.overrides) + (["write_trj=true"] if args.trj else [])
-    base = load_scenario(args.scenario, overrides)
-    kind = _kind(args.trajectories, args.kind)
-    if kind != "fcd" and (args.network is not None or args.sumocfg is not None or args.trj):
+    fcd = kind == RecordingKind.FCD
+    if not fcd and (args.network is not None or args.sumocfg is not None or args.trj):
         raise UserError(f"{args.trajectories}: --network, --sumocfg and --trj go with an fcd-output only (a {kind} "
                         "file is analysed without a network)")
-    if kind == "fcd" and args.scenario is None and args.sumocfg is None and args.network is None:
+    if fcd and args.scenario is None and args.sumocfg is None and args.network is None:
         raise UserError(f"{args.trajectories}: an fcd-output needs its network: give --network NET.net.xml, "
                         "--sumocfg CFG or --scenario NAME")
     sumocfg = args.sumocfg if args.sumocfg is not None else (base.sumocfg if args.network is None else None)
@@ -87,35 +87,41 @@ def run(args: argparse.Namespace) -> int:
     if sharded and base.analysis.outputs.write_trj:
         raise UserError(f"{args.trajectories}: --trj (write_trj) is not merged over --windows; write the file's "
                         "SSAM trajectories with `sumo-ai2 export-trj` instead")
+    return sumocfg, sharded
+
+
+def run(args: argparse.Namespace) -> int:
+    from sumo_ai2.analysis.scenario import load_scenario
+    from sumo_ai2.errors import UserError
+    from sumo_ai2.interrupt import stop_with_parent
+
+    stop_with_parent()
+    base = load_scenario(args.scenario, list(args.overrides) + (["write_trj=true"] if args.trj else []))
+    kind = _kind(args.trajectories, args.kind)
+    sumocfg, sharded = _checked(args, kind, base)
 
     from tqdm import tqdm
 
     from sumo_ai2.analysis.analyzer import check_frames
     from sumo_ai2.predict.api import Predictor
+    from sumo_ai2.report.compare import load_base
     from sumo_ai2.report.run_dir import run_dir
-    from sumo_ai2.run.analyze import analyze_recording, open_fcd, open_table, open_trj, recording_scenario
+    from sumo_ai2.run.analyze import analyze_recording, open_recording, recording_scenario
 
-    if kind == "fcd":
-        rec = open_fcd(args.trajectories, sumocfg, args.network, args.types)
-    elif kind == "trj":
-        rec = open_trj(args.trajectories)
-    else:
-        rec = open_table(args.trajectories, kind)
+    rec = open_recording(args.trajectories, kind, sumocfg, args.network, args.types)
     begin = rec.first_s if args.begin is None else args.begin
     end = rec.last_s + 0.05 if args.end is None else args.end
     if not end > begin:
         raise UserError(f"--begin {begin:g} / --end {end:g}: nothing to analyse (the file spans "
                         f"{rec.first_s:g}-{rec.last_s:g} s)")
     scenario = recording_scenario(base, rec, begin, end)
-    from sumo_ai2.report.compare import load_base
-
     against = load_base(args.base) if args.base is not None else None  # checked before any output
-    predictor = Predictor.load(scenario.analysis.predictor.checkpoint, num_threads=scenario.analysis.predictor.num_threads,
-                               device=scenario.analysis.predictor.device)
-    check_frames(predictor, scenario.analysis.predictor.checkpoint)  # before any output (the windows' workers load it again)
+    choice = scenario.analysis.predictor
+    predictor = Predictor.load(choice.checkpoint, num_threads=choice.num_threads, device=choice.device)
+    check_frames(predictor, choice.checkpoint)  # before any output (the windows' workers load it again)
     if sharded:
         return _run_windows(args, kind, sumocfg, rec, scenario, begin, end, against)
-    with run_dir(args.out, prefix=scenario.name, overwrite=args.overwrite) as work:
+    with run_dir(args.out, prefix=scenario.name, overwrite=args.overwrite) as folder:
         bar = tqdm(total=min(end, rec.last_s) - rec.first_s, unit="s", disable=args.no_progress, file=sys.stderr,
                    bar_format="{l_bar}{bar}| {n:.1f}/{total:.0f} s [{elapsed}<{remaining}]")
 
@@ -123,10 +129,10 @@ def run(args: argparse.Namespace) -> int:
             bar.update(t - rec.first_s - bar.n)
 
         try:
-            state, _ = analyze_recording(rec, scenario, work, predictor, begin, end, progress, against)
+            state, _ = analyze_recording(rec, scenario, folder, predictor, begin, end, progress, against)
         finally:
             bar.close()
-    return _done(args, rec, state, work, begin, end)
+    return _done(args, rec, state, folder, begin, end)
 
 
 def _done(args, rec, state, work, begin: float, end: float) -> int:

@@ -45,8 +45,9 @@ from sumo_ai2.analysis.analyzer import RunState
 from sumo_ai2.analysis.scenario import Scenario
 from sumo_ai2.clock import DT_S
 from sumo_ai2.errors import UserError
-from sumo_ai2.run.analyze import Recording, open_fcd, open_table, open_trj, prepare, replay
+from sumo_ai2.run.analyze import Recording, open_recording, prepare, replay
 from sumo_ai2.run.outputs import RunOutputs, network_stats
+from sumo_ai2.run.recording_kind import RecordingKind
 from sumo_ai2.run.runner import summarise
 
 
@@ -56,18 +57,14 @@ class Source:
     by the submitting process."""
 
     path: Path
-    kind: str
+    kind: RecordingKind
     sumocfg: Path | None = None
     network: Path | None = None
     types: tuple[Path, ...] = ()
     scan: object = None
 
     def open(self) -> Recording:
-        if self.kind == "fcd":
-            return open_fcd(self.path, self.sumocfg, self.network, list(self.types), scan=self.scan)
-        if self.kind == "trj":
-            return open_trj(self.path)
-        return open_table(self.path, self.kind)
+        return open_recording(self.path, self.kind, self.sumocfg, self.network, self.types, self.scan)
 
 
 def plan_windows(begin_s: float, end_s: float, count: int, interval_s: float) -> list[tuple[float, float]]:

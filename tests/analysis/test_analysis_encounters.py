@@ -5,6 +5,7 @@ import math
 import numpy as np
 import pytest
 
+from sumo_ai2.analysis.config import ConflictRule
 from sumo_ai2.analysis.encounters import ClassicMonitor
 from sumo_ai2.analysis.events import EventTracker
 from sumo_ai2.sim.state import VehicleFrame
@@ -25,8 +26,8 @@ def frame(t, xy, heading, speed, lanes):
 
 def run(frames, leaders, merge_gap_s=1.0):
     """Feed every step to a monitor and a tracker as the runner does (closing every 0.5 s)."""
-    mon = ClassicMonitor(range_m=50.0, gap_s=merge_gap_s)
-    tr = EventTracker(merge_gap_s, encounters=mon)
+    mon = ClassicMonitor(ConflictRule(ssm_range_m=50.0, merge_gap_s=merge_gap_s))
+    tr = EventTracker(ConflictRule(merge_gap_s=merge_gap_s), encounters=mon)
     events = []
     for k, (f, (lead, gap)) in enumerate(zip(frames, leaders)):
         for o in mon.step(f, lead, gap):

@@ -5,6 +5,7 @@ import math
 import numpy as np
 import pytest
 
+from sumo_ai2.analysis.config import ConflictRule
 from sumo_ai2.analysis.events import EventTracker, PairObservation, encounter_code
 from sumo_ai2.records.schema import EncounterType
 
@@ -21,7 +22,7 @@ def obs(t, host="a", amb="b", ttc=2.0, p=(0.6, 0.2), drac=1.0, heading_amb=0.0, 
 
 
 def test_both_views_of_a_pair_make_one_event():
-    tr = EventTracker(merge_gap_s=1.0)
+    tr = EventTracker(ConflictRule(merge_gap_s=1.0))
     tr.observe(obs(10.0, ttc=2.5))
     tr.observe(obs(10.0, host="b", amb="a", ttc=2.4, p=(0.3, 0.1)))
     tr.observe(obs(10.5, ttc=1.8, drac=4.0, x=10.0))
@@ -43,7 +44,7 @@ def test_both_views_of_a_pair_make_one_event():
 
 
 def test_a_gap_longer_than_merge_gap_splits_events():
-    tr = EventTracker(merge_gap_s=1.0)
+    tr = EventTracker(ConflictRule(merge_gap_s=1.0))
     tr.observe(obs(10.0))
     assert tr.close_stale(10.5) == []
     done = tr.close_stale(11.6)
@@ -88,7 +89,7 @@ def test_critical_pairs_keep_one_snapshot_per_pair():
 
 def test_extremes_seen_from_the_foe_are_written_from_the_ego():
     """The ego is a (most critical step); the minimum TTC comes from b's view: still a's position and speed."""
-    tr = EventTracker(merge_gap_s=1.0)
+    tr = EventTracker(ConflictRule(merge_gap_s=1.0))
     tr.observe(obs(10.0, p=(0.9, 0.1), ttc=2.0, x=0.0))
     b_view = obs(10.5, host="b", amb="a", p=(0.2, 0.1), ttc=1.5, x=40.0, ahead=False)
     tr.observe(b_view)
@@ -105,7 +106,7 @@ def test_each_event_records_which_definition_flagged_it():
     over two steps. A pair past no threshold makes no event."""
     from sumo_ai2.analysis.events import EventTracker
 
-    tr = EventTracker(merge_gap_s=1.0, p_level=0.5, ttc_threshold_s=3.0)
+    tr = EventTracker(ConflictRule(merge_gap_s=1.0, p_conflict_level=0.5, ttc_threshold_s=3.0))
     tr.observe(obs(0.0, "a", "b", p=(0.9, 0.3), ttc=8.0))  # P(conflict) = mean 0.6 > 0.5
     tr.observe(obs(0.0, "c", "d", p=(0.1, 0.2), ttc=2.0))
     tr.observe(obs(0.0, "e", "f", p=(0.9, 0.5), ttc=9.0))

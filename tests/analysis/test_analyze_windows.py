@@ -7,6 +7,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from sumo_ai2.analysis.config import ConflictRule
 from sumo_ai2.analysis.events import EventTracker
 from sumo_ai2.cli import main
 from sumo_ai2.report.network_stats import NetworkStats, NetworkStatsConfig
@@ -85,7 +86,7 @@ def test_a_base_run_is_compared_in_the_summary_and_report(offline, windowed):
 def _run_tracker(stream, claim=None):
     """Events of a tracker fed ``stream`` ({time: [observations]}, 0.5 s steps): the whole stream, or as a time
     window's analysis feeds it (from the window's start; past its end while its events are open)."""
-    tracker = EventTracker(merge_gap_s=1.0, claim=claim)
+    tracker = EventTracker(ConflictRule(merge_gap_s=1.0), claim=claim)
     out = []
     for t in sorted(stream):
         if claim is not None and t < claim[0]:
