@@ -43,3 +43,25 @@ def test_only_sim_imports_libsumo_and_sumolib():
                      (a.name if isinstance(n, ast.Import) else n.module or "").split(".")[0] in ("libsumo", "sumolib", "traci")
                      for a in n.names) for n in ast.walk(ast.parse(p.read_text())))]
     assert offenders == []
+
+
+def _imports(rel: str) -> set[str]:
+    """The sumo_ai2 modules a package file imports."""
+    tree = ast.parse((ROOT / rel).read_text())
+    out = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.ImportFrom) and node.module:
+            out.add(node.module)
+        elif isinstance(node, ast.Import):
+            out.update(a.name for a in node.names)
+    return {m for m in out if m.startswith("sumo_ai2.")}
+
+
+def test_the_road_context_is_a_record_both_sides_share():
+    """The step's road context (records/road_context.py) is built in sim/ (sim/roads.py) or from the learnt lanes
+    (analysis/learnt_roads.py) and read by the step (analysis/step.py), which never reads the simulation."""
+    assert not any(m.startswith(("sumo_ai2.sim", "sumo_ai2.analysis")) for m in _imports("records/road_context.py"))
+    assert "sumo_ai2.records.road_context" in _imports("sim/roads.py")
+    assert "sumo_ai2.records.road_context" in _imports("analysis/learnt_roads.py")
+    for rel in ("analysis/step.py", "analysis/learnt_roads.py", "analysis/prime.py"):
+        assert not any(m.startswith("sumo_ai2.sim") and m != "sumo_ai2.sim.history" for m in _imports(rel)), rel

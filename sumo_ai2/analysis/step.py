@@ -31,7 +31,7 @@ from sumo_ai2.dynamics.extend import extension
 from sumo_ai2.dynamics.lane_extend import FramedLanes
 from sumo_ai2.dynamics.reach import reachable
 from sumo_ai2.dynamics.stopping import stop_profile
-from sumo_ai2.records.road_context import HoldReason, RoadContext
+from sumo_ai2.records.road_context import RoadContext
 from sumo_ai2.safety import default_thresholds, hf_ttc, p_conflict, ttc_rectangles
 from sumo_ai2.safety.hfttc import hf_ttc_rows
 
@@ -132,7 +132,8 @@ def analyse(scenes, roads: RoadContext, predictor, config, scratch=None) -> Step
             hosts' plans and held slots' modes stop at it: :func:`_hold_hosts`, :func:`_hold_slots`), the
             slots driving the other way (:func:`_oncoming_cap`) and every vehicle's lane (a predictor that
             follows lanes gets each slot's; with ``ambient_extension = "lane"`` modes are extended along them,
-            :func:`~sumo_ai2.dynamics.lane_extend.lane_extension`, else by their last controls).
+            :func:`~sumo_ai2.dynamics.lane_extend.lane_extension`, else by their last controls); per scene slot
+            through :meth:`~sumo_ai2.records.road_context.RoadContext.at_slots`.
         predictor: a :class:`sumo_ai2.predict.api.Predictor` (or one with its ``prepare``, ``self_predictor``
             and ``predict``, e.g. :class:`~sumo_ai2.predict.physics.PhysicsPredictor`).
         config: :class:`~sumo_ai2.analysis.config.AnalysisConfig`.
@@ -141,32 +142,27 @@ def analyse(scenes, roads: RoadContext, predictor, config, scratch=None) -> Step
     """
     batch, horizon = scenes.batch, config.horizon
     n_ext = int(round(horizon.extension_s / DT_S))
-    holds = roads.slot_holds(scenes.agents)
-    held = None if holds is None else holds[0] != HoldReason.NONE
-    stop_m = None if holds is None else holds[1]
+    slots = roads.at_slots(scenes.agents, batch.origin_xy, batch.origin_heading_rad,
+                           getattr(predictor, "follows_lanes", False), horizon.extends_along_lanes)
+    held = slots.held
     prepared = predictor.prepare(batch)  # the scenes' tensors and history embeddings, shared by both predictions
     plans = _plans(scenes, roads, predictor, horizon.behaviours, n_ext, prepared)
     if held is not None and held[:, 0].any():  # before the prediction: the plans condition it
-        _hold_hosts(plans, batch, held[:, 0], stop_m)
-    lanes = roads.slot_lanes(scenes.agents, batch.origin_xy, batch.origin_heading_rad) \
-        if getattr(predictor, "follows_lanes", False) else None
-    modes, prob, incidence = _predict(batch, predictor, plans, prepared, lanes, scratch)
+        _hold_hosts(plans, batch, held[:, 0], slots.stop_m)
+    modes, prob, incidence = _predict(batch, predictor, plans, prepared, slots.lanes, scratch)
     if held is not None and held[:, 1:].any():
-        slots = held.copy()
-        slots[:, 0] = False
-        _hold_slots(modes[..., 1:, :], batch, slots, stop_m)
+        ambient = held.copy()
+        ambient[:, 0] = False
+        _hold_slots(modes[..., 1:, :], batch, ambient, slots.stop_m)
     size = batch.size_m.astype(float)
     r_long, r_lat_size = default_thresholds(size[:, :1, 0], size[:, :1, 1], size[..., 0], size[..., 1],
                                             config.rule.margin_long_m, config.rule.margin_lat_m)  # (S, N)
-    oncoming = roads.slot_oncoming(scenes.agents)
-    r_lat = r_lat_size if oncoming is None else _oncoming_cap(r_lat_size, batch, oncoming)
-    ambient_lanes = roads.slot_framed_lanes(scenes.agents, batch.origin_xy, batch.origin_heading_rad) \
-        if horizon.extends_along_lanes else None
-    ttc = _pair_ttc(plans[..., :3], modes, r_long, r_lat, n_ext, batch.ambient_mask, ambient_lanes)
+    r_lat = r_lat_size if slots.oncoming is None else _oncoming_cap(r_lat_size, batch, slots.oncoming)
+    ttc = _pair_ttc(plans[..., :3], modes, r_long, r_lat, n_ext, batch.ambient_mask, slots.framed)
     cv_ttc, lon, lat = classic_measures(batch)
     return StepResult(tuple(horizon.behaviours), plans, modes, prob, incidence, ttc,
                       p_conflict(ttc, prob, config.rule.hf_ttc_threshold_s), p_conflict(ttc, prob, np.inf), cv_ttc,
-                      lon, lat, r_lat_size, None if holds is None else holds[0])
+                      lon, lat, r_lat_size, slots.hold)
 
 
 def _plans(scenes, roads: RoadContext, predictor, behaviours, n_ext: int, prepared) -> np.ndarray:

@@ -49,7 +49,11 @@ class _Scenes:
     road context is the flat one) and a flat road's slope history."""
 
     batch: object
-    agents = None
+
+    @property
+    def agents(self) -> np.ndarray:
+        """(S, N) -1: no slot is a row of a frame."""
+        return np.full(self.batch.agent_mask.shape, -1, np.int64)
 
     @property
     def host_slope_rad(self) -> np.ndarray:

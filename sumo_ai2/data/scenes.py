@@ -126,7 +126,7 @@ def build_scenes(
     Returns:
         A :class:`SceneBatch` ordered by (t0_frame, host track id).
     """
-    h, f, n = config.history_frames, config.future_frames, config.max_agents
+    h, f = config.history_frames, config.future_frames
     if len(table) == 0:
         return _empty(config)
     tracks, code = np.unique(table["track_id"].to_numpy().astype(str), return_inverse=True)
@@ -140,16 +140,27 @@ def build_scenes(
     hosts = _host_rows(code, frame, config, host_ok)
     hosts = hosts[np.lexsort((code[hosts], frame[hosts]))]
     slots = _neighbours(hosts, frame, x, y, config)  # (S, N)
-    s_count = len(hosts)
-
-    filled = slots >= 0
-    pair_s, pair_n = np.nonzero(filled)  # (P,) scene and slot of each agent
+    pair_s, pair_n = np.nonzero(slots >= 0)  # (P,) scene and slot of each agent
     t0_rows = slots[pair_s, pair_n]
     rows, found = _window_rows(code, frame, t0_rows, np.arange(-(h - 1), f + 1))  # (P, H+F)
     if target_ids is not None:
         keep = np.isin(tracks, np.asarray(target_ids, str))[code[t0_rows]]
         found[:, h:] &= keep[:, None]
+    lead = _table_leaders(table, code, frame, x, y, np.unique(frame[hosts]), t0_rows)
+    return _batch(table, hosts, slots >= 0, rows, found, tracks[code[t0_rows]], frame[hosts], lead, h)
 
+
+def _batch(table: pd.DataFrame, hosts: np.ndarray, filled: np.ndarray, rows: np.ndarray, found: np.ndarray,
+           ids: np.ndarray, t0_frame: np.ndarray, lead: np.ndarray, h: int) -> SceneBatch:
+    """The :class:`SceneBatch` of the scenes of ``hosts`` (S,) (table rows at t0) whose slots ``filled`` (S, N)
+    hold P agents: their table ``rows`` (P, H+F) over the window and which were ``found``, their track ``ids``
+    (P,) and leader features ``lead`` (P, LEAD_WIDTH); ``h`` history frames. Positions and headings turn into
+    each host's frame (host at the origin heading +x)."""
+    pair_s, pair_n = np.nonzero(filled)
+    s_count, n = filled.shape
+    t0_rows = rows[:, h - 1]
+    x = table["x_m"].to_numpy(np.float64)
+    y = table["y_m"].to_numpy(np.float64)
     ox, oy = x[hosts], y[hosts]
     oh = table["heading_rad"].to_numpy(np.float64)[hosts]
     cos, sin = np.cos(oh)[pair_s, None], np.sin(oh)[pair_s, None]
@@ -160,14 +171,11 @@ def build_scenes(
     speed = np.where(hist_found, table["speed_mps"].to_numpy(np.float64)[hist_rows], 0.0)
     size = np.stack([table["length_m"].to_numpy(np.float64), table["width_m"].to_numpy(np.float64)], -1)[t0_rows]
 
-    def scatter(values: np.ndarray, dtype) -> np.ndarray:
-        out = np.zeros((s_count, n) + values.shape[1:], dtype)
+    def scatter(values: np.ndarray, dtype, empty=0) -> np.ndarray:
+        out = np.full((s_count, n) + values.shape[1:], empty, dtype)
         out[pair_s, pair_n] = values
         return out
 
-    ids = np.full((s_count, n), "", object)
-    ids[pair_s, pair_n] = tracks[code[t0_rows]]
-    lead = _table_leaders(table, code, frame, x, y, np.unique(frame[hosts]), t0_rows)
     return SceneBatch(
         hist_xy=scatter(xy[:, :h], np.float32),
         hist_valid=scatter(hist_found, bool),
@@ -179,8 +187,8 @@ def build_scenes(
         size_m=scatter(size, np.float32),
         origin_xy=np.stack([ox, oy], -1),
         origin_heading_rad=oh,
-        track_ids=ids,
-        t0_frame=frame[hosts].astype(np.int64),
+        track_ids=scatter(ids, object, ""),
+        t0_frame=t0_frame.astype(np.int64),
         lead_feat=scatter(lead, np.float32),
     )
 

@@ -108,6 +108,39 @@ def _add_branches(cfg: TrainConfig, train_set: SceneSet, true_plans, rk4_plans):
     return train_set.concat(branch_set), torch.cat([true_plans, b_true]), torch.cat([rk4_plans, b_rk4])
 
 
+def _epoch_order(cfg: TrainConfig, n_main: int, n_total: int, rng: torch.Generator) -> torch.Tensor:
+    """The scene order of one epoch: the main scenes shuffled (at most ``max_train_scenes``), then every branch
+    scene (rows ``n_main`` on) ``branches_repeat`` times, all shuffled together."""
+    order = torch.randperm(n_main, generator=rng)
+    if cfg.max_train_scenes:
+        order = order[: cfg.max_train_scenes]
+    if n_total > n_main:  # every branch scene in every epoch
+        order = torch.cat([order, torch.arange(n_main, n_total).repeat(cfg.branches_repeat)])
+        order = order[torch.randperm(len(order), generator=rng)]
+    return order
+
+
+def _step(cfg: TrainConfig, model: HGT, opt, train_set: SceneSet, idx: torch.Tensor, plans, rng) -> list[float]:
+    """One optimiser step on the scenes ``idx``; ``plans``: (true plans, evaluation-time plans, scenes that
+    always take the true plan); returns [loss, best-mode MSE, average MSE, cross-entropy]."""
+    true_plans, rk4_plans, always_true = plans
+    x = train_set.x.take(idx)
+    mask, plan_valid = _dropout(x, rng, cfg.neighbour_dropout, cfg.host_dropout)
+    use_true = (torch.rand(len(idx), generator=rng) < cfg.true_plan_fraction) | always_true[idx]
+    plan = torch.where(use_true[:, None, None], true_plans[idx], rk4_plans[idx])
+    fut_xy = train_set.fut_xy[idx]
+    if cfg.flip_lateral and float(torch.rand((), generator=rng)) < cfg.flip_lateral:
+        x, plan, fut_xy = _mirror(x, plan, fut_xy)
+    traj, logits, _ = model(x.hist_xy, x.hist_valid, mask, x.cur_vel, plan[:, None], plan_valid, **x.model_inputs())
+    loss, parts = hgt_loss(traj[:, 0], logits[:, 0], fut_xy, train_set.fut_valid[idx], train_set.scored[idx] & mask,
+                           lam=cfg.lam, beta=cfg.beta, average=cfg.average, centre_margin=cfg.centre_margin)
+    opt.zero_grad(set_to_none=True)
+    loss.backward()
+    torch.nn.utils.clip_grad_norm_(model.parameters(), 5.0)
+    opt.step()
+    return [float(loss.detach()), parts["best"], parts["average"], parts["ce"]]
+
+
 def train(cfg: TrainConfig, resume: bool = True, progress: bool = True) -> Path:
     """Train per ``cfg``; returns the path of the best checkpoint (``out_dir/best.pt``)."""
     torch.set_num_threads(cfg.num_threads)
@@ -144,36 +177,15 @@ def train(cfg: TrainConfig, resume: bool = True, progress: bool = True) -> Path:
 
     for epoch in range(start, cfg.epochs):
         model.train()
-        order = torch.randperm(n_main, generator=rng)
-        if cfg.max_train_scenes:
-            order = order[: cfg.max_train_scenes]
-        if len(train_set) > n_main:  # every branch scene in every epoch
-            order = torch.cat([order, torch.arange(n_main, len(train_set)).repeat(cfg.branches_repeat)])
-            order = order[torch.randperm(len(order), generator=rng)]
-        batches = order.split(cfg.batch_size)
+        batches = _epoch_order(cfg, n_main, len(train_set), rng).split(cfg.batch_size)
         sums = np.zeros(4)
         bar = tqdm(batches, desc=f"epoch {epoch + 1}/{cfg.epochs}", disable=not progress, file=sys.stderr)
         for step, idx in enumerate(bar):
             frac = (epoch + step / len(batches)) / cfg.epochs
             for group in opt.param_groups:  # cosine decay of the learning rate over all epochs
                 group["lr"] = cfg.lr * 0.5 * (1.0 + math.cos(math.pi * frac))
-            x = train_set.x.take(idx)
-            mask, plan_valid = _dropout(x, rng, cfg.neighbour_dropout, cfg.host_dropout)
-            use_true = (torch.rand(len(idx), generator=rng) < cfg.true_plan_fraction) | always_true[idx]
-            plans = torch.where(use_true[:, None, None], true_plans[idx], rk4_plans[idx])
-            fut_xy = train_set.fut_xy[idx]
-            if cfg.flip_lateral and float(torch.rand((), generator=rng)) < cfg.flip_lateral:
-                x, plans, fut_xy = _mirror(x, plans, fut_xy)
-            traj, logits, _ = model(x.hist_xy, x.hist_valid, mask, x.cur_vel, plans[:, None], plan_valid,
-                                    **x.model_inputs())
-            loss, parts = hgt_loss(traj[:, 0], logits[:, 0], fut_xy, train_set.fut_valid[idx],
-                                   train_set.scored[idx] & mask, lam=cfg.lam, beta=cfg.beta,
-                                   average=cfg.average, centre_margin=cfg.centre_margin)
-            opt.zero_grad(set_to_none=True)
-            loss.backward()
-            torch.nn.utils.clip_grad_norm_(model.parameters(), 5.0)
-            opt.step()
-            sums += [float(loss.detach()), parts["best"], parts["average"], parts["ce"]]
+            plans = (true_plans, rk4_plans, always_true)
+            sums += _step(cfg, model, opt, train_set, idx, plans, rng)
             bar.set_postfix(loss=f"{sums[0] / (bar.n + 1):.3f}")
         val = validate(model, val_set, val_plans)
         mean = sums / max(len(batches), 1)

@@ -3,9 +3,9 @@
 A :class:`RoadContext` is made for one frame (V vehicles) and its S hosts, in the world frame, by a road
 reader: :class:`~sumo_ai2.sim.roads.NetworkRoads` with a network (a live run, or a recording with its network),
 :class:`~sumo_ai2.analysis.learnt_roads.LearntRoads` without one (lanes learnt from the traffic, a flat road:
-:meth:`RoadContext.flat`). The analysis step (:func:`~sumo_ai2.analysis.step.analyse`) reads it, and its
-``slot_*`` methods give what it holds per scene slot (S, N) once the scenes are chosen (``agents``: each slot's
-frame row, -1 for an empty slot). Nothing here reads SUMO.
+:meth:`RoadContext.flat`). The analysis step (:func:`~sumo_ai2.analysis.step.analyse`) reads it, and
+:meth:`RoadContext.at_slots` gives what it holds per scene slot (S, N), :class:`SlotRoads`, once the scenes are
+chosen (``agents``: each slot's frame row, -1 for an empty slot). Nothing here reads SUMO.
 """
 
 from __future__ import annotations
@@ -96,44 +96,61 @@ class RoadContext:
         return cls(hosts, GradeProfile(STEP_M, np.zeros((len(hosts), int(AHEAD_M / STEP_M) + 1))),
                    routes_ahead=((),) * len(hosts), **known)
 
-    def slot_holds(self, agents: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
-        """(reason (S, N) int8 :class:`HoldReason`, distance to the stop line (S, N) [m]) of every scene slot's
-        vehicle (``NONE`` for empty slots), or None when nobody can be held."""
-        if self.stops is None:
-            return None
-        slot = np.maximum(agents, 0)
-        reason = np.where(agents >= 0, self.stops.reason[slot], HoldReason.NONE).astype(np.int8)
-        return reason, self.stops.stop_m[slot]
+    def at_slots(self, agents: np.ndarray, origin_xy: np.ndarray, heading_rad: np.ndarray, predictor_lanes: bool,
+                 extension_lanes: bool) -> SlotRoads:
+        """The context per scene slot (:class:`SlotRoads`) once the scenes are chosen: ``agents`` (S, N) each slot's
+        frame row (-1: empty), ``origin_xy`` (S, 2) [m] and ``heading_rad`` (S,) the scene frames (world frame);
+        ``predictor_lanes`` / ``extension_lanes``: whether a predictor that follows lanes / the extension along
+        lanes needs the slots' lanes."""
+        rows, filled = np.maximum(agents, 0), agents >= 0  # (S, N) each slot's frame row, whether it has one
+        hold = stop_m = oncoming = lanes = framed = None
+        if self.stops is not None:
+            hold = np.where(filled, self.stops.reason[rows], HoldReason.NONE).astype(np.int8)
+            stop_m = self.stops.stop_m[rows]
+        if self.lane_ids is not None:  # headings further apart than ONCOMING_RAD, in another lane than the host
+            apart = np.abs(wrap_angle(self.heading_rad[rows] - self.heading_rad[rows[:, :1]]))
+            oncoming = filled & (apart > ONCOMING_RAD) & (self.lane_ids[rows] != self.lane_ids[rows[:, :1]])
+            oncoming[:, 0] = False
+        if self.vehicle_lanes is not None and predictor_lanes:
+            lanes = _slot_lanes(self.vehicle_lanes, rows, filled, origin_xy, heading_rad)
+        if self.vehicle_lanes is not None and extension_lanes:
+            framed = FramedLanes(self.vehicle_lanes, agents, np.asarray(origin_xy, float),
+                                 np.asarray(heading_rad, float))
+        return SlotRoads(hold, stop_m, oncoming, lanes, framed)
 
-    def slot_oncoming(self, agents: np.ndarray) -> np.ndarray | None:
-        """(S, N) scene slots driving the other way (headings more than ``ONCOMING_RAD`` apart) in another lane
-        than their host (:func:`~sumo_ai2.analysis.step.oncoming_cap`), or None (lanes unknown)."""
-        if self.lane_ids is None:
-            return None
-        slot = np.maximum(agents, 0)
-        host = slot[:, :1]
-        apart = np.abs(wrap_angle(self.heading_rad[slot] - self.heading_rad[host]))
-        out = (agents >= 0) & (apart > ONCOMING_RAD) & (self.lane_ids[slot] != self.lane_ids[host])
-        out[:, 0] = False
-        return out
 
-    def slot_lanes(self, agents: np.ndarray, origin_xy: np.ndarray, heading_rad: np.ndarray) -> LaneReference | None:
-        """Each scene slot's lane ahead (``SLOT_LANE_M``) in its scene's frame (S x N rows; empty slots invalid),
-        for a predictor that follows lanes; None without ``vehicle_lanes``. ``origin_xy`` (S, 2) [m] and
-        ``heading_rad`` (S,) are the scene frames (world frame)."""
-        if self.vehicle_lanes is None:
-            return None
-        n = agents.shape[1]
-        slots = self.vehicle_lanes.take(np.maximum(agents, 0).reshape(-1))
-        keep = int(round(SLOT_LANE_M / slots.ds_m)) + 1
-        slots = dataclasses.replace(slots, centre_xy=slots.centre_xy[:, :keep],
-                                    valid=slots.valid & (agents.reshape(-1) >= 0))
-        return slots.rotated(np.repeat(origin_xy, n, axis=0), np.repeat(heading_rad, n))
+@dataclass(frozen=True)
+class SlotRoads:
+    """A :class:`RoadContext` per scene slot (S scenes of N slots; :meth:`RoadContext.at_slots`).
 
-    def slot_framed_lanes(self, agents: np.ndarray, origin_xy: np.ndarray, heading_rad: np.ndarray
-                          ) -> FramedLanes | None:
-        """The slots' lanes seen from their scene frames, for extending ambient modes along them; None without
-        ``vehicle_lanes``."""
-        if self.vehicle_lanes is None:
-            return None
-        return FramedLanes(self.vehicle_lanes, agents, np.asarray(origin_xy, float), np.asarray(heading_rad, float))
+    Attributes:
+        hold: (S, N) int8 :class:`HoldReason` of each slot's vehicle (``NONE`` for empty slots), or None (nobody
+            can be held).
+        stop_m: (S, N) its distance to the stop line [m], or None (with ``hold``).
+        oncoming: (S, N) slots driving the other way in another lane than their host (never the host), or None
+            (lanes unknown).
+        lanes: each slot's lane ahead (``SLOT_LANE_M``) in its scene's frame, S x N rows (empty slots invalid), for
+            a predictor that follows lanes; or None.
+        framed: the slots' lanes seen from their scene frames, for extending ambient modes along them; or None.
+    """
+
+    hold: np.ndarray | None
+    stop_m: np.ndarray | None
+    oncoming: np.ndarray | None
+    lanes: LaneReference | None
+    framed: FramedLanes | None
+
+    @property
+    def held(self) -> np.ndarray | None:
+        """(S, N) bool: slots held for any reason, or None."""
+        return None if self.hold is None else self.hold != HoldReason.NONE
+
+
+def _slot_lanes(vehicle_lanes: LaneReference, rows: np.ndarray, filled: np.ndarray, origin_xy: np.ndarray,
+                heading_rad: np.ndarray) -> LaneReference:
+    """:attr:`SlotRoads.lanes` from every vehicle's lane (V rows, world frame); ``rows``, ``filled`` (S, N)."""
+    n = rows.shape[1]
+    slots = vehicle_lanes.take(rows.reshape(-1))
+    keep = int(round(SLOT_LANE_M / slots.ds_m)) + 1
+    slots = dataclasses.replace(slots, centre_xy=slots.centre_xy[:, :keep], valid=slots.valid & filled.reshape(-1))
+    return slots.rotated(np.repeat(origin_xy, n, axis=0), np.repeat(heading_rad, n))

@@ -184,6 +184,18 @@ def _adapted(scenario: Scenario, settings) -> dict:
     return doc
 
 
+def _sumo_args(scenario: Scenario, settings, out_dir: Path, sumo_ssm_file: Path | None,
+               fcd_file: Path | None) -> tuple[str, ...]:
+    """SUMO's extra arguments of a run: its own outputs into the run folder, SUMO's SSM device, the
+    fcd-output (:func:`fcd_args`) and the demand scale, as asked."""
+    extra = ssm_device_args(sumo_ssm_file, scenario.analysis) if sumo_ssm_file is not None else ()
+    if fcd_file is not None:
+        extra = (*extra, *fcd_args(fcd_file, scenario))
+    if scenario.scale != 1.0:
+        extra = (*extra, "--scale", repr(scenario.scale))
+    return (*settings.run_args(Path(out_dir)), *extra)  # SUMO's own outputs land in the run folder
+
+
 def run_scenario(scenario: Scenario, out_dir: Path, predictor, progress=None,
                  sumo_ssm_file: Path | None = None, fcd_file: Path | None = None,
                  base=None) -> tuple[RunState, RunOutputs]:
@@ -205,14 +217,9 @@ def run_scenario(scenario: Scenario, out_dir: Path, predictor, progress=None,
     cfg = scenario.analysis
     state = RunState()
     wall0 = time.perf_counter()
-    extra = ssm_device_args(sumo_ssm_file, cfg) if sumo_ssm_file is not None else ()
-    if fcd_file is not None:
-        extra = (*extra, *fcd_args(fcd_file, scenario))
-    if scenario.scale != 1.0:
-        extra = (*extra, "--scale", repr(scenario.scale))
     settings = read_sumocfg(scenario.sumocfg)
-    extra = (*settings.run_args(Path(out_dir)), *extra)  # SUMO's own outputs land in the run folder
-    session = SumoSession(sumocfg=scenario.sumocfg, seed=scenario.seed, step_length_s=DT_S, extra_args=extra)
+    session = SumoSession(sumocfg=scenario.sumocfg, seed=scenario.seed, step_length_s=DT_S,
+                          extra_args=_sumo_args(scenario, settings, out_dir, sumo_ssm_file, fcd_file))
     outputs = RunOutputs(out_dir, scenario, cfg, base=base)
     error: BaseException | None = None
     analyzer = None
