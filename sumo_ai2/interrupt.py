@@ -20,7 +20,7 @@ class StopRequest:
     def __init__(self, message: str = "stopping after the current step (Ctrl-C again to abort)"):
         self.requested = False
         self.message = message
-        self._previous = None
+        self._previous_handler = None
 
     def _handle(self, signum, frame):
         if self.requested:
@@ -30,13 +30,13 @@ class StopRequest:
 
     def __enter__(self) -> "StopRequest":
         if threading.current_thread() is threading.main_thread():
-            self._previous = signal.signal(signal.SIGINT, self._handle)
+            self._previous_handler = signal.signal(signal.SIGINT, self._handle)
         return self
 
     def __exit__(self, *exc) -> None:
-        if self._previous is not None:
-            signal.signal(signal.SIGINT, self._previous)
-            self._previous = None
+        if self._previous_handler is not None:
+            signal.signal(signal.SIGINT, self._previous_handler)
+            self._previous_handler = None
 
     def check(self) -> None:
         """Raise KeyboardInterrupt when a stop was requested (call between units of work)."""

@@ -84,10 +84,10 @@ class ThreadTuner:
             return others[(self._probes - 1) % len(others)]
         return self.current
 
-    def record(self, count: int, seconds: float, work: int) -> None:
-        """The step run at ``count`` took ``seconds`` for ``work`` units (e.g. decoded rows)."""
+    def record(self, count: int, seconds: float, units: int) -> None:
+        """The step run at ``count`` took ``seconds`` for ``units`` of work (e.g. scene slots analysed)."""
         self.steps[count] = self.steps.get(count, 0) + 1
-        cost = float(seconds) / max(int(work), 1)
+        cost = float(seconds) / max(int(units), 1)
         if count == self.current:
             self._recent = (self._recent + [cost])[-self.window:]
         elif cost < self.margin * statistics.median(self._recent):
