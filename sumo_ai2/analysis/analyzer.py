@@ -37,7 +37,7 @@ from sumo_ai2.analysis.learnt_roads import LearntRoads
 from sumo_ai2.analysis.live_scenes import nearest_on_level, scenes_from_history
 from sumo_ai2.analysis.prime import prime
 from sumo_ai2.analysis.selection import HostSelector
-from sumo_ai2.analysis.step import analyse
+from sumo_ai2.analysis.step import analyse, follows_lanes
 from sumo_ai2.clock import DT_S, FUTURE_STEPS, HISTORY_STEPS
 from sumo_ai2.records.road_context import HoldReason
 from sumo_ai2.sim.history import HistoryBuffer
@@ -138,7 +138,7 @@ class Analyzer:
         # which lanes the step needs: the hosts' (a behaviour follows its lane) and every vehicle's (a predictor
         # that follows lanes, or modes extended along lanes)
         self.needs_host_lanes = cfg.horizon.follows_lane
-        self.needs_vehicle_lanes = getattr(predictor, "follows_lanes", False) or cfg.horizon.extends_along_lanes
+        self.needs_vehicle_lanes = follows_lanes(predictor) or cfg.horizon.extends_along_lanes
         self.history = HistoryBuffer(1024, HISTORY_STEPS)
         self.selector = HostSelector(cfg.selection.hosts, seed)
         self.monitor = ClassicMonitor(cfg.rule, cfg.selection.dz_max_m)

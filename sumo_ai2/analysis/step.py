@@ -120,6 +120,12 @@ def _hold_slots(traj_xy: np.ndarray, batch, held: np.ndarray, stop_m: np.ndarray
     traj_xy[s_idx, :, n_idx] = (p0[:, None] + dist[..., None] * u[:, None])[:, None, None]
 
 
+def follows_lanes(predictor) -> bool:
+    """Whether ``predictor`` lays its modes along each slot's lane (its ``predict`` then takes ``lanes``, e.g.
+    :class:`~sumo_ai2.predict.physics.PhysicsPredictor`); a learnt predictor does not."""
+    return bool(getattr(predictor, "follows_lanes", False))
+
+
 def analyse(scenes, roads: RoadContext, predictor, config, scratch=None) -> StepResult:
     """Run steps 1-5 on one step's scenes (see module docstring).
 
@@ -142,8 +148,8 @@ def analyse(scenes, roads: RoadContext, predictor, config, scratch=None) -> Step
     """
     batch, horizon = scenes.batch, config.horizon
     n_ext = int(round(horizon.extension_s / DT_S))
-    slots = roads.at_slots(scenes.agents, batch.origin_xy, batch.origin_heading_rad,
-                           getattr(predictor, "follows_lanes", False), horizon.extends_along_lanes)
+    slots = roads.at_slots(scenes.agents, batch.origin_xy, batch.origin_heading_rad, follows_lanes(predictor),
+                           horizon.extends_along_lanes)
     held = slots.held
     prepared = predictor.prepare(batch)  # the scenes' tensors and history embeddings, shared by both predictions
     plans = _plans(scenes, roads, predictor, horizon.behaviours, n_ext, prepared)
