@@ -16,7 +16,7 @@ import time
 from pathlib import Path
 
 from sumo_ai2.analysis.analyzer import Analyzer, RunState
-from sumo_ai2.analysis.config import OutsideDomain
+from sumo_ai2.analysis.config import Candidates, OutsideDomain
 from sumo_ai2.run.live import LiveOptions, LiveRun
 from sumo_ai2.run.outputs import RunOutputs
 from sumo_ai2.analysis.scenario import Scenario
@@ -31,6 +31,7 @@ from sumo_ai2.sim.grade import GradeMap
 from sumo_ai2.sim.gui import connection_lost
 from sumo_ai2.sim.leaders import LeaderReader
 from sumo_ai2.sim.network_profile import profile
+from sumo_ai2.sim.roads import NetworkRoads
 from sumo_ai2.sim.session import SumoSession
 from sumo_ai2.sim.signals import SignalReader
 from sumo_ai2.sim.vtype_limits import VTypeLimits
@@ -177,6 +178,14 @@ def summarise(cfg, classes: set[str], domain: dict, outputs: RunOutputs, state: 
                     "pedestrians are not measured."}
 
 
+def live_roads(cfg, grade_map: GradeMap, domain: dict) -> NetworkRoads:
+    """The road reader of a live run: the network's lanes, grade and pair relations, libsumo's routes, the
+    signals (red lights read where the network has any) and the vTypes' acceleration bounds."""
+    signals = SignalReader(red=bool(domain["network"]["traffic_lights"])) if cfg.horizon.signals else None
+    return NetworkRoads(grade_map, cfg.selection.candidates == Candidates.NETWORK, cfg.selection.junction_foes,
+                        signals=signals, accel_limits=VTypeLimits())
+
+
 def _adapted(scenario: Scenario, settings) -> dict:
     """What the run took from, and changed in, the user's configuration (summary.json ``extra``)."""
     doc = {"seed": scenario.seed, "seed_source": scenario.seed_source,
@@ -189,6 +198,28 @@ def _adapted(scenario: Scenario, settings) -> dict:
     if settings.random_seed:
         doc["random_seed_replaced"] = True
     return doc
+
+
+def _stopped_by(exc: BaseException, gui: bool) -> tuple[str, BaseException | None]:
+    """(``RunState.interrupted``, the error to re-raise or None) of what ended a run early: Ctrl-C, a closed
+    sumo-gui window (TraCI's connection lost), or a failure."""
+    if gui and connection_lost(exc):
+        return "the sumo-gui window was closed", None
+    if isinstance(exc, KeyboardInterrupt):
+        return "interrupted by the user", None
+    return f"failed: {type(exc).__name__}: {exc}", exc
+
+
+def _sumo_args(scenario: Scenario, settings, out_dir: Path, sumo_ssm_file: Path | None,
+               fcd_file: Path | None) -> tuple[str, ...]:
+    """SUMO's extra arguments of a run: its own outputs into the run folder, SUMO's SSM device, the
+    fcd-output (:func:`fcd_args`) and the demand scale, as asked."""
+    extra = ssm_device_args(sumo_ssm_file, scenario.analysis) if sumo_ssm_file is not None else ()
+    if fcd_file is not None:
+        extra = (*extra, *fcd_args(fcd_file, scenario))
+    if scenario.scale != 1.0:
+        extra = (*extra, "--scale", repr(scenario.scale))
+    return (*settings.run_args(Path(out_dir)), *extra)  # SUMO's own outputs land in the run folder
 
 
 def run_scenario(scenario: Scenario, out_dir: Path, predictor, progress=None,
@@ -215,14 +246,9 @@ def run_scenario(scenario: Scenario, out_dir: Path, predictor, progress=None,
     cfg = scenario.analysis
     state = RunState()
     wall0 = time.perf_counter()
-    extra = ssm_device_args(sumo_ssm_file, cfg) if sumo_ssm_file is not None else ()
-    if fcd_file is not None:
-        extra = (*extra, *fcd_args(fcd_file, scenario))
-    if scenario.scale != 1.0:
-        extra = (*extra, "--scale", repr(scenario.scale))
     settings = read_sumocfg(scenario.sumocfg)
-    extra = (*settings.run_args(Path(out_dir)), *extra)  # SUMO's own outputs land in the run folder
-    session = SumoSession(sumocfg=scenario.sumocfg, seed=scenario.seed, step_length_s=DT_S, extra_args=extra,
+    session = SumoSession(sumocfg=scenario.sumocfg, seed=scenario.seed, step_length_s=DT_S,
+                          extra_args=_sumo_args(scenario, settings, out_dir, sumo_ssm_file, fcd_file),
                           gui=live is not None)
     outputs = RunOutputs(out_dir, scenario, cfg, base=base)
     error: BaseException | None = None
@@ -236,19 +262,11 @@ def run_scenario(scenario: Scenario, out_dir: Path, predictor, progress=None,
         predictor, domain = domain_check(cfg, predictor, grade_map)
         outputs.extra["domain"] = domain
         try:
-            signals = SignalReader(red=bool(domain["network"]["traffic_lights"]))
-            analyzer = Analyzer(cfg, predictor, outputs, state, scenario.seed, grade_map, signals,
-                                accel_limits=VTypeLimits())
+            analyzer = Analyzer(cfg, predictor, outputs, state, scenario.seed, live_roads(cfg, grade_map, domain))
             _loop(session, scenario, analyzer, state, progress, stop, origins,
                   LiveRun(live) if live is not None else None)
         except BaseException as exc:  # still close every file below, then re-raise
-            if live is not None and connection_lost(exc):
-                state.interrupted = "the sumo-gui window was closed"
-            elif isinstance(exc, KeyboardInterrupt):
-                state.interrupted = "interrupted by the user"
-            else:
-                state.interrupted = f"failed: {type(exc).__name__}: {exc}"
-                error = exc
+            state.interrupted, error = _stopped_by(exc, gui=live is not None)
         try:  # vehicle types are read from the running simulation
             outputs.extra["drivers"] = origins.summary()
         except Exception as exc:  # noqa: BLE001 - a crashed simulation must not cost the run its outputs
