@@ -368,7 +368,7 @@ class Analyzer:
                       lane=lane, held=held, stop_m=stop, oncoming=self._oncoming(frame, agents),
                       accel_bounds=self.accel_limits(frame, hosts),
                       ambient_lanes=self._extension_lanes(ref_all, agents, scenes.batch), scratch=self._scratch)
-        mask = observe.conflict_mask(res, scenes, cfg)
+        mask = observe.conflict_mask(res, scenes, cfg, self.predictor)
         flagged = mask.copy()  # the HF-TTC values of pairs with an open event (e.g. a classic one) are recorded too
         ids = frame.ids
         involved = self.tracker.open_vehicles()
@@ -383,7 +383,8 @@ class Analyzer:
             pair = tuple(sorted((frame.ids[scenes.agents[s, 0]], frame.ids[scenes.agents[s, n]])))
             if self.critical.would_keep(pair, score):
                 self.critical.push(pair, score, lambda s=s, n=n: observe.snapshot(res, scenes, frame, s, n))
-        for obs in observe.observations(res, scenes, frame, mask, self.monitor.leader_of):
+        for obs in observe.observations(res, scenes, frame, mask, self.monitor.leader_of,
+                                        observe.calibration_in_use(self.predictor, cfg)):
             self.tracker.observe(obs)
         work = int(scenes.batch.agent_mask.sum())
         if not reports:

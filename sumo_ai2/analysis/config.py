@@ -128,6 +128,8 @@ class ConflictRule:
         hf_ttc_threshold_s: HF-TTC threshold for conflicts [s] (default 3.0, SUMO's TTC default).
         p_conflict_level: a pair is an HF-TTC conflict while P(conflict), the mean over the behaviour
             hypotheses of P(HF-TTC <= threshold) (:mod:`sumo_ai2.analysis.rule`), exceeds this (default 0.5).
+        recalibrate: map P(conflict) by the checkpoint card's recalibration before the level (default true; no
+            effect without one; :mod:`sumo_ai2.predict.recalibration`).
         ttc_threshold_s: an encounter is a classic conflict (SUMO's SSM device rule, evaluated every 0.1 s,
             :mod:`~sumo_ai2.analysis.encounters`) while the lane TTC is under this [s] (default 3.0, SUMO's); the
             HF-TTC and classic sets are told apart by each event's ``criterion``.
@@ -143,6 +145,7 @@ class ConflictRule:
 
     hf_ttc_threshold_s: float = _f(3.0, 0.1, 10.0, "HF-TTC conflict threshold [s]")
     p_conflict_level: float = _f(0.5, 0.0, 1.0, "P(HF-TTC <= threshold) above which a pair is in conflict")
+    recalibrate: bool = _f(True, doc="apply the checkpoint card's recalibration of P(conflict) before the level")
     ttc_threshold_s: float = _f(3.0, 0.1, 10.0, "lane TTC conflict threshold [s]")
     drac_threshold_mps2: float = _f(3.0, 0.1, 20.0, "DRAC conflict threshold [m/s^2]")
     pet_threshold_s: float = _f(2.0, 0.1, 20.0, "PET conflict threshold [s]")

@@ -86,6 +86,7 @@ class PairObservation:
     ttc_2d_s: float = math.inf
     following: bool = False
     amb_lane: str = ""
+    recalibration: object = None  # the map of P(conflict) in use (sumo_ai2/predict/recalibration.py), or None
 
     @property
     def score(self) -> tuple[float, float]:
@@ -95,7 +96,7 @@ class PairObservation:
     def p_conflict(self) -> float:
         """The conflict rule's P(conflict) (:func:`~sumo_ai2.analysis.rule.rule_probability`); 0 for a classic
         observation."""
-        return float(rule_probability(self.p_threshold)) if len(self.p_threshold) else 0.0
+        return float(rule_probability(self.p_threshold, calibration=self.recalibration)) if len(self.p_threshold) else 0.0
 
 
 def conflict_type(o: PairObservation) -> str:

@@ -16,21 +16,22 @@ from __future__ import annotations
 import numpy as np
 
 from sumo_ai2.analysis.events import PairObservation
-from sumo_ai2.analysis.rule import rule_probability
+from sumo_ai2.analysis.rule import calibration_in_use, rule_probability
 from sumo_ai2.records.schema import CriticalPairSnapshot
 from sumo_ai2.safety import p_conflict
 
 
-def conflict_mask(res, scenes, config) -> np.ndarray:
-    """(S, N) bool pairs in conflict at this step."""
-    hf = rule_probability(res.p_threshold, axis=1) > config.rule.p_conflict_level
+def conflict_mask(res, scenes, config, predictor=None) -> np.ndarray:
+    """(S, N) bool pairs in conflict at this step (P(conflict) recalibrated by ``predictor``'s map, if any)."""
+    hf = rule_probability(res.p_threshold, axis=1, calibration=calibration_in_use(predictor, config))
+    hf = hf > config.rule.p_conflict_level
     return hf & scenes.batch.ambient_mask
 
 
-def observations(res, scenes, frame, mask: np.ndarray, leader_of: dict[str, str] | None = None
-                 ) -> list[PairObservation]:
+def observations(res, scenes, frame, mask: np.ndarray, leader_of: dict[str, str] | None = None,
+                 calibration=None) -> list[PairObservation]:
     """HF-TTC PairObservations (world frame) of the pairs in ``mask``; ``leader_of`` maps a vehicle to its leader
-    along its lanes at this step (the conflict type uses it)."""
+    along its lanes at this step (the conflict type uses it); ``calibration`` recalibrates their P(conflict)."""
     leader_of = leader_of or {}
     out = []
     heading, speed = frame.heading_rad, frame.speed_mps
@@ -48,7 +49,7 @@ def observations(res, scenes, frame, mask: np.ndarray, leader_of: dict[str, str]
             edge=frame.edge_id[h], lane=frame.lane_id[h], lane_pos_m=float(frame.lane_pos_m[h]),
             ambient_ahead=bool(res.lon_m[s, n] > 0), ttc_s=np.inf, drac_mps2=0.0, pet_s=np.nan,
             behaviours=res.behaviours, hfttc_s=res.hfttc_s[s, :, n].copy(), prob=res.prob[s, :, n].copy(),
-            p_threshold=res.p_threshold[s, :, n].copy(), amb_lane=frame.lane_id[a],
+            p_threshold=res.p_threshold[s, :, n].copy(), amb_lane=frame.lane_id[a], recalibration=calibration,
             following=leader_of.get(frame.ids[h]) == frame.ids[a] or leader_of.get(frame.ids[a]) == frame.ids[h]))
     return out
 

@@ -10,6 +10,11 @@ earlier rule: the same ROC AUC to 0.001) and is better calibrated and more preci
 worst hypothesis decide. The classic measures are not part of it: evaluated every simulation step, they make
 their own, SUMO-device-comparable conflict set (:mod:`~sumo_ai2.analysis.encounters`,
 ``ConflictEvent.criterion``).
+
+Recalibrated (:mod:`~sumo_ai2.predict.recalibration`): the raw mean is over-confident (pairs at 0.5 became
+near-misses about a quarter of the time), so with ``[rule] recalibrate = true`` (default) and a checkpoint whose
+validation card holds a ``calibration`` block, P(conflict) is that monotone map of the mean, applied before the
+``p_conflict_level`` comparison: a pair is in conflict when the recalibrated P exceeds the level.
 """
 
 from __future__ import annotations
@@ -17,7 +22,16 @@ from __future__ import annotations
 import numpy as np
 
 
-def rule_probability(p_threshold: np.ndarray, axis: int = -1) -> np.ndarray:
-    """P(conflict) from P(HF-TTC <= threshold) per behaviour along ``axis`` (module docstring)."""
+def rule_probability(p_threshold: np.ndarray, axis: int = -1, calibration=None) -> np.ndarray:
+    """P(conflict) from P(HF-TTC <= threshold) per behaviour along ``axis`` (module docstring): the shape of
+    ``p_threshold`` without ``axis``; mapped by ``calibration`` (a
+    :class:`~sumo_ai2.predict.recalibration.Recalibration`) when one is given."""
     p = np.asarray(p_threshold, dtype=float)
-    return p.mean(axis=axis) if p.shape[axis] else np.zeros(np.delete(p.shape, axis))
+    raw = p.mean(axis=axis) if p.shape[axis] else np.zeros(np.delete(p.shape, axis))
+    return raw if calibration is None else calibration(raw)
+
+
+def calibration_in_use(predictor, config):
+    """The recalibration the analysis applies: the predictor's (loaded with its checkpoint's card) unless
+    ``config.rule.recalibrate`` is off; None for a predictor without one (the physics-only modes)."""
+    return getattr(predictor, "recalibration", None) if config.rule.recalibrate else None

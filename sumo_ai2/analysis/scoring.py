@@ -7,6 +7,8 @@ For K pairs with scores s_k (higher = riskier) and realized labels y_k in {0, 1}
 - Brier score = mean (p_k - y_k)^2 (probability scores only);
 - reliability: B equal-width bins of p in [0, 1]; per bin the count n_b, the mean predicted p_b and the observed
   frequency o_b; expected calibration error ECE = sum_b n_b / K |p_b - o_b| (probability scores only);
+  ``ece_p_ge_0.1``: the same over the K' pairs with p >= 0.1 only, 10 equal bins on [0.1, 1], weights n_b / K'
+  (where the rule says something: 99 % of pairs sit at p = 0 and make the plain ECE small whatever the rest does);
 - precision at recall r: the precision of the set {s >= s*} with s* the largest threshold whose recall is at
   least r (ties at s* all included).
 
@@ -34,10 +36,12 @@ def brier(prob: np.ndarray, label: np.ndarray) -> float:
     return float(np.mean((np.asarray(prob, float) - np.asarray(label, float)) ** 2))
 
 
-def reliability(prob: np.ndarray, label: np.ndarray, bins: int = 10) -> dict:
-    """``{"edges", "count", "mean_predicted", "observed", "ece"}`` over equal-width bins (empty bins: NaN)."""
+def reliability(prob: np.ndarray, label: np.ndarray, bins: int = 10, lo: float = 0.0) -> dict:
+    """``{"edges", "count", "mean_predicted", "observed", "ece"}`` over equal-width bins on [lo, 1] of the pairs
+    with prob >= lo ((K,) probabilities, (K,) 0/1 labels; empty bins: NaN)."""
     p, y = np.asarray(prob, float), np.asarray(label, float)
-    edges = np.linspace(0.0, 1.0, bins + 1)
+    p, y = p[p >= lo], y[p >= lo]
+    edges = np.linspace(lo, 1.0, bins + 1)
     idx = np.clip(np.searchsorted(edges, p, side="right") - 1, 0, bins - 1)
     count = np.bincount(idx, minlength=bins)
     with np.errstate(invalid="ignore"):
@@ -62,13 +66,14 @@ def precision_at_recall(score: np.ndarray, label: np.ndarray, recall: float = 0.
 
 
 def score_summary(score: np.ndarray, label: np.ndarray, probability: bool) -> dict:
-    """``{"auc", "brier", "ece", "precision_at_recall_0.8", "precision_at_recall_0.5"}`` (brier and ece None
-    for non-probabilities; at recall 0.8 every score may have to take in pairs it gives no risk at all, where
+    """``{"auc", "brier", "ece", "ece_p_ge_0.1", "precision_at_recall_0.8", "precision_at_recall_0.5"}`` (brier
+    and the ECEs None for non-probabilities; at recall 0.8 every score may have to take in pairs it gives no risk at all, where
     precision falls to the base rate, so 0.5 is reported too)."""
-    out = {"auc": roc_auc(score, label), "brier": None, "ece": None,
+    out = {"auc": roc_auc(score, label), "brier": None, "ece": None, "ece_p_ge_0.1": None,
            "precision_at_recall_0.8": precision_at_recall(score, label, 0.8),
            "precision_at_recall_0.5": precision_at_recall(score, label, 0.5)}
     if probability:
         out["brier"] = brier(score, label)
         out["ece"] = reliability(score, label)["ece"]
+        out["ece_p_ge_0.1"] = reliability(score, label, lo=0.1)["ece"]
     return out

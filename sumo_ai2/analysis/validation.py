@@ -20,6 +20,11 @@ Scores per pair (higher = riskier):
 - ``rule``: the shipped conflict rule's P(conflict) over the default behaviours (:mod:`sumo_ai2.analysis.rule`,
   their mean; its decision, P(conflict) > ``p_conflict_level``, is reported as ``rule_decision``);
   ``rule_max``: their maximum, the rule before it;
+- ``rule_recalibrated``: ``rule`` through the recalibration (:mod:`~sumo_ai2.predict.recalibration`; the
+  checkpoint card's map, or the map fitted here with ``fit_calibration``: in-sample then, and strictly
+  increasing, so its AUC and precision are the raw rule's); ``rule_recalibrated_crossfit``: each pair's P
+  through a map fitted without its 20 s block of frames (leave-one-block-out, plus the ``extra`` cell
+  statistics of other data): the calibration a new recording can expect;
 - ``classic_ttc_2d``: -TTC of the constant-velocity oriented boxes;
 - ``lane_ttc``: -TTC of the lane-based follower TTC (as SUMO's SSM device): only pairs in the same lane at t0,
   gap = |lon| - (L_h + L_a) / 2 along the host heading, closing speed = follower speed - leader speed along it.
@@ -35,6 +40,7 @@ from sumo_ai2.analysis.rule import rule_probability
 from sumo_ai2.analysis.scoring import reliability, score_summary
 from sumo_ai2.analysis.step import analyse
 from sumo_ai2.clock import DT_S
+from sumo_ai2.predict import recalibration
 from sumo_ai2.safety import default_thresholds, hf_ttc
 
 #: (name, margin_long_m, margin_lat_m, horizon_s) of the alternative labels.
@@ -100,8 +106,36 @@ def _analyse_in_chunks(batch, predictor, cfg, lane, chunk: int = 256):
     return behaviours, np.concatenate(p), np.concatenate(ttc)
 
 
+#: The recalibrated scores (module docstring).
+RECALIBRATED = ("rule_recalibrated", "rule_recalibrated_crossfit")
+
+
+def _decision(prob: np.ndarray, label: np.ndarray, level: float) -> dict:
+    """``{"flagged", "precision", "recall"}`` of the pairs with (K,) ``prob`` > ``level`` against (K,) labels."""
+    flagged = prob > level
+    hits = int((flagged & label).sum())
+    return {"flagged": int(flagged.sum()), "precision": hits / max(int(flagged.sum()), 1),
+            "recall": hits / max(int(label.sum()), 1)}
+
+
+def _recalibrate(rule, label, t0, calibration, fit, extra, scores) -> dict | None:
+    """Add the recalibrated scores of (K,) raw ``rule`` to ``scores``; -> the fitted ``calibration`` block (fit)."""
+    if fit:
+        scores["rule_recalibrated_crossfit"] = (
+            recalibration.cross_fit(rule, label, recalibration.time_folds(t0), extra), True)
+        pooled = recalibration.pool_stats([recalibration.cell_stats(rule, label), *extra])
+        calibration = recalibration.fit_stats(pooled)
+    if calibration is not None:
+        scores["rule_recalibrated"] = (calibration(rule), True)
+    if not fit:
+        return None
+    return {"method": recalibration.METHOD, "pairs": int(sum(pooled["n"])),
+            "positives": int(sum(pooled["positives"])), **calibration.to_json()}
+
+
 def validate(batch, lanes_t0: np.ndarray, predictor, config, behaviours, lane=None, margin_long_m: float = 5.0,
-             margin_lat_m: float = 0.0, horizon_s: float = 3.0) -> dict:
+             margin_lat_m: float = 0.0, horizon_s: float = 3.0, calibration=None, fit_calibration: bool = False,
+             extra=()) -> dict:
     """The validation.json document for scenes ``batch`` (hosts with full futures).
 
     Args:
@@ -109,6 +143,8 @@ def validate(batch, lanes_t0: np.ndarray, predictor, config, behaviours, lane=No
         predictor: the :class:`~sumo_ai2.predict.api.Predictor`. config: the analysis config (its default
             behaviours make the rule); behaviours: every behaviour to score. lane: the hosts' lanes (world
             frame) or None.
+        calibration: the map to score as ``rule_recalibrated`` (None: none); fit_calibration: fit one here
+            instead (on these pairs and ``extra``, cell statistics of other data), stored as ``calibration``.
     """
     cfg = config.replace(behaviours=tuple(behaviours), margin_long_m=margin_long_m, margin_lat_m=margin_lat_m,
                          hf_ttc_threshold_s=horizon_s)
@@ -122,27 +158,28 @@ def validate(batch, lanes_t0: np.ndarray, predictor, config, behaviours, lane=No
     rule = rule_probability(p[:, rule_b], axis=1)[pairs]
     scores["rule"] = (rule, True)
     scores["rule_max"] = (p[:, rule_b].max(axis=1)[pairs], True)
+    t0 = np.broadcast_to(np.asarray(batch.t0_frame)[:, None], pairs.shape)[pairs]
+    fitted = _recalibrate(rule, label, t0, calibration, fit_calibration, extra, scores)
     scores["classic_ttc_2d"] = (-ttc_2d[pairs], False)
     scores["lane_ttc"] = (-lane_ttc(batch, lanes_t0)[pairs], False)
-    decision = rule > config.rule.p_conflict_level
-    tp = int((decision & label).sum())
-    levels = {}
-    for level in np.round(np.arange(0.1, 1.0, 0.1), 1):  # the rule's decision at other levels
-        flagged = rule > level
-        hits = int((flagged & label).sum())
-        levels[f"{level:.1f}"] = {"flagged": int(flagged.sum()), "precision": hits / max(int(flagged.sum()), 1),
-                                  "recall": hits / max(int(label.sum()), 1)}
+    level = config.rule.p_conflict_level
+    levels = {f"{v:.1f}": _decision(rule, label, v) for v in np.round(np.arange(0.1, 1.0, 0.1), 1)}
     doc = {
         "pairs": int(pairs.sum()), "positives": int(label.sum()), "scenes": int(len(batch)),
         "label": {"margin_long_m": margin_long_m, "margin_lat_m": margin_lat_m, "horizon_s": horizon_s},
         "rule_behaviours": list(config.horizon.behaviours),
         "scores": {name: score_summary(s, label, prob) for name, (s, prob) in scores.items()},
-        "rule_decision": {"flagged": int(decision.sum()), "precision": tp / max(int(decision.sum()), 1),
-                          "recall": tp / max(int(label.sum()), 1), "levels": levels},
+        "rule_decision": {**_decision(rule, label, level), "levels": levels},  # and at other levels
+        "rule_decision_recalibrated": {k: _decision(scores[k][0], label, level) for k in RECALIBRATED
+                                       if k in scores},
         "reliability": {"rule": reliability(rule, label), **{b: reliability(p[:, i][pairs], label)
-                                                           for i, b in enumerate(behaviours)}},
+                                                           for i, b in enumerate(behaviours)},
+                        **{k: reliability(scores[k][0], label) for k in RECALIBRATED if k in scores}},
+        "calibration_data": recalibration.cell_stats(rule, label),
         "sensitivity": {},
     }
+    if fitted is not None:
+        doc["calibration"] = fitted
     for name, m_long, m_lat, horizon in SENSITIVITY:
         alt = realized_ttc(batch, m_long, m_lat)[pairs] <= horizon
         doc["sensitivity"][name] = {"positives": int(alt.sum()), "auc": {

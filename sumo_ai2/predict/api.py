@@ -67,12 +67,17 @@ class Predictor:
         self.config = config
         self.host_plan = HostPlan(config.get("host_plan", HostPlan.BICYCLE.value))
         self.num_threads = resolve_threads(num_threads)
+        self.recalibration = None  # set by load: the checkpoint card's map of P(conflict) (predict/recalibration.py)
 
     @classmethod
     def load(cls, name_or_path: str | os.PathLike, num_threads: int = 1, device: str = "auto") -> "Predictor":
         """A shipped name (``highway``, ``ngsim``) or a checkpoint file; UserError if missing or corrupt."""
+        from sumo_ai2.predict.recalibration import for_checkpoint
+
         model, config, _blob = checkpoint.load(name_or_path)
-        return cls(model, config, num_threads, device)
+        out = cls(model, config, num_threads, device)
+        out.recalibration = for_checkpoint(checkpoint.resolve(name_or_path))  # the card's map of P(conflict)
+        return out
 
     @property
     def n_modes(self) -> int:

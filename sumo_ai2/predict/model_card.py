@@ -6,6 +6,11 @@ entry per held-out data set, each the essentials of a ``sumo-ai2 validate`` docu
 ``sumo-ai2 validate ... --card FILE [--card-label TEXT]`` adds (or replaces, for the same label) an entry;
 ``report.html`` shows the card of the run's checkpoint, so every report says how far its P(conflict) can be
 trusted.
+
+Each entry keeps its pairs' cell statistics (``calibration_data``, :func:`~sumo_ai2.predict.recalibration.
+cell_stats`), so that ``--fit-calibration`` fits the card's ``calibration`` block (the map of P(conflict) the
+analysis applies, :mod:`~sumo_ai2.predict.recalibration`) on every entry's pairs together, with
+``fitted_on`` naming the entries.
 """
 
 from __future__ import annotations
@@ -17,7 +22,7 @@ from sumo_ai2.errors import UserError
 from sumo_ai2.jsonio import write_json
 
 #: The scores a card keeps (the shipped rule, the classic measures it is compared with).
-CARD_SCORES = ("rule", "classic_ttc_2d", "lane_ttc")
+CARD_SCORES = ("rule", "rule_recalibrated", "rule_recalibrated_crossfit", "classic_ttc_2d", "lane_ttc")
 
 
 def card_path(checkpoint_file: Path) -> Path:
@@ -29,7 +34,16 @@ def card_entry(doc: dict, label: str) -> dict:
     return {"label": label, "frames": doc.get("frames"), "pairs": doc["pairs"], "positives": doc["positives"],
             "near_miss": doc["label"], "rule_behaviours": doc["rule_behaviours"],
             "scores": {k: doc["scores"][k] for k in CARD_SCORES if k in doc["scores"]},
-            "reliability": {"rule": doc["reliability"]["rule"]}}
+            "reliability": {k: doc["reliability"][k] for k in CARD_SCORES if k in doc["reliability"]},
+            "rule_decision": {k: v for k, v in doc["rule_decision"].items() if k != "levels"},
+            "rule_decision_recalibrated": doc.get("rule_decision_recalibrated", {}),
+            "calibration_data": doc.get("calibration_data")}
+
+
+def other_stats(card: dict | None, label: str) -> list[dict]:
+    """The ``calibration_data`` of the card's entries other than ``label`` (the data a fit pools with)."""
+    return [v["calibration_data"] for v in (card or {}).get("validations", [])
+            if v.get("label") != label and v.get("calibration_data")]
 
 
 def load_card(path: Path) -> dict | None:
@@ -50,6 +64,9 @@ def add_to_card(path: Path, checkpoint: str, doc: dict, label: str) -> dict:
     card = load_card(path) or {"checkpoint": checkpoint, "validations": []}
     entry = card_entry(doc, label)
     card["validations"] = [v for v in card["validations"] if v.get("label") != label] + [entry]
+    if "calibration" in doc:  # fitted on this entry and the card's others (other_stats)
+        card["calibration"] = {**doc["calibration"], "fitted_on": [v["label"] for v in card["validations"]
+                                                                   if v.get("calibration_data")]}
     write_json(path, card)
     return card
 

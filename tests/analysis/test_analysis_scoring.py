@@ -43,3 +43,29 @@ def test_precision_at_recall_takes_the_highest_scored_set():
     s, y = [5, 4, 3, 2, 1], np.array([1, 0, 1, 0, 1], bool)
     assert precision_at_recall(s, y, 0.6) == pytest.approx(2 / 3)
     assert precision_at_recall(s, y, 0.8) == pytest.approx(3 / 5)
+
+
+def test_ece_over_p_ge_0_1_by_hand():
+    """p 0.05 x4 (left out), p 0.15 x2 with one positive (|0.15 - 0.5| = 0.35), p 0.95 x2 with two (0.05):
+    ece_p_ge_0.1 = 0.5 * 0.35 + 0.5 * 0.05 = 0.2; bins on [0.1, 1] are 0.09 wide."""
+    p = np.array([0.05] * 4 + [0.15] * 2 + [0.95] * 2)
+    y = np.array([1, 0, 0, 0, 1, 0, 1, 1], bool)
+    s = score_summary(p, y, probability=True)
+    assert s["ece_p_ge_0.1"] == pytest.approx(0.2)
+    rel = reliability(p, y, lo=0.1)
+    assert rel["count"] == [2, 0, 0, 0, 0, 0, 0, 0, 0, 2] and rel["edges"][1] == pytest.approx(0.19)
+    assert score_summary(-p, y, probability=False)["ece_p_ge_0.1"] is None
+
+
+def test_ece_over_p_ge_0_1_against_a_loop():
+    """An independent per-pair loop over the 10 bins of [0.1, 1]."""
+    rng = np.random.default_rng(3)
+    p = rng.random(5000) ** 3
+    y = rng.random(5000) < 0.7 * p
+    total, keep = 0.0, p >= 0.1
+    for b in range(10):
+        lo, hi = 0.1 + 0.09 * b, 0.1 + 0.09 * (b + 1)
+        inside = keep & (p >= lo) & ((p < hi) if b < 9 else (p <= 1.0))
+        if inside.any():
+            total += inside.sum() * abs(p[inside].mean() - y[inside].mean())
+    assert score_summary(p, y, True)["ece_p_ge_0.1"] == pytest.approx(total / keep.sum(), rel=1e-9)
