@@ -9,6 +9,8 @@ For K pairs with scores s_k (higher = riskier) and realized labels y_k in {0, 1}
   frequency o_b; expected calibration error ECE = sum_b n_b / K |p_b - o_b| (probability scores only);
   ``ece_p_ge_0.1``: the same over the K' pairs with p >= 0.1 only, 10 equal bins on [0.1, 1], weights n_b / K'
   (where the rule says something: 99 % of pairs sit at p = 0 and make the plain ECE small whatever the rest does);
+  its noise floor: the mean ``ece_p_ge_0.1`` of labels drawn y_k ~ Bernoulli(p_k), i.e. what a perfectly
+  calibrated score with these values shows on this many pairs (a few hundred pairs cannot show 0);
 - precision at recall r: the precision of the set {s >= s*} with s* the largest threshold whose recall is at
   least r (ties at s* all included).
 
@@ -50,6 +52,17 @@ def reliability(prob: np.ndarray, label: np.ndarray, bins: int = 10, lo: float =
     ece = float(np.nansum(count / max(len(p), 1) * np.abs(mean_p - observed)))
     return {"edges": edges.tolist(), "count": count.tolist(), "mean_predicted": mean_p.tolist(),
             "observed": observed.tolist(), "ece": ece}
+
+
+def ece_floor(prob: np.ndarray, lo: float = 0.1, draws: int = 200, seed: int = 0) -> float:
+    """Mean ECE over the pairs with p >= ``lo`` (10 bins on [lo, 1]) of ``draws`` label sets drawn from (K,)
+    ``prob`` itself (module docstring; NaN without such pairs)."""
+    p = np.asarray(prob, float)
+    p = p[p >= lo]
+    if not len(p):
+        return float("nan")
+    rng = np.random.default_rng(seed)
+    return float(np.mean([reliability(p, rng.random(len(p)) < p, lo=lo)["ece"] for _ in range(draws)]))
 
 
 def precision_at_recall(score: np.ndarray, label: np.ndarray, recall: float = 0.8) -> float | None:

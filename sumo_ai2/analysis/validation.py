@@ -37,7 +37,7 @@ import dataclasses
 import numpy as np
 
 from sumo_ai2.analysis.rule import rule_probability
-from sumo_ai2.analysis.scoring import reliability, score_summary
+from sumo_ai2.analysis.scoring import ece_floor, reliability, score_summary
 from sumo_ai2.analysis.step import analyse
 from sumo_ai2.clock import DT_S
 from sumo_ai2.predict import recalibration
@@ -176,6 +176,7 @@ def validate(batch, lanes_t0: np.ndarray, predictor, config, behaviours, lane=No
                                                            for i, b in enumerate(behaviours)},
                         **{k: reliability(scores[k][0], label) for k in RECALIBRATED if k in scores}},
         "calibration_data": recalibration.cell_stats(rule, label),
+        "ece_p_ge_0.1_floor": {k: ece_floor(scores[k][0]) for k in ("rule", *RECALIBRATED) if k in scores},
         "sensitivity": {},
     }
     if fitted is not None:

@@ -37,7 +37,7 @@ def card_entry(doc: dict, label: str) -> dict:
             "reliability": {k: doc["reliability"][k] for k in CARD_SCORES if k in doc["reliability"]},
             "rule_decision": {k: v for k, v in doc["rule_decision"].items() if k != "levels"},
             "rule_decision_recalibrated": doc.get("rule_decision_recalibrated", {}),
-            "calibration_data": doc.get("calibration_data")}
+            "ece_p_ge_0.1_floor": doc.get("ece_p_ge_0.1_floor", {}), "calibration_data": doc.get("calibration_data")}
 
 
 def other_stats(card: dict | None, label: str) -> list[dict]:

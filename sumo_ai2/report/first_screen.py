@@ -60,21 +60,27 @@ def _span(values: list[float]) -> str:
 def validation_line(card: dict | None) -> str:
     """How far P(conflict) holds on held-out recordings: the rule's AUC against the 2-D TTC's, and its
     calibration error above P = 0.1 (``ece_p_ge_0.1`` of the card where it has one, else from its reliability
-    bins)."""
+    bins); with a card ``calibration`` block, that of the recalibrated rule (cross-fitted), the raw beside it."""
     if not card or not card.get("validations"):
         return _line("warn", "Validation:", "this checkpoint has no validation card: nothing says how its "
                      "P(conflict) compares with what really happened (<code>sumo-ai2 validate</code>).")
     vals = card["validations"]
     rule = [v["scores"].get("rule", {}) for v in vals]
-    ece = [r.get("ece_p_ge_0.1") for r in rule]
-    ece = [float(e) if e is not None else ece_above(v["reliability"]["rule"]) for e, v in zip(ece, vals)]
+    raw = [r.get("ece_p_ge_0.1") for r in rule]
+    raw = [float(e) if e is not None else ece_above(v["reliability"]["rule"]) for e, v in zip(raw, vals)]
+    recal = [v["scores"].get("rule_recalibrated_crossfit", {}).get("ece_p_ge_0.1") for v in vals]
+    recalibrated = bool(card.get("calibration")) and all(e is not None for e in recal)
+    ece = [float(e) for e in recal] if recalibrated else raw
     worst = max((e for e in ece if np.isfinite(e)), default=float("nan"))
     verdict = ("calibrated" if worst <= ECE_OK else "over-confident: read P(conflict) as a ranking, not as a "
                "frequency")
+    which = (f"P(conflict), recalibrated by the card's map (cross-fitted), has a calibration error (ECE) of "
+             f"{_span(ece)} above P = 0.1 (raw {_span(raw)})" if recalibrated else
+             f"above P = 0.1 its calibration error (ECE) is {_span(ece)}")
     text = (f"checkpoint {html.escape(str(card.get('checkpoint')))} on {len(vals)} held-out recordings ranks "
             f"realized near-misses with AUC {_span([r.get('auc') for r in rule])} (classic 2-D TTC "
-            f"{_span([v['scores'].get('classic_ttc_2d', {}).get('auc') for v in vals])}); above P = 0.1 its "
-            f"calibration error (ECE) is {_span(ece)}: {verdict} (card below).")
+            f"{_span([v['scores'].get('classic_ttc_2d', {}).get('auc') for v in vals])}); {which}: {verdict} "
+            "(card below).")
     return _line("note" if worst <= ECE_OK else "warn", "Validation:", text)
 
 

@@ -95,7 +95,8 @@ TRUST_ROWS = (("pairs", None, "pairs [count]"), ("positives", None, "realized ne
               ("auc", "lane_ttc", "AUC, lane TTC"),
               ("precision_at_recall_0.5", "rule", "precision at recall 0.5, rule"),
               ("precision_at_recall_0.5", "classic_ttc_2d", "precision at recall 0.5, 2-D TTC"),
-              ("ece", "rule", "ECE, rule (all pairs)"), ("ece_p_ge_0.1", "rule", "ECE, rule (pairs with P ≥ 0.1)"))
+              ("ece", "rule", "ECE, rule (all pairs)"), ("ece_p_ge_0.1", "rule", "ECE, rule (pairs with P ≥ 0.1)"),
+              ("ece_p_ge_0.1", "rule_recalibrated_crossfit", "ECE, recalibrated rule (P ≥ 0.1, cross-fitted)"))
 
 
 def _trust_section(card: dict | None) -> str:
@@ -111,13 +112,15 @@ def _trust_section(card: dict | None) -> str:
         for key, score, _ in TRUST_ROWS:
             if score is None:
                 col.append(v[key])
-            elif key == "ece_p_ge_0.1" and key not in v["scores"].get(score, {}):
+            elif key == "ece_p_ge_0.1" and key not in v["scores"].get(score, {}) and score in v["reliability"]:
                 col.append(ece_above(v["reliability"][score]))
             else:
                 col.append(v["scores"].get(score, {}).get(key))
         table[f"held-out set {k + 1}"] = col
     names = "".join(f"<li>{html.escape(v['label'])}</li>" for v in vals)
     rel = {f"set {k + 1}": v["reliability"]["rule"] for k, v in enumerate(vals)}
+    rel.update({f"set {k + 1}, recalibrated": v["reliability"]["rule_recalibrated_crossfit"]
+                for k, v in enumerate(vals) if "rule_recalibrated_crossfit" in v["reliability"]})
     env = vals[0]["near_miss"]
     return (f"<h2>How far to trust P(conflict) (checkpoint {html.escape(str(card.get('checkpoint')))})</h2>"
             "<p>Each held-out pair's score against what its recorded future did: a realized near-miss is a breach "

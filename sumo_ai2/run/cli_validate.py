@@ -72,6 +72,9 @@ def run(args) -> int:
                                              f"{s['ece_p_ge_0.1']:.3f}")
         print(f"{name:>22}: AUC {auc:.3f}, precision at recall 0.8 / 0.5 {p80:.3f} / {p50:.3f}{extra}",
               file=sys.stderr)
+    for name, floor in doc["ece_p_ge_0.1_floor"].items():
+        print(f"{name:>22}: a calibrated score with these P would show ECE over P >= 0.1 of {floor:.3f} here",
+              file=sys.stderr)
     for name, d in {"rule": doc["rule_decision"], **doc["rule_decision_recalibrated"]}.items():
         print(f"{name:>22}: P > level flags {d['flagged']} pairs, precision {d['precision']:.3f}, recall "
               f"{d['recall']:.3f}", file=sys.stderr)

@@ -69,3 +69,15 @@ def test_ece_over_p_ge_0_1_against_a_loop():
         if inside.any():
             total += inside.sum() * abs(p[inside].mean() - y[inside].mean())
     assert score_summary(p, y, True)["ece_p_ge_0.1"] == pytest.approx(total / keep.sum(), rel=1e-9)
+
+
+def test_ece_floor_is_what_calibrated_labels_show():
+    """All n = 100 pairs at p = 0.5, one bin: ECE = |k / n - 1/2| with k ~ Binomial(n, 1/2), whose mean (the
+    binomial's mean absolute deviation over n) is C(n, n/2) / 2^(n+1) for even n."""
+    from math import comb
+
+    from sumo_ai2.analysis.scoring import ece_floor
+
+    want = comb(100, 50) / 2 ** 101
+    assert ece_floor(np.full(100, 0.5), draws=4000) == pytest.approx(want, rel=0.05)
+    assert np.isnan(ece_floor(np.full(10, 0.05)))

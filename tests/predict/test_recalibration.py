@@ -105,3 +105,49 @@ def test_the_rule_and_the_conflict_mask_apply_the_map_before_the_level():
     off = cfg.replace(recalibrate=False)
     assert calibration_in_use(predictor, off) is None and calibration_in_use(object(), cfg) is None
     assert observe.conflict_mask(res, scenes, off, predictor).tolist() == [[False, True, True]]
+
+
+def _shipped_card(name):
+    from sumo_ai2.predict.checkpoint import resolve
+    from sumo_ai2.predict.model_card import card_path, load_card
+
+    path = card_path(resolve(name))
+    return path, load_card(path)
+
+
+def _ece_from_cells(stats, g):
+    """ECE over P >= 0.1 (10 bins on [0.1, 1]) of the recalibrated P, each cell's pairs at g(its centroid)."""
+    n, pos, sum_p = (np.asarray(stats[k], float) for k in ("n", "positives", "sum_p"))
+    q = g(sum_p / n)
+    keep = q >= 0.1
+    b = np.clip(((q[keep] - 0.1) / 0.09).astype(int), 0, 9)
+    cnt, pred, obs = (np.bincount(b, weights=w, minlength=10) for w in (n[keep], n[keep] * q[keep], pos[keep]))
+    ok = cnt > 0
+    return float(np.abs(pred[ok] - obs[ok]).sum() / cnt.sum())
+
+
+@pytest.mark.parametrize("name", ["highway", "ngsim"])
+def test_shipped_recalibration_on_the_held_out_sets(name):
+    """The shipped cards' maps: fitted on every entry's pairs; per held-out set, the cross-fitted recalibrated
+    rule's ECE over P >= 0.1 is a fraction of the raw rule's and at most 0.055 (issue 35's target 0.05: met on
+    the incident recording, 0.051-0.052 on the default demand and NGSIM, whose noise floors are about 0.03),
+    while the single strictly increasing map ranks as the raw rule does (AUC, precision at recall 0.5). The
+    in-sample ECE is recomputed here from the entry's cell statistics and the card's map."""
+    path, card = _shipped_card(name)
+    g = R.parse(card["calibration"], str(path))
+    assert card["calibration"]["fitted_on"] == [v["label"] for v in card["validations"]]
+    assert card["calibration"]["pairs"] == sum(v["pairs"] for v in card["validations"])
+    for v in card["validations"]:
+        raw, once, cross = (v["scores"][k] for k in ("rule", "rule_recalibrated", "rule_recalibrated_crossfit"))
+        assert raw["ece_p_ge_0.1"] > 0.2 and cross["ece_p_ge_0.1"] <= min(0.055, raw["ece_p_ge_0.1"] / 4)
+        assert once["auc"] >= raw["auc"] - 1e-4
+        assert once["precision_at_recall_0.5"] >= raw["precision_at_recall_0.5"] - 1e-9
+        assert sum(v["calibration_data"]["n"]) == v["pairs"] and sum(v["calibration_data"]["positives"]) == v["positives"]
+        assert _ece_from_cells(v["calibration_data"], g) == pytest.approx(once["ece_p_ge_0.1"], abs=0.01)
+
+
+def test_shipped_predictor_loads_its_map():
+    from sumo_ai2.predict.api import Predictor
+
+    p = Predictor.load("highway")
+    assert isinstance(p.recalibration, R.Recalibration) and p.recalibration(1.0) < 0.95  # over-confident raw

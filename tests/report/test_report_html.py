@@ -108,7 +108,10 @@ def test_the_report_says_how_far_to_trust_p_conflict(report):
         bins = [(n, abs(p - o)) for lo, n, p, o in zip(rel["edges"], rel["count"], rel["mean_predicted"],
                                                       rel["observed"]) if lo >= 0.1 - 1e-9 and n > 0]
         want = sum(n * g for n, g in bins) / sum(n for n, _ in bins)
+        want = entry["scores"]["rule"].get("ece_p_ge_0.1", want)  # the card's own (10 bins on [0.1, 1])
         assert float(rows["ECE, rule (pairs with P ≥ 0.1)"][k]) == pytest.approx(want, rel=5e-3)
+        got = float(rows["ECE, recalibrated rule (P ≥ 0.1, cross-fitted)"][k])
+        assert got == pytest.approx(entry["scores"]["rule_recalibrated_crossfit"]["ece_p_ge_0.1"], rel=5e-3)
     names = [li.text_content() for li in h2.getparent().iter("li")]
     assert names == [entry["label"] for entry in card]  # the sets' full names, not cut in a legend
 
