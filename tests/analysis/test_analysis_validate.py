@@ -51,11 +51,41 @@ def test_validate_on_ngsim_writes_every_score(tmp_path):
     doc = json.loads(out.read_text())
     assert doc["pairs"] > 1000 and 0 < doc["positives"] < doc["pairs"]
     for name in ("rule", "classic_ttc_2d", "lane_ttc", "self_prediction", "traditional", "last_step_held_yaw"):
-        assert set(doc["scores"][name]) == {"auc", "brier", "ece", "precision_at_recall_0.8",
+        assert set(doc["scores"][name]) == {"auc", "brier", "ece", "ece_p_ge_0.1", "precision_at_recall_0.8",
                                             "precision_at_recall_0.5"}
     assert doc["scores"]["classic_ttc_2d"]["brier"] is None and doc["scores"]["rule"]["ece"] is not None
     assert sum(doc["reliability"]["rule"]["count"]) == doc["pairs"]
     assert plot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    # the shipped card's map applied (not fitted here): strictly increasing, so the ranking is the raw rule's
+    assert doc["scores"]["rule_recalibrated"]["auc"] == pytest.approx(doc["scores"]["rule"]["auc"], abs=1e-4)
+    assert "rule_recalibrated_crossfit" not in doc["scores"] and "calibration" not in doc
+
+
+def test_fit_calibration_writes_the_card_and_a_bad_block_is_one_line(tmp_path, capsys):
+    """--fit-calibration: the card gets a calibration block fitted on the entry, the entry its cross-fitted
+    scores; a damaged block beside a checkpoint is one line naming the card and the field, exit 2."""
+    import shutil
+
+    from sumo_ai2.predict.checkpoint import resolve
+    from sumo_ai2.predict.recalibration import parse
+
+    ckpt = tmp_path / "mine.pt"
+    shutil.copy(resolve("ngsim"), ckpt)
+    card = tmp_path / "mine.validation.json"
+    args = ["validate", "--data", f"ngsim:{SHIPPED_NGSIM}", "--frames", "3300:3900", "--stride", "10",
+            "--checkpoint", str(ckpt), "--out", str(tmp_path / "v.json")]
+    assert main([*args, "--fit-calibration", "--card", str(card), "--card-label", "mine"]) == 0
+    written = json.loads(card.read_text())
+    g = parse(written["calibration"], str(card))
+    assert written["calibration"]["fitted_on"] == ["mine"] and g(1.0) < 0.9
+    entry = written["validations"][0]
+    assert entry["scores"]["rule_recalibrated_crossfit"]["ece_p_ge_0.1"] < entry["scores"]["rule"]["ece_p_ge_0.1"]
+    written["calibration"]["y"] = written["calibration"]["y"][::-1]  # decreasing
+    card.write_text(json.dumps(written))
+    capsys.readouterr()
+    assert main(args) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and str(card) in err and "'calibration.y' must not decrease" in err
 
 
 @pytest.mark.parametrize("args, message", [

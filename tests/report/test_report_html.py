@@ -249,3 +249,17 @@ def test_how_sure_says_outside_the_domain_and_offline_traffic(lane_shapes):
         lines["Domain:"][1] and "physics-only" in lines["Domain:"][1]
     assert lines["Validation:"][0] == "warn line" and "no validation card" in lines["Validation:"][1]
     assert lines["Traffic:"] == ("note line", "Traffic: recorded trajectories, not simulated: the drivers are real.")
+
+
+def test_validation_line_reads_the_recalibrated_ece_where_the_card_has_a_map():
+    """With a ``calibration`` block the first screen's line gives the cross-fitted ECE of the recalibrated rule
+    (the card's spread of ``rule_recalibrated_crossfit``), the raw beside it; without one the raw."""
+    from sumo_ai2.report.first_screen import validation_line
+
+    card = shipped_card()
+    cross = sorted(v["scores"]["rule_recalibrated_crossfit"]["ece_p_ge_0.1"] for v in card["validations"])
+    raw = sorted(v["scores"]["rule"]["ece_p_ge_0.1"] for v in card["validations"])
+    line = validation_line(card)
+    assert "recalibrated" in line and f"{cross[0]:.2f}-{cross[-1]:.2f} above P = 0.1 (raw {raw[0]:.2f}-{raw[-1]:.2f})" in line
+    bare = validation_line({k: v for k, v in card.items() if k != "calibration"})
+    assert "recalibrated" not in bare and f"{raw[0]:.2f}-{raw[-1]:.2f}" in bare and "over-confident" in bare
