@@ -8,7 +8,8 @@ stored as a piecewise-linear table:
 - knots: the PAV blocks' weighted mean raw P (centroid) and their fitted frequency (centred isotonic
   regression), plus (0, g_first) and (1, g_last) so that the table spans [0, 1];
 - a tilt g <- (1 - TILT) g + TILT x (TILT = 1e-3), so that g is strictly increasing: the recalibrated rule ranks
-  pairs exactly as the raw one (same ROC AUC and precision at recall), at most 0.001 off the fitted frequency.
+  pairs exactly as the raw one (same ROC AUC and precision at recall; raw values closer than about 1e-13 near 0
+  may merge), at most 0.001 off the fitted frequency.
 
 Applied with ``np.interp`` to the raw P(conflict) before the ``p_conflict_level`` comparison
 (:func:`~sumo_ai2.analysis.rule.rule_probability`). The table lives in the checkpoint's validation card
@@ -39,11 +40,14 @@ METHOD = "isotonic regression (PAV) on held-out pairs, centred knots, 0.001 tilt
 
 def pav(y: np.ndarray, w: np.ndarray) -> np.ndarray:
     """(K,) the non-decreasing sequence minimising sum_k w_k (f_k - y_k)^2 for (K,) targets ``y`` in the order
-    given and (K,) positive weights ``w`` (pool adjacent violators; O(K))."""
+    given and (K,) positive weights ``w`` (pool adjacent violators, O(K): a sequential loop, not batched, run on
+    the at most 200 cells of a fit). Adjacent blocks of equal value are pooled too, so block values increase."""
     y, w = np.asarray(y, float), np.asarray(w, float)
     val, wt, size = [], [], []
     for yk, wk in zip(y, w):
-        val.append(yk), wt.append(wk), size.append(1)
+        val.append(yk)
+        wt.append(wk)
+        size.append(1)
         while len(val) > 1 and val[-2] >= val[-1]:
             v1, w1, s1 = val.pop(), wt.pop(), size.pop()
             w0 = wt[-1]
