@@ -72,8 +72,10 @@ def validation_line(card: dict | None) -> str:
     recalibrated = bool(card.get("calibration")) and all(e is not None for e in recal)
     ece = [float(e) for e in recal] if recalibrated else raw
     worst = max((e for e in ece if np.isfinite(e)), default=float("nan"))
-    verdict = ("calibrated" if worst <= ECE_OK else "over-confident: read P(conflict) as a ranking, not as a "
-               "frequency")
+    verdict = ("calibrated" if worst <= ECE_OK else
+               f"near calibrated (worst {worst:.3f} against the target {ECE_OK:g}): read P(conflict) as a frequency "
+               f"to about ±{worst:.2f}" if recalibrated and worst <= 2 * ECE_OK else
+               "over-confident: read P(conflict) as a ranking, not as a frequency")
     which = (f"P(conflict), recalibrated by the card's map (cross-fitted), has a calibration error (ECE) of "
              f"{_span(ece)} above P = 0.1 (raw {_span(raw)})" if recalibrated else
              f"above P = 0.1 its calibration error (ECE) is {_span(ece)}")

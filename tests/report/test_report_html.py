@@ -261,5 +261,6 @@ def test_validation_line_reads_the_recalibrated_ece_where_the_card_has_a_map():
     raw = sorted(v["scores"]["rule"]["ece_p_ge_0.1"] for v in card["validations"])
     line = validation_line(card)
     assert "recalibrated" in line and f"{cross[0]:.2f}-{cross[-1]:.2f} above P = 0.1 (raw {raw[0]:.2f}-{raw[-1]:.2f})" in line
+    assert ("calibrated" if cross[-1] <= 0.05 else f"near calibrated (worst {cross[-1]:.3f}") in line
     bare = validation_line({k: v for k, v in card.items() if k != "calibration"})
     assert "recalibrated" not in bare and f"{raw[0]:.2f}-{raw[-1]:.2f}" in bare and "over-confident" in bare
