@@ -57,6 +57,7 @@ def test_vehicles_carry_their_risk_colour_and_the_view_follows_the_conflict(tmp_
         assert api.gui.getOffset(VIEW) == pytest.approx((x, y), abs=0.5)  # centred on the conflict
         assert api.vehicle.getColor(ego) == RISK_COLOURS[5] and api.vehicle.getColor(foe) == RISK_COLOURS[3]
         assert f"conflict {ego} / {foe}" in api.poi.getIDList()
+        assert len([p for p in api.polygon.getIDList() if not p.startswith("legend")]) == 2  # a ring around each
         assert api.poi.getType(f"conflict {ego} / {foe}") == f"{ego} / {foe} rear-end, HF-TTC 1.0 s, TTC 2.0 s"
         api.vehicle.setSpeed(ego, 0.0)  # hold both where they are for the screenshot
         api.vehicle.setSpeed(foe, 0.0)
@@ -64,11 +65,31 @@ def test_vehicles_carry_their_risk_colour_and_the_view_follows_the_conflict(tmp_
         fx, fy = api.vehicle.getPosition(foe)
         view.screenshot(str(shot))
         session.step()
-        view.update(session.time_s + 10.0, {}, [ConflictMark(ego, foe, "rear-end", x, y, 1.0, 2.0, closed_s=0.0)])
-        assert f"conflict {ego} / {foe}" not in api.poi.getIDList()  # closed more than 3 s ago: gone
+        t = session.time_s
+        view.update(t + 1.0, {}, [])  # closed at t + 1: kept for 3 s, its ring removed
+        assert f"conflict {ego} / {foe}" in api.poi.getIDList()
+        assert [p for p in api.polygon.getIDList() if not p.startswith("legend")] == []  # no ring left
+        view.update(t + 3.9, {}, [])
+        assert f"conflict {ego} / {foe}" in api.poi.getIDList()
+        view.update(t + 4.2, {}, [])
+        assert f"conflict {ego} / {foe}" not in api.poi.getIDList()
     assert not gui_active()
     image = Image.open(shot)
     (x0, _), (x1, _) = boundary
     assert 150.0 <= x1 - x0 <= 300.0  # zoomed in on the conflict
     assert _near(image, _pixel(image, boundary, x, y), RISK_COLOURS[5], radius=8)  # SUMO's position: front bumper
     assert _near(image, _pixel(image, boundary, fx, fy), RISK_COLOURS[3], radius=8)
+
+
+def test_labels_of_marks_close_together_do_not_overlap():
+    from sumo_ai2.sim.gui import LABEL_CHAR_PX, declutter
+
+    worst = ConflictMark("a", "b", "rear-end", 100.0, 0.0, 0.5, 0.6)
+    near = ConflictMark("c", "d", "rear-end", 125.0, 0.0, 1.2)
+    nearer = ConflictMark("e", "f", "rear-end", 100.5, 0.0, 2.0)
+    far = ConflictMark("g", "h", "lane-change", 400.0, 0.0, None, 2.5)
+    labels = declutter([near, far, nearer, worst], metres_per_px=0.1)  # a full label: 25-33 m wide
+    assert labels[worst.key] == worst.label() and labels[far.key] == far.label()
+    assert labels[near.key] == "1.2 s"  # the full one would overlap the worst's; its number fits to the side
+    half = 0.5 * len(worst.label()) * LABEL_CHAR_PX[0] * 0.1
+    assert abs(nearer.x_m - worst.x_m) < half and labels[nearer.key] == ""  # inside the worst's label: no text
