@@ -237,11 +237,12 @@ class Analyzer:
         roads = self.roads.context(frame, hosts, self.needs_host_lanes, self.needs_vehicle_lanes)
         scenes = self._scenes(frame, states, valid, hosts, roads.can_meet)
         res = analyse(scenes, roads, self.predictor, self.cfg, self._scratch)
-        conflicts = observe.conflict_mask(res, scenes, self.cfg)
+        conflicts = observe.conflict_mask(res, scenes, self.cfg, self.predictor)
         if reports:
             self._keep_critical(frame, scenes, res, conflicts)
         observed = conflicts | self._open_event_mask(frame, scenes)
-        for obs in observe.observations(res, scenes, frame, observed, self.monitor.leader_of):
+        for obs in observe.observations(res, scenes, frame, observed, self.monitor.leader_of,
+                                        observe.calibration_in_use(self.predictor, self.cfg)):
             self.tracker.observe(obs, frame.time_s)
         if reports:
             self._write(frame, hosts, scenes, res)

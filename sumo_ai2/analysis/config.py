@@ -130,6 +130,8 @@ class ConflictRule:
         hf_ttc_threshold_s: HF-TTC threshold for conflicts [s] (default 3.0, SUMO's TTC default).
         p_conflict_level: a pair is an HF-TTC conflict while P(conflict), the mean over the behaviour
             hypotheses of P(HF-TTC <= threshold) (:mod:`sumo_ai2.analysis.rule`), exceeds this (default 0.5).
+        recalibrate: map P(conflict) by the checkpoint card's recalibration before the level (default true; no
+            effect without one; :mod:`sumo_ai2.predict.recalibration`).
         ttc_threshold_s: an encounter is a classic conflict (SUMO's SSM device rule, evaluated every 0.1 s,
             :mod:`~sumo_ai2.analysis.encounters`) while the lane TTC is under this [s] (default 3.0, SUMO's); the
             HF-TTC and classic sets are told apart by each event's ``criterion``.
@@ -145,6 +147,7 @@ class ConflictRule:
 
     hf_ttc_threshold_s: float = _field(3.0, 0.1, 10.0)
     p_conflict_level: float = _field(0.5, 0.0, 1.0)
+    recalibrate: bool = _field(True)
     ttc_threshold_s: float = _field(3.0, 0.1, 10.0)
     drac_threshold_mps2: float = _field(3.0, 0.1, 20.0)
     pet_threshold_s: float = _field(2.0, 0.1, 20.0)
