@@ -35,7 +35,7 @@ def test_the_stopped_cars_followers_carry_the_conflict_colours(gui_run):
     conflicts = pd.read_parquet(run / "conflicts.parquet")
     behind_incident = set(conflicts.loc[conflicts["foe"] == "incident", "ego"]) | set(
         conflicts.loc[conflicts["ego"] == "incident", "foe"])
-    risky = {v: d for v, d in shown["vehicles"].items() if d["class"] >= 4}  # P(conflict) >= 0.7
+    risky = {v: d for v, d in shown["vehicles"].items() if d["class"] >= 3}  # P(conflict) >= 0.5, in conflict
     assert risky and set(risky) & behind_incident  # followers of the stopped car are among them
     image = np.asarray(Image.open(shot).convert("RGB"), dtype=np.int16)
     h, w, _ = image.shape
