@@ -25,6 +25,7 @@ import pandas as pd
 from lxml import etree
 
 from sumo_ai2.jsonio import jsonable
+from sumo_ai2.records.schema import CLASSIC_SET, HF_SET
 from sumo_ai2.report.tables import MIN_HFTTC_PREFIX
 from sumo_ai2.stats import poisson_rate
 
@@ -64,8 +65,8 @@ def rates(run: Path, congested_share: float) -> dict:
     hours = float(network["vehicle_seconds"].sum()) / 3600.0
     hf_cols = [c for c in conflicts.columns if c.startswith(MIN_HFTTC_PREFIX)]
     hf_min = conflicts[hf_cols].min(axis=1) if hf_cols else pd.Series(np.inf, index=conflicts.index)
-    sets = {"hfttc": (conflicts["criterion"].isin(["hfttc", "both"]), hf_min),
-            "classic": (conflicts["criterion"].isin(["classic", "both"]), conflicts["TTC"])}
+    sets = {"hfttc": (conflicts["criterion"].isin(HF_SET), hf_min),
+            "classic": (conflicts["criterion"].isin(CLASSIC_SET), conflicts["TTC"])}
     out = {"run": str(run), "scenario": summary.get("scenario"), "vehicles": summary.get("vehicles"),
            "vehicle_hours": hours, "drivers": (summary.get("extra") or {}).get("drivers", {}).get("verdict")}
     for name, (mask, severity) in sets.items():

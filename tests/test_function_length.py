@@ -9,7 +9,7 @@ import sumo_ai2
 ROOT = Path(sumo_ai2.__file__).parent
 MAX_LINES = 60
 #: Known longer functions, each outside this change's rooms; the list may only shrink.
-ALLOWED = {("calibration/cli_safety.py", "run_safety")}
+ALLOWED: set[tuple[str, str]] = set()
 
 
 def test_no_function_is_over_the_limit():

@@ -36,7 +36,7 @@ import numpy as np
 
 from sumo_ai2.analysis.config import ConflictRule
 from sumo_ai2.analysis.rule import rule_probability
-from sumo_ai2.records.schema import (BehaviourDistribution, ConflictEvent, ConflictType, EncounterType, MeasurePoint,
+from sumo_ai2.records.schema import (BehaviourDistribution, ConflictEvent, ConflictType, Criterion, EncounterType, MeasurePoint,
                                     NA_POINT)
 from sumo_ai2.records.ssam import CROSSING_MIN_DEG, REAR_END_MAX_DEG, conflict_angle_deg
 
@@ -233,8 +233,7 @@ class _Open:
             lane=_ego_lane(place, ego), lane_pos_m=place.lane_pos_m if place.host == ego else math.nan,
             z_m=float(_ego_view(place, ego)[0][2]),
             min_hfttc_s=dict(self.min_hf), max_p_conflict=self.max_p, distributions=dists,
-            criterion="both" if self.hf_flagged and self.classic_flagged else
-            "classic" if self.classic_flagged else "hfttc",
+            criterion=Criterion.of(self.hf_flagged, self.classic_flagged).value,
         )
 
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+from dataclasses import dataclass
 from pathlib import Path
 
 from tqdm import tqdm
@@ -110,84 +111,116 @@ def target_checks(evaluation: dict, rmspe_reference: float) -> dict:
     }
 
 
+@dataclass(frozen=True)
+class _Pairs:
+    """The pairs of a safety calibration: kept (no overlap), dropped, split by time, and the guard references."""
+
+    all: list
+    kept: list
+    dropped: list
+    calib: list
+    valid: list
+    split: int
+    rmspe_calib: float
+    rmspe_valid: float
+
+
+def _search(args: argparse.Namespace, client, families: list[str], sets: _Pairs, net: Path, ref, out: Path) -> dict:
+    """Each family's Optuna study (resumable journal in ``out``): its best trial and its trade-off front."""
+    from sumo_ai2.calibration.search import completed, search_family
+
+    results = {}
+    with tqdm(total=args.trials * len(families), desc="calibrate safety (trials)", unit="trial") as bar:
+        for family in families:
+            bar.set_postfix_str(family)
+            study = search_family(client, family, sets.calib, str(net), ref, trials=args.trials, seeds=args.seeds,
+                                  seed=args.seed, journal=out / "safety.journal", progress=bar.update)
+            best = min(completed(study), key=lambda t: t.value)
+            results[family] = {"trials": len(completed(study)), "best_trial": best.number,
+                               "objective_calibration_search": best.value, "hyperparameters": dict(best.params),
+                               "trade_off": front(completed(study), ref.indicators["ttc3_episodes_per_veh_h"],
+                                                  sets.rmspe_calib)}
+    return results
+
+
+def _evaluate_families(args: argparse.Namespace, client, results: dict, sets: _Pairs, net: Path) -> None:
+    """Each family's best: replayed on both sets (``validation_seeds`` replicates) and driven through the
+    network check (in parallel on the cluster); added to ``results``."""
+    from sumo_ai2.calibration.ship import population_element, shipped_text
+    from sumo_ai2.sim.collision_check import network_collisions
+
+    vtypes = repo_root() / "routes" / "vtypes.add.xml"
+    checks = {family: client.submit(network_collisions, args.network_check, shipped_text(
+        vtypes, population_element(family, res["hyperparameters"], args.vtypes, args.seed, RECORD)),
+        args.network_check_s, args.seed, pure=False) for family, res in results.items()}
+    for family, res in tqdm(results.items(), desc="evaluate families (held-out pairs)", unit="family"):
+        population = Population(family, res["hyperparameters"])
+        for name, subset, rm in (("calibration", sets.calib, sets.rmspe_calib),
+                                 ("validation", sets.valid, sets.rmspe_valid)):
+            res[name] = evaluate_population(population, subset, str(net), args.validation_seeds, args.seed + 1, rm,
+                                            args.guard_ratio)
+            res[f"objective_{name}"] = res[name]["objective"]
+        res["network_check"] = checks[family].result()
+        res["network_check"]["sumocfg"] = _relative(args.network_check)
+
+
+def _record(args: argparse.Namespace, results: dict, sets: _Pairs, net: Path, trajectory_params: dict) -> dict:
+    """The safety record (without its provenance) of the chosen family (:data:`CHOICE`)."""
+    chosen = choose(results)
+    hyper = results[chosen]["hyperparameters"]
+    population = Population(chosen, hyper)
+    rm_all = (sets.rmspe_calib * len(sets.calib) + sets.rmspe_valid * len(sets.valid)) / len(sets.kept)
+    everything = evaluate_population(population, sets.kept, str(net), args.validation_seeds, args.seed + 1, rm_all,
+                                     args.guard_ratio)
+    k = args.platoon_followers
+    chains = {"platoons": platoon_evaluations(population, sets.kept, sets.split, args, net,
+                                              ("validation", "all"))} if k else {}
+    return {
+        "format": SAFETY_FORMAT, "family": chosen, "car_follow_model": FAMILIES[chosen].car_follow_model,
+        "hyperparameters": hyper,
+        "population": {"vtypes": args.vtypes, "seed": args.seed, "vtype_distribution": "car",
+                       "file": "car_population.add.xml"},
+        "choice": CHOICE.format(seeds=args.validation_seeds),
+        "objective": {"weights": WEIGHTS, "guard_ratio": args.guard_ratio,
+                      "rmspe_reference": {"calibration": sets.rmspe_calib, "validation": sets.rmspe_valid},
+                      "trajectory_fit": trajectory_params, "definition": "see sumo_ai2/calibration/safety.py"},
+        "families": results,
+        "evaluation": {"calibration": results[chosen]["calibration"], "validation": results[chosen]["validation"],
+                       "all": everything, **chains},
+        "targets": target_checks(results[chosen]["validation"], RMSPE_TODAY),
+        "pairs": {"total": len(sets.all), "dropped_overlapping": len(sets.dropped), "calibration": len(sets.calib),
+                  "validation": len(sets.valid), "split_frame": sets.split, "min_duration_s": 30.0,
+                  "follower_class": "car (NGSIM v_Class 2)",
+                  "platoons": (f"chains of a recorded leader and {k} simulated followers, evaluated, not fitted "
+                               "(evaluation.platoons)" if k else "not replayed (pairs only)")},
+        "optimiser": {"method": "optuna TPESampler (multivariate)", "optuna": _optuna_version(),
+                      "trials_per_family": args.trials, "seeds_per_trial": args.seeds,
+                      "validation_seeds": args.validation_seeds, "seed": args.seed,
+                      "common_random_numbers": True, "journal": "safety.journal"},
+    }
+
+
 def run_safety(args: argparse.Namespace, data: Path, pairs, net: Path, started: float) -> int:
     from sumo_ai2.atomic import atomic_write_bytes
     from sumo_ai2.calibration.cli import SPLIT_FRAMES, provenance
-    from sumo_ai2.calibration.search import completed, search_family
-    from sumo_ai2.calibration.ship import population_element, population_file_text, ship, shipped_text
+    from sumo_ai2.calibration.ship import population_element, population_file_text, ship
     from sumo_ai2.cluster import dask_client
-    from sumo_ai2.sim.collision_check import network_collisions
 
     families = _families(args.families)
     split = args.split_frame if args.split_frame is not None else SPLIT_FRAMES["safety"]
     kept, dropped, calib, valid = _split(pairs, data, split)
     out = args.out or repo_root() / "routes" / "calibration"
     out.mkdir(parents=True, exist_ok=True)
-    vtypes = repo_root() / "routes" / "vtypes.add.xml"
     (rmspe_calib, rmspe_valid), trajectory_params = _trajectory_rmspe((calib, valid), net)
+    sets = _Pairs(list(pairs), kept, dropped, calib, valid, split, rmspe_calib, rmspe_valid)
     ref = reference(calib, rmspe_calib, args.guard_ratio)
-    results = {}
     with dask_client(args.workers, args.scheduler) as client:
-        with tqdm(total=args.trials * len(families), desc="calibrate safety (trials)", unit="trial") as bar:
-            for family in families:
-                bar.set_postfix_str(family)
-                study = search_family(client, family, calib, str(net), ref, trials=args.trials, seeds=args.seeds,
-                                      seed=args.seed, journal=out / "safety.journal", progress=bar.update)
-                best = min(completed(study), key=lambda t: t.value)
-                results[family] = {"trials": len(completed(study)), "best_trial": best.number,
-                                   "objective_calibration_search": best.value,
-                                   "hyperparameters": dict(best.params),
-                                   "trade_off": front(completed(study), ref.indicators["ttc3_episodes_per_veh_h"],
-                                                      rmspe_calib)}
-        checks = {family: client.submit(network_collisions, args.network_check, shipped_text(
-            vtypes, population_element(family, res["hyperparameters"], args.vtypes, args.seed, RECORD)),
-            args.network_check_s, args.seed, pure=False) for family, res in results.items()}
-        for family, res in tqdm(results.items(), desc="evaluate families (held-out pairs)", unit="family"):
-            population = Population(family, res["hyperparameters"])
-            for name, subset, rm in (("calibration", calib, rmspe_calib), ("validation", valid, rmspe_valid)):
-                res[name] = evaluate_population(population, subset, str(net), args.validation_seeds,
-                                                args.seed + 1, rm, args.guard_ratio)
-                res[f"objective_{name}"] = res[name]["objective"]
-            res["network_check"] = checks[family].result()
-            res["network_check"]["sumocfg"] = _relative(args.network_check)
-    chosen = choose(results)
-    hyper = results[chosen]["hyperparameters"]
-    population = Population(chosen, hyper)
-    everything = evaluate_population(population, kept, str(net), args.validation_seeds, args.seed + 1,
-                                     (rmspe_calib * len(calib) + rmspe_valid * len(valid)) / len(kept),
-                                     args.guard_ratio)
-    record = {
-        "format": SAFETY_FORMAT,
-        "family": chosen,
-        "car_follow_model": FAMILIES[chosen].car_follow_model,
-        "hyperparameters": hyper,
-        "population": {"vtypes": args.vtypes, "seed": args.seed, "vtype_distribution": "car",
-                       "file": "car_population.add.xml"},
-        "choice": CHOICE.format(seeds=args.validation_seeds),
-        "objective": {"weights": WEIGHTS, "guard_ratio": args.guard_ratio,
-                      "rmspe_reference": {"calibration": rmspe_calib, "validation": rmspe_valid},
-                      "trajectory_fit": trajectory_params,
-                      "definition": "see sumo_ai2/calibration/safety.py"},
-        "families": results,
-        "evaluation": {"calibration": results[chosen]["calibration"],
-                       "validation": results[chosen]["validation"], "all": everything,
-                       **({"platoons": platoon_evaluations(population, kept, split, args, net,
-                                                           ("validation", "all"))}
-                          if args.platoon_followers else {})},
-        "targets": target_checks(results[chosen]["validation"], RMSPE_TODAY),
-        "pairs": {"total": len(pairs), "dropped_overlapping": len(dropped), "calibration": len(calib),
-                  "validation": len(valid), "split_frame": split, "min_duration_s": 30.0,
-                  "follower_class": "car (NGSIM v_Class 2)",
-                  "platoons": (f"chains of a recorded leader and {args.platoon_followers} simulated followers, "
-                               "evaluated, not fitted (evaluation.platoons)" if args.platoon_followers
-                               else "not replayed (pairs only)")},
-        "optimiser": {"method": "optuna TPESampler (multivariate)", "optuna": _optuna_version(),
-                      "trials_per_family": args.trials, "seeds_per_trial": args.seeds,
-                      "validation_seeds": args.validation_seeds, "seed": args.seed,
-                      "common_random_numbers": True, "journal": "safety.journal"},
-    }
+        results = _search(args, client, families, sets, net, ref, out)
+        _evaluate_families(args, client, results, sets, net)
+    record = _record(args, results, sets, net, trajectory_params)
     record.update(provenance(data, started))
-    dist = population_element(chosen, hyper, args.vtypes, args.seed, RECORD)
+    chosen = record["family"]
+    dist = population_element(chosen, record["hyperparameters"], args.vtypes, args.seed, RECORD)
     note = (f"sumo-ai2 calibrate, target safety, on {data.name}: family {chosen}, {args.vtypes} drivers drawn "
             f"with seed {args.seed}; record: safety.json")
     atomic_write_bytes(out / "car_population.add.xml", population_file_text(dist, note))

@@ -35,6 +35,26 @@ class ConflictType(str, enum.Enum):
     CROSSING = "crossing"
 
 
+class Criterion(str, enum.Enum):
+    """Which conflict definition flagged an encounter (:attr:`ConflictEvent.criterion`; its value is what the
+    tables and ``ssm.xml`` write)."""
+
+    HFTTC = "hfttc"  # P(conflict) above the level at some analysis step
+    CLASSIC = "classic"  # only SUMO's device rule (lane TTC, DRAC or PET past its threshold)
+    BOTH = "both"
+
+    @classmethod
+    def of(cls, hf: bool, classic: bool) -> "Criterion":
+        """The criterion of an encounter flagged by the HF-TTC rule (``hf``) and/or the classic one."""
+        return cls.BOTH if hf and classic else cls.CLASSIC if classic else cls.HFTTC
+
+
+HF_SET = (Criterion.HFTTC.value, Criterion.BOTH.value)
+"""Criteria of the HF-TTC conflict set."""
+CLASSIC_SET = (Criterion.CLASSIC.value, Criterion.BOTH.value)
+"""Criteria of the classic conflict set (SUMO's device rule)."""
+
+
 class EncounterType(enum.IntEnum):
     """SUMO SSM device encounter codes (the ``type`` attribute of ``minTTC``/``maxDRAC``/``PET``)."""
 
@@ -185,7 +205,7 @@ class ConflictEvent:
     min_hfttc_s: Mapping[str, float] = dataclasses.field(default_factory=dict)
     max_p_conflict: float = math.nan
     distributions: Sequence[BehaviourDistribution] = ()
-    criterion: str = "hfttc"
+    criterion: str = Criterion.HFTTC.value
 
 
 #: hfttc.parquet: one row per (analysis time, host, ambient, behaviour, mode). Column -> Arrow type name.

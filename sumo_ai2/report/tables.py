@@ -26,7 +26,7 @@ import pyarrow.parquet as pq
 
 from sumo_ai2.atomic import atomic_path
 from sumo_ai2.errors import UserError
-from sumo_ai2.records.schema import CONFLICTS_FORMAT, FORMAT_KEY, ConflictEvent, ConflictType
+from sumo_ai2.records.schema import CLASSIC_SET, CONFLICTS_FORMAT, FORMAT_KEY, HF_SET, ConflictEvent, ConflictType
 from sumo_ai2.records.ssam import SEVERITY_TTC_S, event_conflict_type
 from sumo_ai2.stats import poisson_rate
 
@@ -171,8 +171,8 @@ def findings_table(conflicts: pd.DataFrame, vehicle_hours: float,
     crit = conflicts["criterion"] if "criterion" in conflicts else pd.Series([], dtype="string")
     hf_cols = [c for c in conflicts.columns if c.startswith(MIN_HFTTC_PREFIX)]
     hf_min = conflicts[hf_cols].min(axis=1).to_numpy(float) if hf_cols else np.full(len(conflicts), np.inf)
-    sets = {"HF-TTC set": (crit.isin(["hfttc", "both"]).to_numpy(), hf_min),
-            "classic set (SUMO device rule)": (crit.isin(["classic", "both"]).to_numpy(),
+    sets = {"HF-TTC set": (crit.isin(HF_SET).to_numpy(), hf_min),
+            "classic set (SUMO device rule)": (crit.isin(CLASSIC_SET).to_numpy(),
                                                conflicts["TTC"].to_numpy(float) if "TTC" in conflicts
                                                else np.zeros(0))}
     kinds = conflicts["ConflictType"] if "ConflictType" in conflicts else pd.Series([], dtype="string")

@@ -23,7 +23,7 @@ from sumo_ai2.report.hfttc_parquet import HfttcParquetWriter
 from sumo_ai2.report.driver_card import load_record
 from sumo_ai2.report.html_report import write_report
 from sumo_ai2.report.network_stats import NetworkStats, NetworkStatsConfig
-from sumo_ai2.records.schema import NETWORK_FORMAT, RunSummary
+from sumo_ai2.records.schema import CLASSIC_SET, HF_SET, NETWORK_FORMAT, Criterion, RunSummary
 from sumo_ai2.report.ssm_xml import SsmXmlWriter
 from sumo_ai2.report.trj import TrjWriter
 from sumo_ai2.report.summary import collect_versions, utc_now_iso, write_summary
@@ -92,8 +92,8 @@ class RunOutputs:
 
     def by_criterion(self) -> dict[str, int]:
         """Conflicts of the HF-TTC set and of the classic-TTC (SSAM) set, and of each criterion alone."""
-        n = {c: sum(e.criterion == c for e in self.events) for c in ("hfttc", "classic", "both")}
-        return {"hfttc_set": n["hfttc"] + n["both"], "classic_set": n["classic"] + n["both"], **n}
+        n = {c.value: sum(e.criterion == c.value for e in self.events) for c in Criterion}
+        return {"hfttc_set": sum(n[c] for c in HF_SET), "classic_set": sum(n[c] for c in CLASSIC_SET), **n}
 
     def open(self, state) -> None:
         write_summary(self.dir / "summary.json", self.summary(state, 0.0, complete=False))
