@@ -8,6 +8,9 @@ TET (``<column>_per_veh_h``; the same sums as ``sumo-ai2 compare``, :func:`sumo_
 ``study_points.csv``: per grid point, the number of finished runs and the mean and sample standard deviation
 over them of ``conflicts_per_veh_h`` and ``tet_s_per_veh_h``, the ratio of the conflict rate to the base point's
 (point 0) and Welch's p of that difference over the runs (NaN below two runs a side).
+
+``study_crashes.csv`` (written once, at the end): per grid point its expected crashes per million vehicle-hours
+with interval and verdict, and the ratio to point 0 with its interval (:func:`crashes_frame`).
 """
 
 from __future__ import annotations
@@ -99,3 +102,43 @@ def write_tables(study: Study, out_dir: Path) -> tuple[pd.DataFrame, pd.DataFram
     write_csv(out_dir / "study_runs.csv", runs)
     write_csv(out_dir / "study_points.csv", points)
     return runs, points
+
+
+CRASH_MEASURE = "hfttc"
+"""The extreme of the study's crash table (``sumo-ai2 crashes``' default: HF-TTC, probability-weighted modes)."""
+
+
+def crashes_frame(study: Study, runs: pd.DataFrame, runs_dir: Path, n_boot: int = 200) -> pd.DataFrame:
+    """Per grid point: expected crashes per million vehicle-hours over its pooled runs (peaks over the automatic
+    threshold, as ``sumo-ai2 crashes``), their 95 % bootstrap interval and verdict, and the ratio to point 0
+    with the interval of the bootstrap ratios (:func:`~sumo_ai2.report.compare.crash_ratio`). One bootstrap
+    seed per point, so that the two sides of a ratio are drawn independently."""
+    from sumo_ai2.errors import UserError
+    from sumo_ai2.report.compare import crash_ratio
+    from sumo_ai2.report.crash_records import load
+    from sumo_ai2.report.crashes import crashes_doc
+
+    if runs.empty:
+        return pd.DataFrame()
+    sides: dict[int, tuple[dict, dict]] = {}
+    for point, group in runs.groupby("point", sort=True):
+        folders = [runs_dir / r for r in group["run_id"]]
+        try:
+            doc, details = crashes_doc(load(folders, CRASH_MEASURE, "weighted"), len(folders), CRASH_MEASURE,
+                                       "pot", n_boot=n_boot, seed=int(point))
+            sides[int(point)] = (doc["network"], details["fits"]["network"])
+        except UserError as exc:  # e.g. runs without distributions: a verdict, not a failed study
+            sides[int(point)] = ({"verdict": str(exc), "crashes_per_million_veh_h": None, "ci95": None}, {})
+    base = sides.get(0)
+    rows = []
+    for point, (est, fit) in sides.items():
+        row = {"point": point, **{k: runs.loc[runs["point"] == point, k].iloc[0] for k in study.grid},
+               "runs": int((runs["point"] == point).sum())}
+        r = crash_ratio(base[0], base[1], est, fit) if base is not None else crash_ratio(est, fit, est, fit)
+        row.update(measure=CRASH_MEASURE, verdict=est["verdict"], crashes_per_million_veh_h=r["rate_b"],
+                   ci_low=r["low_b"], ci_high=r["high_b"],
+                   ratio_to_base=r["ratio"] if base is not None else np.nan,
+                   ratio_low=r["low"] if base is not None else np.nan,
+                   ratio_high=r["high"] if base is not None else np.nan)
+        rows.append(row)
+    return pd.DataFrame(rows)

@@ -153,3 +153,20 @@ def test_ctrl_c_stops_the_runs_in_progress_cleanly(tmp_path):
     for folder in (out / "runs").glob("run-*/"):
         pd.read_parquet(folder / "conflicts.parquet")  # valid tables of the part that ran
     assert not list((out / "runs").glob("*.pid"))
+
+
+def test_crash_table_per_point_is_the_crashes_command_on_its_runs(tiny, tmp_path):
+    _, out = tiny
+    crashes = pd.read_csv(out / "study_crashes.csv")
+    runs = pd.read_parquet(out / "study_runs.parquet")
+    assert list(crashes["point"]) == [0, 1] and list(crashes["runs"]) == [1, 1]
+    for _, row in crashes.iterrows():
+        run_id = runs.loc[runs["point"] == row["point"], "run_id"].iloc[0]
+        doc_path = tmp_path / f"crashes_{row['point']}.json"
+        assert main(["crashes", str(out / "runs" / run_id), "--seed", str(row["point"]), "--out", str(doc_path)]) == 0
+        net = json.loads(doc_path.read_text())["network"]
+        assert row["verdict"] == net["verdict"]
+        if net["verdict"] == "estimated":
+            assert row["crashes_per_million_veh_h"] == pytest.approx(net["crashes_per_million_veh_h"])
+        else:
+            assert np.isnan(row["crashes_per_million_veh_h"]) and np.isnan(row["ratio_to_base"])
