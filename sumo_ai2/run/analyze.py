@@ -14,6 +14,7 @@ route beyond the file (its lanes ahead end where the recording does).
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import time
 from collections.abc import Callable, Iterator
@@ -29,12 +30,14 @@ from sumo_ai2.analysis.scenario import Scenario
 from sumo_ai2.clock import DT_S
 from sumo_ai2.errors import UserError
 from sumo_ai2.interrupt import StopRequest
+from sumo_ai2.run.live import LiveOptions, LiveRun
 from sumo_ai2.run.outputs import RunOutputs
 from sumo_ai2.run.recording_kind import RecordingKind
-from sumo_ai2.run.runner import domain_check, wrap_up
+from sumo_ai2.run.runner import domain_check, stopped_by, wrap_up
 from sumo_ai2.sim.fcd import read_fcd_frames, read_vehroutes, scan_fcd, vtype_sizes
 from sumo_ai2.sim.frame_leaders import FrameLeaders, HeadingLeaders
 from sumo_ai2.sim.grade import GradeMap
+from sumo_ai2.sim.gui_replay import GuiReplay
 from sumo_ai2.sim.recorded import RecordedRoutes, check_network, mark_parked
 from sumo_ai2.sim.roads import NetworkRoads
 from sumo_ai2.sim.session import SumoSession
@@ -184,14 +187,26 @@ def prepare(rec: Recording, scenario: Scenario, outputs, predictor, state: RunSt
 
 
 def replay(rec: Recording, analyzer: Analyzer, leaders, outputs, state: RunState, begin_s: float, end_s: float,
-           progress=None) -> BaseException | None:
+           progress=None, live: LiveOptions | None = None) -> BaseException | None:
     """Feed the frames of ``rec`` to ``analyzer``: before ``begin_s`` the histories only, then the analysis (in
     a time window: the encounters only up to its start, and on past its end until its events have closed).
-    Returns the failure that stopped it (None: none, or Ctrl-C, said in ``state.interrupted``); bad input found
-    before any output is raised."""
+    With ``live``, each analysed frame is shown in sumo-gui (:class:`~sumo_ai2.sim.gui_replay.GuiReplay`) with
+    the analysis drawn over it (:mod:`~sumo_ai2.run.live`). Returns the failure that stopped it (None: none, or
+    Ctrl-C or a closed sumo-gui window, said in ``state.interrupted``); bad input found before any output is
+    raised."""
+    with contextlib.ExitStack() as stack:
+        stage = stack.enter_context(GuiReplay(rec.net_file, begin_s)) if live is not None else None
+        return _feed(rec, analyzer, leaders, outputs, state, begin_s, end_s, progress,
+                     None if stage is None else (stage, LiveRun(live)))
+
+
+def _feed(rec: Recording, analyzer: Analyzer, leaders, outputs, state: RunState, begin_s: float, end_s: float,
+          progress, shown) -> BaseException | None:
+    """:func:`replay`'s loop; ``shown``: (the sumo-gui stage, the live view's feed) or None."""
     grade_map = rec.grade_map
     lo, hi = analyzer.window if analyzer.window is not None else (begin_s, np.inf)
     checked = False
+    frame = None
     with StopRequest() as stop:
         try:
             for frame in rec.frames():
@@ -213,22 +228,26 @@ def replay(rec: Recording, analyzer: Analyzer, leaders, outputs, state: RunState
                     progress(t)
                 if t >= lo - 1e-9:
                     analyzer.step(frame, *leaders(frame))
+                    if shown is not None:
+                        shown[0].show(frame)
+                        shown[1].after_step(t, analyzer.tracker, lo, last=False)
                 elif t >= begin_s - 1e-9:
                     analyzer.classic_step(frame, *leaders(frame))
-        except KeyboardInterrupt:
-            state.interrupted = "interrupted by the user"
+            if shown is not None and frame is not None:
+                shown[1].final()
+                shown[0].show(frame)  # sumo-gui writes a screenshot when it draws the next step
         except BaseException as exc:  # bad input found before any output (no folder is left) or a failure
             if not checked:
                 raise
-            state.interrupted = f"failed: {type(exc).__name__}: {exc}"
-            return exc
+            state.interrupted, error = stopped_by(exc, gui=shown is not None)
+            return error
     if not checked:
         raise UserError(f"{rec.path}: no vehicle before {end_s:g} s: nothing to analyse")
     return None
 
 
 def analyze_recording(rec: Recording, scenario: Scenario, out_dir: Path, predictor, begin_s: float, end_s: float,
-                      progress=None, base=None) -> tuple[RunState, RunOutputs]:
+                      progress=None, base=None, live: LiveOptions | None = None) -> tuple[RunState, RunOutputs]:
     """Analyse the frames of ``rec`` with times in ``[begin_s, end_s)`` into ``out_dir`` (module docstring);
     earlier frames fill the histories. Ctrl-C stops cleanly after the current frame, as in a live run. ``base``:
     a run to compare with (:func:`~sumo_ai2.run.runner.run_scenario`)."""
@@ -236,7 +255,7 @@ def analyze_recording(rec: Recording, scenario: Scenario, out_dir: Path, predict
     wall0 = time.perf_counter()
     outputs = RunOutputs(out_dir, scenario, scenario.analysis, base=base)
     analyzer, leaders, domain = prepare(rec, scenario, outputs, predictor, state, begin_s, end_s)
-    error = replay(rec, analyzer, leaders, outputs, state, begin_s, end_s, progress)
+    error = replay(rec, analyzer, leaders, outputs, state, begin_s, end_s, progress, live)
     wrap_up(analyzer, domain, outputs, state)
     outputs.close(state, time.perf_counter() - wall0, analyzer.critical.best_first(),
                   complete=state.interrupted is None)

@@ -9,6 +9,7 @@ from pathlib import Path
 HELP = ("analyse a recorded trajectory file (SUMO fcd-output, SSAM .trj, NGSIM, HighD, our recordings) into the "
         "same run folder as `run`")
 
+from sumo_ai2.run.live import add_gui_arguments
 from sumo_ai2.run.recording_kind import RecordingKind
 
 KINDS = tuple(k.value for k in RecordingKind)
@@ -51,6 +52,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="with --windows: a running Dask scheduler (its workers need the file and the network at "
                         "the same paths) instead of a local cluster")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    add_gui_arguments(p)
 
 
 def _kind(path: Path, kind: str | None) -> RecordingKind:
@@ -107,6 +109,7 @@ def run(args: argparse.Namespace) -> int:
     from sumo_ai2.report.compare import load_base
     from sumo_ai2.report.run_dir import run_dir
     from sumo_ai2.run.analyze import analyze_recording, open_recording, recording_scenario
+    from sumo_ai2.run.live import live_options
 
     rec = open_recording(args.trajectories, kind, sumocfg, args.network, args.types)
     begin = rec.first_s if args.begin is None else args.begin
@@ -119,6 +122,10 @@ def run(args: argparse.Namespace) -> int:
     choice = scenario.analysis.predictor
     predictor = Predictor.load(choice.checkpoint, num_threads=choice.num_threads, device=choice.device)
     check_frames(predictor, choice.checkpoint)  # before any output (the windows' workers load it again)
+    live = live_options(args)
+    if live is not None and (rec.net_file is None or sharded):
+        raise UserError(f"{args.trajectories}: --gui shows an fcd-output on its network, in one window (give "
+                        "--network or --sumocfg, no --windows)")
     if sharded:
         return _run_windows(args, kind, sumocfg, rec, scenario, begin, end, against)
     with run_dir(args.out, prefix=scenario.name, overwrite=args.overwrite) as folder:
@@ -129,7 +136,7 @@ def run(args: argparse.Namespace) -> int:
             bar.update(t - rec.first_s - bar.n)
 
         try:
-            state, _ = analyze_recording(rec, scenario, folder, predictor, begin, end, progress, against)
+            state, _ = analyze_recording(rec, scenario, folder, predictor, begin, end, progress, against, live)
         finally:
             bar.close()
     return _done(args, rec, state, folder, begin, end)

@@ -5,6 +5,8 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from sumo_ai2.run.live import add_gui_arguments
+
 
 HELP = "run a scenario with the analyzer and write ssm.xml, tables, network statistics and report.html"
 
@@ -31,40 +33,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="a finished run folder to compare with: summary.json and the report's findings give this "
                         "run's conflict rates per vehicle-hour against it")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
-    gui = p.add_argument_group("live view in sumo-gui")
-    gui.add_argument("--gui", action="store_true",
-                     help="watch the run in sumo-gui: vehicles coloured by P(conflict), conflicts marked where they "
-                          "are; pausing sumo-gui pauses the analysis, closing it stops the run (complete: false)")
-    gui.add_argument("--gui-screenshot", type=Path, default=None, metavar="FILE.png",
-                     help="with --gui: write the view at the end of the run")
-    gui.add_argument("--gui-screenshot-every", type=float, default=None, metavar="S",
-                     help="with --gui-screenshot: also every S simulated seconds of the analysed window "
-                          "(FILE_<t>s.png beside it)")
-
-
-def live_options(args: argparse.Namespace):
-    """The :class:`~sumo_ai2.run.live.LiveOptions` of ``--gui`` (None without it); one-line errors for the rest."""
-    import os
-
-    from sumo_ai2.errors import UserError
-    from sumo_ai2.run.live import LiveOptions
-
-    if not args.gui:
-        for flag, value in (("--gui-screenshot", args.gui_screenshot), ("--gui-screenshot-every",
-                                                                         args.gui_screenshot_every)):
-            if value is not None:
-                raise UserError(f"{flag} needs --gui")
-        return None
-    if not os.environ.get("DISPLAY"):
-        raise UserError("--gui needs an X display: $DISPLAY is not set (on a headless machine: xvfb-run sumo-ai2 "
-                        "run --gui ...)")
-    every = args.gui_screenshot_every
-    if every is not None and (args.gui_screenshot is None or not every > 0):
-        raise UserError(f"--gui-screenshot-every {every:g}: needs --gui-screenshot and a positive number of seconds")
-    shot = args.gui_screenshot
-    if shot is not None and shot.suffix.lower() != ".png":
-        raise UserError(f"--gui-screenshot {shot}: sumo-gui writes PNG files here (name it .png)")
-    return LiveOptions(screenshot=shot.resolve() if shot is not None else None, every_s=every)
+    add_gui_arguments(p)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -84,6 +53,8 @@ def run(args: argparse.Namespace) -> int:
     if args.trj:
         overrides.append("write_trj=true")
     scenario = load_scenario(args.scenario, overrides, labels)
+    from sumo_ai2.run.live import live_options
+
     live = live_options(args)
     from sumo_ai2.report.compare import load_base
 

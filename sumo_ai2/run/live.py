@@ -11,10 +11,12 @@ so the last one is asked one step before the end.
 from __future__ import annotations
 
 import math
+import os
 from dataclasses import dataclass
 from pathlib import Path
 
 from sumo_ai2.clock import DT_S
+from sumo_ai2.errors import UserError
 from sumo_ai2.jsonio import write_json
 from sumo_ai2.records.schema import ConflictEvent
 from sumo_ai2.sim.gui import ConflictMark, LiveView
@@ -71,9 +73,47 @@ class LiveRun:
         if last and opts.screenshot is not None:
             self._shoot(opts.screenshot)
 
+    def final(self) -> None:
+        """The end screenshot where the end of the analysis was not known a step ahead (a recording)."""
+        if self.options.screenshot is not None and self.options.screenshot not in self.written:
+            self._shoot(self.options.screenshot)
+
     def _shoot(self, path: Path) -> None:
         path.parent.mkdir(parents=True, exist_ok=True)
         shown = self.view.screenshot(str(path.resolve()))
         shown["time_s"] = self._t_s
         write_json(path.with_suffix(".view.json"), shown)
         self.written.append(path)
+
+
+def add_gui_arguments(p) -> None:
+    """The ``--gui`` options of ``run`` and ``analyze``."""
+    gui = p.add_argument_group("live view in sumo-gui")
+    gui.add_argument("--gui", action="store_true",
+                     help="watch the analysis in sumo-gui: vehicles coloured by P(conflict), conflicts marked where "
+                          "they are; pausing sumo-gui pauses the analysis, closing it stops it (complete: false)")
+    gui.add_argument("--gui-screenshot", type=Path, default=None, metavar="FILE.png",
+                     help="with --gui: write the view at the end")
+    gui.add_argument("--gui-screenshot-every", type=float, default=None, metavar="S",
+                     help="with --gui-screenshot: also every S simulated seconds of the analysed window "
+                          "(FILE_<t>s.png beside it)")
+
+
+def live_options(args) -> LiveOptions | None:
+    """The :class:`LiveOptions` of ``--gui`` (None without it); one-line errors for the rest."""
+    if not args.gui:
+        for flag, value in (("--gui-screenshot", args.gui_screenshot), ("--gui-screenshot-every",
+                                                                         args.gui_screenshot_every)):
+            if value is not None:
+                raise UserError(f"{flag} needs --gui")
+        return None
+    if not os.environ.get("DISPLAY"):
+        raise UserError("--gui needs an X display: $DISPLAY is not set (on a headless machine: xvfb-run sumo-ai2 "
+                        "... --gui)")
+    every = args.gui_screenshot_every
+    if every is not None and (args.gui_screenshot is None or not every > 0):
+        raise UserError(f"--gui-screenshot-every {every:g}: needs --gui-screenshot and a positive number of seconds")
+    shot = args.gui_screenshot
+    if shot is not None and shot.suffix.lower() != ".png":
+        raise UserError(f"--gui-screenshot {shot}: sumo-gui writes PNG files here (name it .png)")
+    return LiveOptions(screenshot=shot.resolve() if shot is not None else None, every_s=every)

@@ -200,7 +200,7 @@ def _adapted(scenario: Scenario, settings) -> dict:
     return doc
 
 
-def _stopped_by(exc: BaseException, gui: bool) -> tuple[str, BaseException | None]:
+def stopped_by(exc: BaseException, gui: bool) -> tuple[str, BaseException | None]:
     """(``RunState.interrupted``, the error to re-raise or None) of what ended a run early: Ctrl-C, a closed
     sumo-gui window (TraCI's connection lost), or a failure."""
     if gui and connection_lost(exc):
@@ -266,7 +266,7 @@ def run_scenario(scenario: Scenario, out_dir: Path, predictor, progress=None,
             _loop(session, scenario, analyzer, state, progress, stop, origins,
                   LiveRun(live) if live is not None else None)
         except BaseException as exc:  # still close every file below, then re-raise
-            state.interrupted, error = _stopped_by(exc, gui=live is not None)
+            state.interrupted, error = stopped_by(exc, gui=live is not None)
         try:  # vehicle types are read from the running simulation
             outputs.extra["drivers"] = origins.summary()
         except Exception as exc:  # noqa: BLE001 - a crashed simulation must not cost the run its outputs

@@ -1,5 +1,6 @@
-"""An X display for sumo-gui: the session's own ``$DISPLAY``, else an Xvfb started for the tests (``.ci/run``
-installs Debian's ``xvfb``); without either, the GUI tests are skipped with the reason."""
+"""Fixtures every test folder may use. ``display``: an X display for sumo-gui, the session's own ``$DISPLAY``
+or else an Xvfb started for the tests (``.ci/run`` installs Debian's ``xvfb``); without either, the GUI tests
+are skipped with the reason."""
 
 from __future__ import annotations
 
