@@ -85,12 +85,35 @@ def rates(run: Path, congested_share: float) -> dict:
     return out
 
 
+def _cell(rates_of_set: dict) -> str:
+    """README's cell of one conflict set: ``all [low-high] (rear-end / lane change / crossing; severity <= 1 s)``."""
+    a = rates_of_set["all"]
+    types = " / ".join(f"{rates_of_set[t]['per_veh_h']:.1f}" for t in TYPES)
+    return (f"{a['per_veh_h']:.1f} [{a['ci95'][0]:.1f}-{a['ci95'][1]:.1f}] ({types}; "
+            f"{rates_of_set['severity_le_1s']['per_veh_h']:.1f})")
+
+
+def markdown_row(r: dict) -> str:
+    """README's table row of one run (without its label and crash column): vehicles, veh-h, both sets."""
+    return f"| {r['vehicles']} | {r['vehicle_hours']:.2f} | {_cell(r['hfttc'])} | {_cell(r['classic'])} |"
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("runs", nargs="+", type=Path)
     ap.add_argument("--congested-share", type=float, default=0.5)
+    ap.add_argument("--markdown", action="store_true", help="README's table cells instead of JSON")
     args = ap.parse_args()
-    json.dump(jsonable([rates(r, args.congested_share) for r in args.runs]), sys.stdout, indent=2)
+    found = [rates(r, args.congested_share) for r in args.runs]
+    if args.markdown:
+        for r in found:
+            congested = r.get("congested")
+            extra = (f" congested part {congested['vehicle_hours']:.2f} veh-h, classic rear-end "
+                     f"{congested['classic_rear_end']['per_veh_h']:.1f} [{congested['classic_rear_end']['ci95'][0]:.1f}-"
+                     f"{congested['classic_rear_end']['ci95'][1]:.1f}]" if congested else "")
+            print(f"{r['run']}: {markdown_row(r)}{extra}")
+        return 0
+    json.dump(jsonable(found), sys.stdout, indent=2)
     print()
     return 0
 
