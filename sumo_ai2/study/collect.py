@@ -94,13 +94,16 @@ def points_frame(study: Study, runs: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def write_tables(study: Study, out_dir: Path) -> tuple[pd.DataFrame, pd.DataFrame]:
-    """(Re)write ``study_runs.parquet/.csv`` and ``study_points.csv`` atomically from the finished runs."""
+def write_tables(study: Study, out_dir: Path, crashes: bool = False) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """(Re)write ``study_runs.parquet/.csv`` and ``study_points.csv`` atomically from the finished runs (and
+    ``study_crashes.csv`` with ``crashes``)."""
     runs = runs_frame(study, out_dir / "runs")
     points = points_frame(study, runs)
     write_parquet(out_dir / "study_runs.parquet", runs, STUDY_FORMAT)
     write_csv(out_dir / "study_runs.csv", runs)
     write_csv(out_dir / "study_points.csv", points)
+    if crashes:
+        write_csv(out_dir / "study_crashes.csv", crashes_frame(study, runs, out_dir / "runs"))
     return runs, points
 
 

@@ -36,8 +36,7 @@ from sumo_ai2.cluster import dask_client
 from sumo_ai2.jsonio import write_json
 from sumo_ai2.errors import UserError
 from sumo_ai2.interrupt import PARENT_PID_ENV
-from sumo_ai2.report.tables import write_csv
-from sumo_ai2.study.collect import crashes_frame, run_complete, write_tables
+from sumo_ai2.study.collect import run_complete, write_tables
 from sumo_ai2.study.plan import RunSpec, Study
 
 
@@ -269,6 +268,5 @@ def run_study(study: Study, out_dir: Path, *, workers: int | None = None, schedu
                 with contextlib.suppress(Exception):
                     client.cancel(list(futures))
                 raise
-    runs, points = write_tables(study, out_dir)
-    write_csv(out_dir / "study_crashes.csv", crashes_frame(study, runs, runs_dir))  # once: the fits take seconds
+    _, points = write_tables(study, out_dir, crashes=True)  # the crash fits take seconds: once, at the end
     return outcome, points
