@@ -92,7 +92,10 @@ def crash_card(run: str | Path, n_boot: int = 100) -> tuple[str, dict]:
             "a crash) over an automatic threshold follows a generalized Pareto tail; P(crash per encounter) = "
             "P(X > u) P(X >= 0 | X > u), and crashes per million vehicle-hours over the run's "
             f"{hours:.2f} vehicle-hours. Intervals: percentile bootstrap over encounters. For HF-TTC the "
-            "crash level is a breach of the predicted safety zone, not contact. A verdict replaces the number "
+            "crash level is a predicted future in which the two vehicles' size-based thresholds overlap (boxes "
+            "aligned with the host, before any evasive action), not a recorded contact: on the shipped runs its "
+            "figures are orders of magnitude above freeway crash rates, so read them as a ranking of sites and "
+            "designs; TTC's is contact at constant speeds. A verdict replaces the number "
             "where the tail cannot be fitted. No crash record validates these figures; "
             "<code>sumo-ai2 crashes</code> pools several runs, per edge and per year.</p>")
     return "<h2>Expected crashes</h2>" + text + html_table(pd.DataFrame(rows), headers={}) + figures, entry
