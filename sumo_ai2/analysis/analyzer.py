@@ -298,7 +298,8 @@ class Analyzer:
             res, scenes, frame, cfg.outputs.write_distributions == Distributions.ALL))
         ttc, p_exp = observe.exposure(res, scenes, res.r_lat_size_m, cfg)
         self.outputs.network.add_step(frame.time_s, self.interval_s, [frame.ids[h] for h in hosts],
-                                      [frame.edge_id[h] for h in hosts], [frame.lane_id[h] for h in hosts], ttc, p_exp)
+                                      [frame.edge_id[h] for h in hosts], [frame.lane_id[h] for h in hosts], ttc,
+                                      p_exp, frame.speed_mps[hosts])
         if res.hold is not None:
             self.state.held_slots += int((res.hold == HoldReason.RED).sum())
             self.state.yield_slots += int((res.hold == HoldReason.YIELD).sum())

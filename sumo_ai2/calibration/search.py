@@ -82,7 +82,9 @@ def search_family(client, family: str, pairs: Sequence[Pair], net: str, ref: Ref
     if progress is not None and done:
         progress(min(done, trials))
     slots = max(1, sum(client.nthreads().values()))
-    shared_pairs, shared_ref = client.scatter([list(pairs), ref], broadcast=True)
+    # hash=False: fresh keys per family. Content-hashed keys are the same for every family of a calibration, and
+    # the previous family's release of them can race this scatter, cancelling a trial for "lost dependencies"
+    shared_pairs, shared_ref = client.scatter([list(pairs), ref], broadcast=True, hash=False)
     pending: dict = {}
     failures = 0
     while done < trials:

@@ -90,7 +90,15 @@ def _line(name: str, est: dict, method: str) -> str:
     ci = est["ci95"]
     interval = f" [{ci[0] + 0.0:.3g}, {ci[1] + 0.0:.3g}]" if ci else ""  # + 0.0: no "-0"
     return (f"{name}: {est['crashes_per_million_veh_h']:.3g}{interval} crashes per million veh-h, "
-            f"P(crash per encounter) {est['p_crash_per_encounter']:.3g} ({seen})")
+            f"P(crash per encounter) {est['p_crash_per_encounter']:.3g} ({seen}){_scale(est)}")
+
+
+def _scale(est: dict) -> str:
+    """The estimate per million veh-km and against the US average of all roads (empty without a distance)."""
+    if est.get("times_us_average") is None:
+        return ""
+    return (f"; {est['crashes_per_million_veh_km']:.3g} per million veh-km, "
+            f"{est['times_us_average']:.3g}x the US all-roads average")
 
 
 def run(args: argparse.Namespace) -> int:

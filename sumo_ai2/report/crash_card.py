@@ -20,7 +20,7 @@ import pandas as pd
 from sumo_ai2.errors import UserError
 from sumo_ai2.report import crash_plots
 from sumo_ai2.report.crash_records import Encounters, load
-from sumo_ai2.report.crashes import crashes_doc
+from sumo_ai2.report.crashes import US_CRASHES_PER_MILLION_VEH_KM, crashes_doc
 from sumo_ai2.report.html_bits import img_tag
 from sumo_ai2.report.html_tables import html_table
 from sumo_ai2.safety.extremes import gpd_return_level
@@ -40,7 +40,9 @@ def _row(label: str, est: dict) -> dict:
     return {"extreme": label, "encounters": est["encounters"], "exceedances": est["exceedances"],
             "threshold u": _fmt(est["threshold"]), "P(crash) per encounter": _fmt(est["p_crash_per_encounter"]),
             "crashes per million veh-h [95 %]": _fmt(est["crashes_per_million_veh_h"])
-            + (f" [{_fmt(ci[0])}, {_fmt(ci[1])}]" if ci else ""), "verdict": est["verdict"]}
+            + (f" [{_fmt(ci[0])}, {_fmt(ci[1])}]" if ci else ""),
+            "per million veh-km": _fmt(est.get("crashes_per_million_veh_km")),
+            "x US average": _fmt(est.get("times_us_average")), "verdict": est["verdict"]}
 
 
 def _return_level_png(enc: Encounters, u: float, fit: dict) -> bytes:
@@ -91,10 +93,12 @@ def crash_card(run: str | Path, n_boot: int = 100) -> tuple[str, dict]:
     text = ("<p>Extreme value theory: the negated extreme of each encounter (X = -HF-TTC or -TTC, so X >= 0 is "
             "a crash) over an automatic threshold follows a generalized Pareto tail; P(crash per encounter) = "
             "P(X > u) P(X >= 0 | X > u), and crashes per million vehicle-hours over the run's "
-            f"{hours:.2f} vehicle-hours. Intervals: percentile bootstrap over encounters. For HF-TTC the "
-            "crash level is a predicted future in which the two vehicles' size-based thresholds overlap (boxes "
-            "aligned with the host, before any evasive action), not a recorded contact: on the shipped runs its "
-            "figures are orders of magnitude above freeway crash rates, so read them as a ranking of sites and "
+            f"{hours:.2f} vehicle-hours, and per million vehicle-km beside the US average of all police-reported "
+            f"crashes on all roads ({US_CRASHES_PER_MILLION_VEH_KM:.2f} per million vehicle-km, 2019; freeways "
+            "crash less): a figure thousands of times above it is an index for ranking, not a forecast. "
+            "Intervals: percentile bootstrap over encounters. For HF-TTC the "
+            "crash level is a predicted future in which the two vehicles' boxes overlap (aligned with the host, "
+            "before any evasive action), not a recorded contact, so read its figures as a ranking of sites and "
             "designs; TTC's is contact at constant speeds. A verdict replaces the number "
             "where the tail cannot be fitted. No crash record validates these figures; "
             "<code>sumo-ai2 crashes</code> pools several runs, per edge and per year.</p>")

@@ -49,6 +49,8 @@ class Encounters:
         edge: (E,) edge per encounter ("" unknown); run: (E,) run index per encounter.
         floor: the negated recording threshold [s] (-inf: every value recorded).
         vehicle_hours: total exposure [veh-h]; edge_vehicle_hours: edge -> exposure [veh-h].
+        vehicle_km: distance travelled in that exposure [veh-km] (NaN when a run's network.parquet predates its
+        ``vehicle_metres`` column); edge_vehicle_km: edge -> distance [veh-km].
         start_s: (R,) first analysis time of each run [s]; vehicles: distinct vehicles analysed, summed over runs.
     """
 
@@ -63,6 +65,8 @@ class Encounters:
     edge_vehicle_hours: dict
     start_s: np.ndarray
     vehicles: int
+    vehicle_km: float = math.nan
+    edge_vehicle_km: dict = dataclasses.field(default_factory=dict)
 
     @property
     def n_encounters(self) -> int:
@@ -124,7 +128,8 @@ def _classic(conf: pd.DataFrame, column: str) -> pd.DataFrame:
 
 def read_run(run: Path, measure: str, modes: str) -> tuple[pd.DataFrame, pd.DataFrame, dict]:
     """One run folder -> (observations: pair, time_s, x, w; encounters: pair, edge; facts: floor,
-    vehicle_hours, edge_vehicle_hours, start_s, vehicles). UserError naming the file when a table is missing."""
+    vehicle_hours, edge_vehicle_hours, vehicle_km, edge_vehicle_km, start_s, vehicles). UserError naming the
+    file when a table is missing."""
     from sumo_ai2.records.schema import CONFLICTS_FORMAT, HFTTC_FORMAT, NETWORK_FORMAT
     from sumo_ai2.report import CONFLICTS_PARQUET, HFTTC_PARQUET, NETWORK_PARQUET
     from sumo_ai2.report.tables import read_parquet
@@ -148,9 +153,13 @@ def read_run(run: Path, measure: str, modes: str) -> tuple[pd.DataFrame, pd.Data
         column, key = CLASSIC[measure]
         obs = _classic(conf, column)
         floor = -float(rule[key]) if key in rule else -math.inf
-    seconds = net.groupby(net["edge"].astype(str))["vehicle_seconds"].sum()
+    by_edge = net.groupby(net["edge"].astype(str))
+    seconds = by_edge["vehicle_seconds"].sum()
+    metres = by_edge["vehicle_metres"].sum(min_count=1) if "vehicle_metres" in net else seconds * math.nan
     facts = {"floor": floor, "vehicle_hours": float(seconds.sum()) / 3600.0,
              "edge_vehicle_hours": {str(e): float(s) / 3600.0 for e, s in seconds.items()},
+             "vehicle_km": float(metres.sum(min_count=1)) / 1000.0,
+             "edge_vehicle_km": {str(e): float(m) / 1000.0 for e, m in metres.items()},
              "start_s": float(hf["time_s"].min()) if len(hf) else 0.0,
              "vehicles": int(pd.concat([hf["host"], hf["ambient"]]).nunique())}
     return obs, encounters, facts
@@ -172,10 +181,7 @@ def load(runs: list[Path], measure: str, modes: str) -> Encounters:
         run_of.append(np.full(len(enc), r))
         facts.append(fact)
         offset += len(enc)
-    edge_h: dict[str, float] = {}
-    for f in facts:
-        for e, hrs in f["edge_vehicle_hours"].items():
-            edge_h[e] = edge_h.get(e, 0.0) + hrs
+    edge_h, edge_km = _summed(facts, "edge_vehicle_hours"), _summed(facts, "edge_vehicle_km")
     floors = {f["floor"] for f in facts}
     if len(floors) > 1:
         raise UserError(f"--measure {measure}: the runs record it below different thresholds "
@@ -184,4 +190,14 @@ def load(runs: list[Path], measure: str, modes: str) -> Encounters:
                       time_s=np.concatenate(ts), edge=np.concatenate(edges).astype(str),
                       run=np.concatenate(run_of), floor=floors.pop(),
                       vehicle_hours=sum(f["vehicle_hours"] for f in facts), edge_vehicle_hours=edge_h,
-                      start_s=np.array([f["start_s"] for f in facts]), vehicles=sum(f["vehicles"] for f in facts))
+                      start_s=np.array([f["start_s"] for f in facts]), vehicles=sum(f["vehicles"] for f in facts),
+                      vehicle_km=sum(f["vehicle_km"] for f in facts), edge_vehicle_km=edge_km)
+
+
+def _summed(facts: list[dict], key: str) -> dict[str, float]:
+    """Per-edge sums over runs of ``facts[r][key]`` (edge -> value); NaN stays NaN (an unknown run)."""
+    out: dict[str, float] = {}
+    for f in facts:
+        for e, value in f[key].items():
+            out[e] = out.get(e, 0.0) + value
+    return out

@@ -15,6 +15,12 @@ and one threshold keeps the edges comparable. **Yearly exposure** (:func:`yearly
 year as given, or ``AADT * H / 24 * T`` for AADT vehicles a day whose hourly mean AADT / 24 passes during the
 H hours a year the analysed traffic stands for, each vehicle spending the runs' mean time in the network
 ``T = vehicle-hours / vehicles analysed``. Then crashes per year = crashes per veh-h * X.
+
+**Scale check.** Each estimate is also given per million vehicle-km (the distance the analysed vehicles
+travelled, ``vehicle_metres`` of network.parquet) and as a multiple of the US average of all police-reported
+crashes on all roads (:data:`US_CRASHES_PER_MILLION_VEH_KM`), the unit the Highway Safety Manual's crash rates
+use. It is a yardstick of scale, not a site's expected rate (freeways crash less per km than the average road):
+an estimate thousands of times above it is a relative index for ranking, not a crash forecast.
 """
 
 from __future__ import annotations
@@ -27,6 +33,13 @@ from sumo_ai2.report.crash_records import Encounters
 from sumo_ai2.safety import extremes, threshold as thr
 
 VERDICT_NULLS = ("threshold", "p_crash_per_encounter", "crashes_per_million_veh_h", "ci95")
+
+US_CRASHES_PER_MILLION_VEH_KM = 6.756e6 / (3.262e12 * 1.609344) * 1e6
+"""US police-reported crashes per million vehicle-km, all roads, 2019 [1 / (1e6 veh-km)] (about 1.29): 6.756
+million crashes (NHTSA, Traffic Safety Facts, Overview of Motor Vehicle Crashes in 2019, DOT HS 813 060) over
+about 3.262 trillion vehicle-miles (FHWA; NHTSA's 36,096 deaths at 1.11 per 100 million vehicle-miles)."""
+REFERENCE = {"crashes_per_million_veh_km": US_CRASHES_PER_MILLION_VEH_KM,
+             "source": "US police-reported crashes, all roads, 2019 (NHTSA DOT HS 813 060; FHWA vehicle-miles)"}
 
 
 def yearly_exposure(enc: Encounters, veh_h_per_year: float | None = None, aadt: float | None = None,
@@ -69,12 +82,14 @@ def _times(enc: Encounters) -> np.ndarray:
 
 
 def estimate(enc: Encounters, vehicle_hours: float, method: str, choice: dict, *, n_boot: int = 200,
-             seed: int = 0) -> dict:
-    """One area's EST (the issue's shape) plus "fit" (the fitted parameters, for the report; when estimated also
-    "rate_draws", the bootstrap values of crashes per million veh-h)."""
+             seed: int = 0, vehicle_km: float = math.nan) -> dict:
+    """One area's EST (the issue's shape, plus "crashes_per_million_veh_km" and "times_us_average", null
+    without a distance) and "fit" (the fitted parameters, for the report; when estimated also "rate_draws", the
+    bootstrap values of crashes per million veh-h)."""
     n = enc.n_encounters
     est = {"encounters": n, "exceedances": 0, "threshold": None, "p_crash_per_encounter": None,
-           "crashes_per_million_veh_h": None, "ci95": None, "verdict": extremes.TOO_FEW}
+           "crashes_per_million_veh_h": None, "ci95": None, "verdict": extremes.TOO_FEW,
+           "crashes_per_million_veh_km": None, "times_us_average": None}
     if method == "pot":
         u = choice["threshold"]
         if not math.isfinite(u) or n == 0:
@@ -100,6 +115,9 @@ def estimate(enc: Encounters, vehicle_hours: float, method: str, choice: dict, *
     est.update(threshold=choice.get("threshold"), p_crash_per_encounter=crashes / n,
                crashes_per_million_veh_h=crashes * per,
                ci95=[low * per, high * per] if math.isfinite(low) else None)
+    if vehicle_km > 0:
+        per_km = crashes / vehicle_km * 1e6
+        est.update(crashes_per_million_veh_km=per_km, times_us_average=per_km / US_CRASHES_PER_MILLION_VEH_KM)
     return {**est, "fit": fit}
 
 
@@ -113,17 +131,18 @@ def crashes_doc(enc: Encounters, runs: int, measure: str, method: str, threshold
     "edges": {EDGE: [...]}} (null where not estimated).
     """
     choice = choose(enc, method, threshold, block)
-    net = estimate(enc, enc.vehicle_hours, method, choice, n_boot=n_boot, seed=seed)
+    net = estimate(enc, enc.vehicle_hours, method, choice, n_boot=n_boot, seed=seed, vehicle_km=enc.vehicle_km)
     fits = {"network": net.pop("fit")}
     edges = {}
     if by == "edge":
         for edge in sorted(e for e in set(enc.edge.tolist()) if e):
             sub = enc.subset(enc.edge == edge)
             edges[edge] = estimate(sub, enc.edge_vehicle_hours.get(edge, 0.0), method, choice, n_boot=n_boot,
-                                   seed=seed)
+                                   seed=seed, vehicle_km=enc.edge_vehicle_km.get(edge, math.nan))
             fits[edge] = edges[edge].pop("fit")
     doc = {"measure": measure, "method": method, "runs": runs, "vehicle_hours": enc.vehicle_hours,
-           "network": net, "edges": edges}
+           "network": net, "edges": edges, "vehicle_km": enc.vehicle_km if enc.vehicle_km > 0 else None,
+           "reference": REFERENCE}
     if exposure_veh_h_per_year is not None:
         doc["per_year"] = {"exposure_veh_h_per_year": exposure_veh_h_per_year,
                            "network": _per_year(net, exposure_veh_h_per_year),

@@ -10,6 +10,8 @@ Exposure measures (Minderhoud & Bovy 2001), summed over vehicles i and steps t o
     TET = sum_i sum_t 1[0 <= TTC_i(t) <= TTC*] dt                      [s]
     TIT = sum_i sum_t 1[0 <= TTC_i(t) <= TTC*] (TTC* - TTC_i(t)) dt    [s^2]
     expected TET = sum_i sum_t P(0 <= HF-TTC_i(t) <= TTC*) dt          [s]
+    distance     = sum_i sum_t v_i(t) dt                                  [m] (``vehicle_metres``)
+
 
 where the probability comes from the HF-TTC distribution: P = sum_m p_m 1[HF-TTC_m <= TTC*]. The sums
 use :mod:`sumo_ai2.safety.exposure`, each vehicle-step being a one-sample series.
@@ -57,7 +59,7 @@ class NetworkStatsConfig:
             raise ValueError("bin_s and ttc_star_s must be positive")
 
 
-_SUMS = ("vehicle_seconds", "tet_s", "tit_s2", "expected_tet_s")
+_SUMS = ("vehicle_seconds", "vehicle_metres", "tet_s", "tit_s2", "expected_tet_s")
 
 
 def _zero_sums() -> np.ndarray:  # module functions, not lambdas: an accumulator pickles (a window's, to merge)
@@ -104,6 +106,7 @@ class NetworkStats:
         lane: Sequence[str],
         ttc_s: np.ndarray,
         p_exposed: np.ndarray | None = None,
+        speed_mps: np.ndarray | None = None,
     ) -> None:
         """Add one analysis step.
 
@@ -113,6 +116,7 @@ class NetworkStats:
             vehicle_ids, edge, lane: (N,) per vehicle.
             ttc_s: (N,) each vehicle's TTC to its leader [s]; NaN or inf when undefined.
             p_exposed: (N,) P(0 <= HF-TTC <= TTC*) per vehicle (NaN = none); None = no distributions.
+            speed_mps: (N,) speeds [m/s] for the distance travelled; None = unknown (``vehicle_metres`` NaN).
         """
         b = self._bin(time_s)
         if b < self._current_bin:
@@ -129,14 +133,16 @@ class NetworkStats:
         if not (lanes.shape == edges.shape == ttc.shape == (n,)):
             raise ValueError(f"vehicle_ids, edge, lane and ttc_s must all have shape ({n},)")
         p = np.zeros(n) if p_exposed is None else np.nan_to_num(np.asarray(p_exposed, dtype=float), nan=0.0)
+        v = np.full(n, np.nan) if speed_mps is None else np.asarray(speed_mps, dtype=float)
         star = self.config.ttc_star_s
         per_vehicle = ttc[:, None]  # (N, 1): each vehicle-step is a one-sample series
         contrib = np.stack([
             np.full(n, dt_s),
+            v * dt_s,
             exposure.tet(per_vehicle, dt_s, star),
             exposure.tit(per_vehicle, dt_s, star),
             exposure.expected_tet(p[:, None], dt_s),
-        ], axis=1)  # (N, 4)
+        ], axis=1)  # (N, 5)
         uniq, first, inverse = np.unique(lanes.astype(str), return_index=True, return_inverse=True)
         sums = np.zeros((uniq.size, len(_SUMS)))
         np.add.at(sums, inverse, contrib)
@@ -197,7 +203,7 @@ class NetworkStats:
         types = {"edge": "string", "lane": "string", "bin": "int64", "vehicles": "int64",
                  **{c: "int64" for c in counts}, **{s: "float64" for s in _SUMS}}
         return frame.astype(types)[["edge", "lane", "bin", "t_begin_s", "t_end_s", "vehicles", "vehicle_seconds",
-                                     *counts, "tet_s", "tit_s2", "expected_tet_s"]]
+                                     "vehicle_metres", *counts, "tet_s", "tit_s2", "expected_tet_s"]]
 
     def timeline_frame(self) -> pd.DataFrame:
         """Network-wide per bin: ``bin, t_begin_s, vehicles`` (distinct over the network) and summed columns."""

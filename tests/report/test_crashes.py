@@ -17,10 +17,11 @@ from sumo_ai2.report.summary import write_summary
 from sumo_ai2.report.tables import conflicts_frame, write_parquet
 
 EST_KEYS = {"encounters", "exceedances", "threshold", "p_crash_per_encounter", "crashes_per_million_veh_h", "ci95",
-            "verdict"}
+            "verdict", "crashes_per_million_veh_km", "times_us_average"}
+DOC_KEYS = {"measure", "method", "runs", "vehicle_hours", "network", "edges", "vehicle_km", "reference"}
 
 
-def make_run(path, ttc, *, prefix="a", extra_pairs=0, vehicle_s=36000.0, hf_rows=None, edge="E0"):
+def make_run(path, ttc, *, prefix="a", extra_pairs=0, vehicle_s=36000.0, hf_rows=None, edge="E0", vehicle_m=None):
     """A run folder: one conflict per TTC value (pair prefix+i), ``extra_pairs`` analysed pairs without a
     conflict, each pair with one hfttc.parquet step (2 modes, or ``hf_rows``), TTC recorded below 3 s."""
     path.mkdir()
@@ -36,8 +37,10 @@ def make_run(path, ttc, *, prefix="a", extra_pairs=0, vehicle_s=36000.0, hf_rows
             "behaviour": "average", "mode": np.tile([0, 1], n), "probability": 0.5,
             "hfttc_s": np.tile([5.0, math.inf], n), "hfittc_per_s": 0.0})
     write_parquet(path / "hfttc.parquet", hf_rows, HFTTC_FORMAT)
-    write_parquet(path / "network.parquet", pd.DataFrame({"edge": [edge], "vehicle_seconds": [vehicle_s]}),
-                  NETWORK_FORMAT)
+    net = {"edge": [edge], "vehicle_seconds": [vehicle_s]}
+    if vehicle_m is not None:  # a folder written before network.parquet had the distance travelled has none
+        net["vehicle_metres"] = [vehicle_m]
+    write_parquet(path / "network.parquet", pd.DataFrame(net), NETWORK_FORMAT)
     write_summary(path / "summary.json", RunSummary("synthetic", 1, complete=True, extra={"analysis": {"rule": {
         "ttc_threshold_s": 3.0, "pet_threshold_s": 2.0, "hf_ttc_threshold_s": 3.0}}}))
     return path
@@ -52,12 +55,12 @@ def gpd_ttc(n, u, xi, sigma, seed):
 def test_crashes_json_matches_an_independent_gpd_fit(tmp_path):
     u, xi, sigma = -2.0, -0.2, 0.9
     ttc = gpd_ttc(300, u, xi, sigma, seed=2)
-    run = make_run(tmp_path / "r", ttc, extra_pairs=2700)
+    run = make_run(tmp_path / "r", ttc, extra_pairs=2700, vehicle_m=5e5)
     out = tmp_path / "crashes.json"
     assert main(["crashes", str(run), "--measure", "ttc", "--threshold", "-2", "--by", "edge",
                  "--bootstrap", "100", "--out", str(out)]) == 0
     doc = json.loads(out.read_text())
-    assert set(doc) == {"measure", "method", "runs", "vehicle_hours", "network", "edges"}
+    assert set(doc) == DOC_KEYS
     net = doc["network"]
     assert set(net) == EST_KEYS and set(doc["edges"]["E0"]) == EST_KEYS
     c, _, s = stats.genpareto.fit(-ttc - u, floc=0)
@@ -68,6 +71,10 @@ def test_crashes_json_matches_an_independent_gpd_fit(tmp_path):
     truth = 0.1 * (1 + xi * 2 / sigma) ** (-1 / xi) * 3000 / 10.0 * 1e6
     assert net["ci95"][0] <= truth <= net["ci95"][1]
     assert doc["edges"]["E0"]["encounters"] == 300  # an edge's encounters are its conflicts
+    # 500 veh-km; the US average: 6.756 million crashes over 3.262e12 vehicle-miles of 1.609344 km
+    assert doc["vehicle_km"] == pytest.approx(500.0)
+    assert net["crashes_per_million_veh_km"] == pytest.approx(p * 3000 / 500.0 * 1e6, rel=1e-6)
+    assert net["times_us_average"] == pytest.approx(p * 3000 / 500.0 * 1e6 / 1.2870, rel=1e-4)
 
 
 def test_pooling_two_runs_equals_one_run_with_both(tmp_path):
@@ -118,7 +125,8 @@ def test_no_conflicts_gives_the_verdict_not_a_number(tmp_path, capsys):
     assert main(["crashes", str(run), "--measure", "ttc", "--out", str(out)]) == 0
     net = json.loads(out.read_text())["network"]
     assert net == {"encounters": 40, "exceedances": 0, "threshold": None, "p_crash_per_encounter": None,
-                   "crashes_per_million_veh_h": None, "ci95": None, "verdict": "too few extremes"}
+                   "crashes_per_million_veh_h": None, "ci95": None, "verdict": "too few extremes",
+                   "crashes_per_million_veh_km": None, "times_us_average": None}
     assert "network: too few extremes" in capsys.readouterr().out
 
 

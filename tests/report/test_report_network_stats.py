@@ -22,8 +22,10 @@ NAN, INF = math.nan, math.inf
 @pytest.fixture()
 def stats(make_rear_end, events) -> NetworkStats:
     s = NetworkStats(NetworkStatsConfig(bin_s=10.0, ttc_star_s=3.0))
-    s.add_step(0.0, 0.1, ["a", "b", "c"], ["E0"] * 3, ["E0_0", "E0_0", "E0_1"], [1.0, 3.0, NAN], [0.5, 0.2, NAN])
-    s.add_step(0.1, 0.1, ["a", "b", "c"], ["E0"] * 3, ["E0_0", "E0_0", "E0_1"], [0.0, 4.0, 2.5], [0.6, 0.0, 0.1])
+    s.add_step(0.0, 0.1, ["a", "b", "c"], ["E0"] * 3, ["E0_0", "E0_0", "E0_1"], [1.0, 3.0, NAN], [0.5, 0.2, NAN],
+               [20.0, 10.0, 5.0])
+    s.add_step(0.1, 0.1, ["a", "b", "c"], ["E0"] * 3, ["E0_0", "E0_0", "E0_1"], [0.0, 4.0, 2.5], [0.6, 0.0, 0.1],
+               [22.0, 10.0, 5.0])
     s.add_step(10.0, 0.1, ["a", "d"], ["E0", "E0"], ["E0_1", "E0_0"], [-0.5, INF])
     s.add_conflicts([make_rear_end(0, 2.8, 25.0, 18.0, 5.0),  # TTC 0.4 s at t = 5 s on E0_0
                      make_rear_end(1, 9.8, 25.0, 18.0, 12.0),  # TTC 1.4 s at t = 12 s
@@ -51,6 +53,14 @@ def test_tet_tit_by_hand(stats):
     r = _row(frame, "E0_1", 1)  # negative TTC is not exposure
     assert r["tet_s"] == 0.0 and r["vehicles"] == 1
     assert _row(frame, "E0_0", 1)["tet_s"] == 0.0  # inf TTC neither
+
+
+def test_distance_travelled_is_speed_times_step(stats):
+    """vehicle_metres = sum v dt per lane and bin; a step given without speeds makes its rows unknown (NaN)."""
+    frame = stats.to_frame()
+    assert _row(frame, "E0_0", 0)["vehicle_metres"] == pytest.approx((20.0 + 10.0 + 22.0 + 10.0) * 0.1)
+    assert _row(frame, "E0_1", 0)["vehicle_metres"] == pytest.approx((5.0 + 5.0) * 0.1)
+    assert math.isnan(_row(frame, "E0_0", 1)["vehicle_metres"])
 
 
 def test_conflict_counts(stats):
