@@ -95,10 +95,12 @@ def _line(name: str, est: dict, method: str) -> str:
 
 def _scale(est: dict) -> str:
     """The estimate per million veh-km and against the US average of all roads (empty without a distance)."""
+    from sumo_ai2.report.crashes import times_text
+
     if est.get("times_us_average") is None:
         return ""
     return (f"; {est['crashes_per_million_veh_km']:.3g} per million veh-km, "
-            f"{est['times_us_average']:.3g}x the US all-roads average")
+            f"{times_text(est['times_us_average'])} the US all-roads average")
 
 
 def run(args: argparse.Namespace) -> int:

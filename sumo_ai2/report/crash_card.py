@@ -20,7 +20,7 @@ import pandas as pd
 from sumo_ai2.errors import UserError
 from sumo_ai2.report import crash_plots
 from sumo_ai2.report.crash_records import Encounters, load
-from sumo_ai2.report.crashes import US_CRASHES_PER_MILLION_VEH_KM, crashes_doc
+from sumo_ai2.report.crashes import US_CRASHES_PER_MILLION_VEH_KM, crashes_doc, times_text
 from sumo_ai2.report.html_bits import img_tag
 from sumo_ai2.report.html_tables import html_table
 from sumo_ai2.safety.extremes import gpd_return_level
@@ -42,7 +42,8 @@ def _row(label: str, est: dict) -> dict:
             "crashes per million veh-h [95 %]": _fmt(est["crashes_per_million_veh_h"])
             + (f" [{_fmt(ci[0])}, {_fmt(ci[1])}]" if ci else ""),
             "per million veh-km": _fmt(est.get("crashes_per_million_veh_km")),
-            "x US average": _fmt(est.get("times_us_average")), "verdict": est["verdict"]}
+            "x US average": "n/a" if est.get("times_us_average") is None else times_text(est["times_us_average"]),
+            "verdict": est["verdict"]}
 
 
 def _return_level_png(enc: Encounters, u: float, fit: dict) -> bytes:

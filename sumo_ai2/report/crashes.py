@@ -42,6 +42,12 @@ REFERENCE = {"crashes_per_million_veh_km": US_CRASHES_PER_MILLION_VEH_KM,
              "source": "US police-reported crashes, all roads, 2019 (NHTSA DOT HS 813 060; FHWA vehicle-miles)"}
 
 
+def times_text(ratio: float) -> str:
+    """A multiple of the reference to two significant digits, as a reader says it: 1,600x, 12,000x, 0.52x, 0x."""
+    r = float(f"{ratio:.2g}")
+    return f"{r:,.0f}x" if r >= 10 else f"{r:g}x"
+
+
 def yearly_exposure(enc: Encounters, veh_h_per_year: float | None = None, aadt: float | None = None,
                     hours_per_year: float | None = None) -> float | None:
     """Yearly exposure [veh-h / year] from ``--exposure-veh-h-per-year`` or ``--aadt --hours-per-year``."""

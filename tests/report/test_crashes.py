@@ -213,3 +213,11 @@ def test_compare_gains_the_crash_ratio(tmp_path, capsys):
     assert row["rate_b"] == pytest.approx(2 * row["rate_a"]) and row["ratio"] == pytest.approx(2.0)
     assert row["low"] < 2.0 < row["high"]
     assert "Expected crashes per million veh-h (ttc" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize("ratio, text", [(1606.4, "1,600x"), (11940.0, "12,000x"), (0.5234, "0.52x"), (0.0, "0x"),
+                                         (9.96, "10x")])
+def test_multiples_of_the_reference_read_as_said(ratio, text):
+    from sumo_ai2.report.crashes import times_text
+
+    assert times_text(ratio) == text
