@@ -9,6 +9,7 @@ from __future__ import annotations
 import json
 import math
 import os
+from pathlib import Path
 
 from sumo_ai2.atomic import atomic_write_text
 from sumo_ai2.errors import UserError
@@ -28,6 +29,12 @@ def jsonable(x: object) -> object:
 def write_json(path: str | os.PathLike, doc: object) -> None:
     """Write ``doc`` as indented strict JSON (:func:`jsonable`) to ``path`` atomically."""
     atomic_write_text(path, json.dumps(jsonable(doc), indent=2, allow_nan=False) + "\n")
+
+
+def check_out_path(path: Path) -> None:
+    """A command's ``--out FILE`` must name a file in an existing folder: else a one-line UserError."""
+    if path.is_dir() or not path.parent.is_dir():
+        raise UserError(f"--out {path}: not a file path in an existing folder")
 
 
 def write_json_out(path: str | os.PathLike, doc: object) -> None:

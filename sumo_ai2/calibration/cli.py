@@ -124,11 +124,6 @@ def data_source(spec: str) -> tuple[str, Path]:
     return kind, path
 
 
-def data_path(spec: str) -> Path:
-    """The file of :func:`data_source`."""
-    return data_source(spec)[1]
-
-
 def read_data_pairs(kind: str, path: Path):
     """(pairs, track speed limit [m/s]) of a recording of ``kind`` (:data:`DATA_KINDS`)."""
     from sumo_ai2.sim.replay import TRACK_SPEED_MPS

@@ -78,14 +78,14 @@ def platoon_evaluations(population: Population, pairs, split: int | None, args: 
     """:func:`~sumo_ai2.calibration.platoon_eval.evaluate_platoons` of each named subset (``all``,
     ``calibration``, ``validation``: platoons split by their first frame, as pairs are) of ``pairs``'s chains."""
     from sumo_ai2.calibration.platoon_eval import evaluate_platoons
+    from sumo_ai2.data.pairs import split_pairs
     from sumo_ai2.data.platoons import extract_platoons
 
     k = args.platoon_followers
     platoons = extract_platoons(pairs, k)
     chosen = {"all": platoons}
     if split is not None:
-        chosen.update(calibration=[p for p in platoons if p.first_frame < split],
-                      validation=[p for p in platoons if p.first_frame >= split])
+        chosen["calibration"], chosen["validation"] = split_pairs(platoons, split)  # by first frame, as pairs
     return {name: evaluate_platoons(population, chosen[name], k, str(net), args.validation_seeds, args.seed + 1)
             for name in subsets}
 
@@ -242,7 +242,8 @@ def run_evaluate(args: argparse.Namespace, data: Path, pairs, net: Path, started
     if args.out is None:
         raise UserError("--evaluate needs --out FILE.json")
     population, record = load_population(args.evaluate)
-    kept, _ = drop_overlapping(pairs)
+    chains, _ = drop_overlapping(pairs)
+    kept = chains
     split = record.get("pairs", {}).get("split_frame")
     if args.split != "all":
         if split is None:
@@ -252,7 +253,6 @@ def run_evaluate(args: argparse.Namespace, data: Path, pairs, net: Path, started
             raise UserError(f"{data}: no {args.split} pair by the record's split frame {split}")
     doc = evaluate_population(population, kept, str(net), args.validation_seeds, args.seed + 1)
     if args.platoon_followers:
-        chains = drop_overlapping(pairs)[0]
         doc["platoons"] = platoon_evaluations(population, chains, None if split is None else int(split), args,
                                               net, (args.split,))[args.split]
     doc["calibration"] = {"file": str(args.evaluate), "format": record["format"], "family": population.family}

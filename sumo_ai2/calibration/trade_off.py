@@ -26,9 +26,11 @@ def front(trials: Iterable, real_episodes_per_veh_h: float, rmspe_reference: flo
     """
     lo, hi = EPISODE_BAND
     rows = []
+    if not real_episodes_per_veh_h:
+        return []
     for t in trials:
         ind, ks = t.user_attrs.get("indicators"), t.user_attrs.get("ks")
-        if not ind or not ks or ind["collisions"] or ks["time_gap_s"] is None or not real_episodes_per_veh_h:
+        if not ind or not ks or ind["collisions"] or ks["time_gap_s"] is None:
             continue
         ratio = (ind["ttc3_episodes_per_veh_h"] or 0.0) / real_episodes_per_veh_h
         if lo <= ratio <= hi:

@@ -51,10 +51,7 @@ class Platoon:
     @classmethod
     def of_pair(cls, pair: Pair) -> Platoon:
         """The platoon of one follower that ``pair`` is."""
-        return cls((pair.leader_id, pair.follower_id), pair.first_frame,
-                   np.stack([pair.leader_front_m, pair.follower_front_m]),
-                   np.stack([pair.leader_speed_mps, pair.follower_speed_mps]),
-                   np.array([pair.leader_length_m, pair.follower_length_m]))
+        return _platoon((pair,), pair.first_frame, pair.first_frame + pair.n_frames)
 
     def link(self, i: int) -> Pair:
         """Follower ``i`` (1-based) behind the vehicle ahead of it, as a recorded pair over the platoon's frames."""

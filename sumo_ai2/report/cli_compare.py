@@ -51,7 +51,7 @@ def _load_side(runs: list[Path]):
 
 
 def run(args: argparse.Namespace) -> int:
-    from sumo_ai2.jsonio import write_json_out
+    from sumo_ai2.jsonio import check_out_path, write_json_out
     from sumo_ai2.markdown import interval, markdown_table
     from sumo_ai2.report.compare import measure_tests, rate_tests, records
 
@@ -59,8 +59,8 @@ def run(args: argparse.Namespace) -> int:
         raise UserError(f"--level: {args.level} is not in [0.5, 1)")
     if args.max_ttc is not None and not args.max_ttc > 0:
         raise UserError(f"--max-ttc: {args.max_ttc} is not a positive time in seconds")
-    if args.out is not None and (args.out.is_dir() or not args.out.parent.is_dir()):
-        raise UserError(f"--out {args.out}: not a file path in an existing folder")
+    if args.out is not None:
+        check_out_path(args.out)
     conf_a, totals_a = _load_side(args.runs_a)
     conf_b, totals_b = _load_side(args.runs_b)
     measures = measure_tests(conf_a, conf_b, args.level, args.max_ttc)

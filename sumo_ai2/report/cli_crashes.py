@@ -60,6 +60,8 @@ def _number_or_auto(flag: str, text: str, check, what: str) -> str | float:
 
 def _options(args: argparse.Namespace) -> tuple[str, str | float, str | float]:
     """Validated (modes, threshold, block); UserError naming the flag otherwise."""
+    from sumo_ai2.jsonio import check_out_path
+
     modes = args.modes or ("most-probable" if args.method == "block" else "weighted")
     if args.method == "block" and modes == "weighted":
         raise UserError("--modes weighted: block maxima need one value per encounter; use --modes most-probable")
@@ -76,8 +78,7 @@ def _options(args: argparse.Namespace) -> tuple[str, str | float, str | float]:
         raise UserError(f"--hours-per-year: {args.hours_per_year:g} is more than a year's 8784 hours")
     if not args.bootstrap >= 20:
         raise UserError(f"--bootstrap: {args.bootstrap} is fewer than 20 samples")
-    if args.out.is_dir() or not args.out.parent.is_dir():
-        raise UserError(f"--out {args.out}: not a file path in an existing folder")
+    check_out_path(args.out)
     return modes, threshold, block
 
 

@@ -164,11 +164,13 @@ def crash_ratio(est_a: dict, fit_a: dict, est_b: dict, fit_b: dict, level: float
         rate = est["crashes_per_million_veh_h"]
         row.update({f"verdict_{side}": est["verdict"], f"rate_{side}": np.nan if rate is None else rate,
                     f"low_{side}": ci[0], f"high_{side}": ci[1]})
+    from sumo_ai2.safety.extremes import percentile_interval
+
     row.update(ratio=ratio(row["rate_b"], row["rate_a"]), low=np.nan, high=np.nan)
     if "rate_draws" in fit_a and "rate_draws" in fit_b:
         with np.errstate(divide="ignore", invalid="ignore"):
             r = fit_b["rate_draws"] / fit_a["rate_draws"]
         r = r[np.isfinite(r)]
         if r.size >= 0.9 * fit_a["rate_draws"].size:
-            row.update(low=float(np.quantile(r, (1 - level) / 2)), high=float(np.quantile(r, (1 + level) / 2)))
+            row["low"], row["high"] = percentile_interval(r, level)
     return row

@@ -32,8 +32,6 @@ import numpy as np
 from sumo_ai2.report.crash_records import Encounters
 from sumo_ai2.safety import extremes, threshold as thr
 
-VERDICT_NULLS = ("threshold", "p_crash_per_encounter", "crashes_per_million_veh_h", "ci95")
-
 US_CRASHES_PER_MILLION_VEH_KM = 6.756e6 / (3.262e12 * 1.609344) * 1e6
 """US police-reported crashes per million vehicle-km, all roads, 2019 [1 / (1e6 veh-km)] (about 1.29): 6.756
 million crashes (NHTSA, Traffic Safety Facts, Overview of Motor Vehicle Crashes in 2019, DOT HS 813 060) over
@@ -67,14 +65,13 @@ def choose(enc: Encounters, method: str, threshold: str | float, block: str | fl
     if method == "block":
         return {"block_s": thr.choose_block(enc.x, _times(enc), 0.0, _obs_run(enc)) if block == "auto"
                 else float(block)}
+    if threshold != "auto":  # a given threshold: no diagnostics to fit (only the report draws them, for "auto")
+        return {"threshold": float(threshold), "candidates": np.zeros(0), "mrl": {}, "stability": {}, "chosen": -1}
     cand = thr.candidate_thresholds(enc.x, enc.w, enc.floor)
     stab = thr.stability(enc.x, enc.w, cand)
     mrl = thr.mean_residual_life(enc.x, enc.w, cand)
     chosen = thr.choose_threshold(stab["xi"], stab["xi_low"], stab["xi_high"])
-    if threshold == "auto":
-        u = float(cand[chosen]) if chosen >= 0 else math.nan
-    else:
-        u = float(threshold)
+    u = float(cand[chosen]) if chosen >= 0 else math.nan
     return {"threshold": u, "candidates": cand, "mrl": mrl, "stability": stab, "chosen": chosen}
 
 

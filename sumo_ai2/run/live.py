@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import math
 import os
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -58,11 +59,13 @@ class LiveRun:
         self.written: list[Path] = []
         self._t_s = 0.0
 
-    def after_step(self, t_s: float, tracker, window_begin_s: float, last: bool) -> None:
-        """After the analysis of the step at ``t_s`` (``last``: the run's last step is next)."""
+    def after_step(self, t_s: float, tracker, window_begin_s: float, last: bool,
+                   present: Sequence[str] | None = None) -> None:
+        """After the analysis of the step at ``t_s`` (``last``: the run's last step is next; ``present``: the
+        vehicles in the simulation, when the caller read them this step)."""
         self._t_s = t_s
         risk, events = tracker.live()
-        self.view.update(t_s, risk, [mark_of(e) for e in events])
+        self.view.update(t_s, risk, [mark_of(e) for e in events], present)
         opts = self.options
         if opts.every_s and opts.screenshot is not None:
             if self._next_shot_s is None:

@@ -113,7 +113,8 @@ def _loop(session, scenario, analyzer: Analyzer, state: RunState, progress, stop
                 state.persons_max = persons
         analyzer.step(frame, *leaders(frame.ids))
         if live is not None:
-            live.after_step(t, analyzer.tracker, state.window_begin_s, last=n_steps is not None and k == n_steps - 1)
+            live.after_step(t, analyzer.tracker, state.window_begin_s, last=n_steps is not None and k == n_steps - 1,
+                            present=frame.ids)  # read by the puller this step
     if window_start is not None:
         state.window_wall_s = time.perf_counter() - window_start
 

@@ -86,7 +86,8 @@ def pot_point(x, w, n_encounters: float, threshold: float) -> dict:
     return {**out, "p_exceed": zeta, "p_tail": tail, "p_crash": zeta * tail, "verdict": ESTIMATED}
 
 
-def _percentile(values: list[float], level: float) -> tuple[float, float]:
+def percentile_interval(values, level: float) -> tuple[float, float]:
+    """The ``level`` percentile interval of the finite ``values`` (NaN, NaN with fewer than two)."""
     v = np.asarray([x for x in values if math.isfinite(x)])
     if v.size < 2:
         return math.nan, math.nan
@@ -120,7 +121,7 @@ def pot_estimate(x, w, encounter, n_encounters: int, threshold: float, *, n_boot
         rows = np.repeat(start, times * count) + _ranks(times, count)
         est = pot_point(x[rows], w[rows], n_encounters, threshold)
         draws.append(est["p_crash"] if est["verdict"] == ESTIMATED else math.nan)  # refused samples drop out
-    out["low"], out["high"] = _percentile(draws, level)
+    out["low"], out["high"] = percentile_interval(draws, level)
     out["draws"] = np.asarray(draws)
     return out
 
@@ -166,7 +167,7 @@ def block_estimate(maxima, *, n_boot: int = 200, seed: int = 0, level: float = 0
     for _ in range(n_boot):
         est = block_point(m[rng.integers(0, m.size, m.size)])
         draws.append(est["crashes_per_block"] if est["verdict"] == ESTIMATED else math.nan)
-    out["low"], out["high"] = _percentile(draws, level)
+    out["low"], out["high"] = percentile_interval(draws, level)
     out["draws"] = np.asarray(draws)
     return out
 

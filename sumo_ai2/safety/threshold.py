@@ -43,7 +43,7 @@ def weighted_upper(x, w, k: float) -> float:
     order = np.argsort(-np.asarray(x, dtype=float), kind="stable")
     xs, cw = np.asarray(x, dtype=float)[order], np.cumsum(np.asarray(w, dtype=float)[order])
     i = int(np.searchsorted(cw, k - 1e-9))
-    return float(xs[min(i + 1, xs.size - 1)]) if i + 1 < xs.size else float(xs[-1]) - 1e-9
+    return float(xs[i + 1]) if i + 1 < xs.size else float(xs[-1]) - 1e-9
 
 
 def candidate_thresholds(x, w, floor: float = -math.inf) -> np.ndarray:

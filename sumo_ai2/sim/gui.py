@@ -20,7 +20,7 @@ so the analysis waits; closing its window ends the TraCI connection, which the s
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -167,12 +167,15 @@ class LiveView:
         self._centre: tuple[float, float] | None = None
         self._legend_box: tuple | None = None
 
-    def update(self, t_s: float, risk: Mapping[str, float], open_marks: Sequence[ConflictMark]) -> None:
+    def update(self, t_s: float, risk: Mapping[str, float], open_marks: Sequence[ConflictMark],
+               present: Iterable[str] | None = None) -> None:
         """Draw the state after the analysis step at ``t_s``: ``risk`` the P(conflict) of each analysed vehicle,
         ``open_marks`` the open conflicts; a conflict no longer open is marked closed at ``t_s`` and kept
-        :attr:`keep_s`."""
+        :attr:`keep_s`. ``present``: the vehicles in the simulation now, when the caller has read them this step
+        (else they are asked for)."""
         api = libsumo()
-        present = set(api.vehicle.getIDList())
+        present = set(api.vehicle.getIDList() if present is None else present)
+        boundary = api.gui.getBoundary(VIEW)
         self._colour(api, present, risk)
         live = {m.key: m for m in open_marks}
         for key, old in self._marks.items():
@@ -180,9 +183,9 @@ class LiveView:
                 closed = old if old.closed_s is not None else replace(old, closed_s=t_s)
                 if t_s - closed.closed_s <= self.keep_s:
                     live[key] = closed
-        self._draw_marks(api, live, present)
+        self._draw_marks(api, live, present, boundary)
         self._follow(api, list(open_marks))
-        self._draw_legend(api)
+        self._draw_legend(api, boundary)
 
     def _colour(self, api, present: set[str], risk: Mapping[str, float]) -> None:
         """Every vehicle in the network in its class's colour (0 without a pair); SUMO is told changes only."""
@@ -193,10 +196,10 @@ class LiveView:
                 api.vehicle.setColor(vid, RISK_COLOURS[cls])
         self._class = dict(zip(ids, classes))
 
-    def _draw_marks(self, api, live: dict[str, ConflictMark], present: set[str]) -> None:
+    def _draw_marks(self, api, live: dict[str, ConflictMark], present: set[str], boundary) -> None:
         for key in set(self._marks) - set(live):
             api.poi.remove(f"conflict {key}")
-        (x0, _), (x1, _) = api.gui.getBoundary(VIEW)
+        (x0, _), (x1, _) = boundary
         labels = declutter(list(live.values()), (x1 - x0) / float(GUI_WIDTH_PX))
         for key, mark in live.items():
             poi = f"conflict {key}"
@@ -211,14 +214,20 @@ class LiveView:
 
     def _ring(self, api, vehicles: set[str]) -> None:
         """Rings around ``vehicles`` (SUMO's highlight: a polygon that follows the vehicle), others removed."""
-        for vid in set(self._rings) - vehicles:
+        gone, new = set(self._rings) - vehicles, vehicles - set(self._rings)
+        if not gone and not new:
+            return
+        polygons = set(api.polygon.getIDList())
+        for vid in gone:
             polygon = self._rings.pop(vid)
-            if polygon in api.polygon.getIDList():  # SUMO drops it with a vehicle that left
+            if polygon in polygons:  # SUMO drops it with a vehicle that left
                 api.polygon.remove(polygon)
-        for vid in vehicles - set(self._rings):
-            before = set(api.polygon.getIDList())
+                polygons.discard(polygon)
+        for vid in new:
             api.vehicle.highlight(vid, MARK_COLOUR, -1, -1, -1, 0)
-            self._rings[vid] = next(iter(set(api.polygon.getIDList()) - before), f"{vid}_hl0")
+            after = set(api.polygon.getIDList())
+            self._rings[vid] = next(iter(after - polygons), f"{vid}_hl0")
+            polygons = after
 
     def _follow(self, api, open_marks: list[ConflictMark]) -> None:
         if not self.follow or not open_marks:
@@ -234,8 +243,8 @@ class LiveView:
         api.gui.setOffset(VIEW, worst.x_m, worst.y_m)
         self._centre = (worst.x_m, worst.y_m)
 
-    def _draw_legend(self, api) -> None:
-        (x0, y0), (x1, y1) = api.gui.getBoundary(VIEW)
+    def _draw_legend(self, api, boundary) -> None:
+        (x0, y0), (x1, y1) = boundary
         box = (round(x0, 1), round(y0, 1), round(x1, 1), round(y1, 1))
         if box == self._legend_box:
             return
