@@ -24,7 +24,7 @@ import numpy as np
 import pandas as pd
 
 from sumo_ai2.clock import DT_S
-from sumo_ai2.data.csvio import integer_values
+from sumo_ai2.data.csvio import integer_values, numeric_column, read_csv_text
 from sumo_ai2.data.highd import _companion, _read_numeric, _read_vehicles, _recording
 from sumo_ai2.data.pairs import Pair
 from sumo_ai2.data.schema import VehicleClass
@@ -109,8 +109,10 @@ def track_speed_mps(tracks_csv: str | os.PathLike, pairs: list[Pair]) -> float:
     limit = ADVISORY_SPEED_MPS
     rec = _companion(Path(tracks_csv), "recordingMeta")
     if rec is not None:
-        meta = pd.read_csv(rec)
-        if "speedLimit" in meta.columns and float(meta["speedLimit"].iloc[0]) > 0:
-            limit = float(meta["speedLimit"].iloc[0])
+        meta = read_csv_text(rec, "a HighD recordingMeta CSV")
+        if "speedLimit" in meta.columns and len(meta):
+            given = float(numeric_column(meta, "speedLimit", rec, required=True).iloc[0])
+            if given > 0:
+                limit = given
     fastest = max((float(max(p.leader_speed_mps.max(), p.follower_speed_mps.max())) for p in pairs), default=0.0)
     return max(limit, float(np.ceil(fastest * 10.0) / 10.0))

@@ -9,6 +9,7 @@ import pandas as pd
 import pytest
 
 from sumo_ai2.cli import main
+from sumo_ai2.errors import UserError
 from sumo_ai2.data.highd_pairs import ADVISORY_SPEED_MPS, read_highd_pairs, track_speed_mps
 from sumo_ai2.paths import repo_root
 
@@ -97,3 +98,11 @@ def test_bad_highd_input_is_one_line(tmp_path, capsys):
                  "validation", "--out", str(tmp_path / "e.json")]) == 2
     assert "--split all" in capsys.readouterr().err
     assert not (tmp_path / "e.json").exists()
+
+
+def test_a_speed_limit_that_is_not_a_number_is_one_line(tmp_path):
+    pairs = read_highd_pairs(_write(tmp_path))
+    meta = tmp_path / "07_recordingMeta.csv"
+    pd.read_csv(meta).assign(speedLimit="fast").to_csv(meta, index=False)
+    with pytest.raises(UserError, match="07_recordingMeta.csv.*speedLimit|speedLimit.*07_recordingMeta.csv"):
+        track_speed_mps(tmp_path / "07_tracks.csv", pairs)
